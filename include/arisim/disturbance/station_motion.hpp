@@ -1,0 +1,46 @@
+// Station interface motion: the prescribed rigid motion of the station about
+// its equilibrium pose, from the scenario's sines, PSD noise and measured
+// acceleration history.  Translation is of the station CM in station axes;
+// rotation is the small rotation vector of the station body in station axes.
+//
+// Each source is an acceleration a(t); position and velocity are its exact
+// integrals:
+//   sine  a = A sin(2 pi f t + phi)  ->  v = -A/w cos(.),  x = -A/w^2 sin(.)
+//         (the periodic solution: no drift; the station starts with v(0) = -A/w cos(phi))
+//   PSD   sum of N sines at f_k spread over [f_min, f_max] with amplitude
+//         sqrt(2 S(f_k) df_k) and phases drawn from std::mt19937(seed)
+//   CSV   acceleration linear between samples (zero before the first and held
+//         after the last), integrated exactly from rest at t = 0.
+#pragma once
+
+#include <vector>
+
+#include "arisim/scenario/scenario.hpp"
+
+namespace arisim {
+
+struct Kinematics3 {
+  Vec3 x = Vec3::Zero(), v = Vec3::Zero(), a = Vec3::Zero();
+};
+
+class StationMotion {
+ public:
+  explicit StationMotion(const StationMotionSpec& spec);
+  Kinematics3 translation(double t) const;
+  Kinematics3 rotation(double t) const;
+  bool empty() const { return sines_.empty() && csv_t_.empty(); }
+
+ private:
+  struct Sine {
+    bool rotation;
+    Vec3 axis;
+    double amplitude, omega, phase;
+  };
+  std::vector<Sine> sines_;
+  std::vector<double> csv_t_;
+  std::vector<Vec3> csv_a_, csv_v_, csv_x_;
+  void add_csv(const CsvSeriesSpec& csv);
+  Kinematics3 csv_at(double t) const;
+};
+
+}  // namespace arisim

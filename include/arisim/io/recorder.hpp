@@ -1,0 +1,83 @@
+// HDF5 recorder: time series written in chunks as the run goes, so memory does
+// not grow with the run's length, and a file that says whether it is complete.
+//
+// Layout written by the simulation (docs/model.md "Outputs"):
+//   /time                         (N)      s
+//   /GROUP/DATASET                (N x w)  rows are samples
+// Every dataset carries string attributes "units" and "frame" (and
+// "description").  The root carries "program_version", "git_commit",
+// "scenario_yaml" (as given), "scenario_json" (resolved, SI), "complete"
+// (int 0/1) and "status" (a message).  "complete" is written 0 when the file is
+// created and set to 1 only by finish(true, ...).
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace arisim {
+
+struct RecorderInfo {
+  std::string program_version;
+  std::string git_commit;
+  std::string scenario_yaml;
+  std::string scenario_json;
+  std::string model;  // "full" | "thesis" | "linearized"
+};
+
+class Recorder {
+ public:
+  // Creates (truncates) `path`.  Throws RunError naming the path when it cannot.
+  Recorder(const std::string& path, const RecorderInfo& info, int chunk_rows = 1024);
+  ~Recorder();  // flushes what is buffered; leaves complete = 0 unless finish(true) ran
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  // Declares a series of `width` columns at `path` ("/rack/position"); groups are
+  // created as needed.  width 1 gives a 1-D dataset.  Returns an id for append().
+  int add_series(const std::string& path, int width, const std::string& units,
+                 const std::string& frame, const std::string& description = "");
+  // Buffers one row (width values).  Writes a chunk when chunk_rows are buffered.
+  void append(int id, const double* row);
+  // Writes every buffered row and flushes the file to disk.
+  void flush();
+  // String / numeric attributes on a dataset or group (created if missing).
+  void set_attribute(const std::string& object_path, const std::string& name, const std::string& value);
+  void set_attribute(const std::string& object_path, const std::string& name, double value);
+  // Flushes, then writes complete (1 if `complete`) and status.  Idempotent.
+  void finish(bool complete, const std::string& status);
+  // Number of rows appended so far to series `id`.
+  long rows(int id) const;
+  const std::string& path() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Writes a whole matrix (rows x cols) at `path`, with units/frame attributes,
+// into an existing file (used by analysis results).  Creates groups as needed;
+// replaces an existing dataset of that name.
+void h5_write_matrix(const std::string& file, const std::string& path, const Eigen::MatrixXd& m,
+                     const std::string& units, const std::string& frame, const std::string& description = "");
+
+// Reads a dataset as a matrix (a 1-D dataset gives one column).  Throws
+// InputError naming the file and dataset when missing.
+Eigen::MatrixXd h5_read_matrix(const std::string& file, const std::string& path);
+// Reads a string attribute ("" when missing) / lists child names of a group.
+std::string h5_read_string_attribute(const std::string& file, const std::string& object_path, const std::string& name);
+std::vector<std::string> h5_list_group(const std::string& file, const std::string& group_path);
+
+// Additions (io module):
+// Reads a numeric scalar attribute (int or float); nullopt when the object or
+// the attribute is missing or not numeric.  E.g. the root "complete" flag.
+std::optional<double> h5_read_number_attribute(const std::string& file, const std::string& object_path,
+                                               const std::string& name);
+// True when `path` names an existing object (group or dataset) in `file`;
+// false when it, or the file, does not exist.
+bool h5_exists(const std::string& file, const std::string& path);
+
+}  // namespace arisim

@@ -1,0 +1,77 @@
+// Frequency response of a StateSpace: H(jw) = C (jw I - A)^-1 B + D.
+// A is reduced once to Hessenberg form A = Q H Q^T (Eigen::HessenbergDecomposition);
+// each frequency then costs one O(n^2) elimination of the Hessenberg matrix
+// (jw I - H) (adjacent-row partial pivoting) for all inputs at once:
+//   H(jw) = (C Q) (jw I - H)^-1 (Q^T B) + D.
+#pragma once
+
+#include "arisim/linear/thesis_model.hpp"
+
+#include <Eigen/Dense>
+
+#include <complex>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace arisim::linear {
+
+struct FreqResp {
+  std::string input, output;
+  std::vector<double> frequency_hz;
+  std::vector<double> magnitude;     // |H|, linear, in `units`
+  std::vector<double> magnitude_db;  // 20 log10 |H|
+  std::vector<double> phase_deg;     // arg H in degrees, unwrapped along frequency
+  std::string units;                 // e.g. "(m/s^2)/(m/s^2)", "(m/s^2)/N"
+};
+
+class FreqRespSolver {
+ public:
+  explicit FreqRespSolver(const StateSpace& ss);
+  // Full matrix H(j 2 pi f), outputs x inputs.
+  Eigen::MatrixXcd evaluate(double f_hz) const;
+  // Column `input` of H at f: all outputs for one input.
+  Eigen::VectorXcd evaluate_input(double f_hz, int input) const;
+  FreqResp response(int input, int output, const std::vector<double>& freqs_hz) const;
+  // Every (input, output) pair, indexed [input][output]; one solve per frequency.
+  std::vector<std::vector<FreqResp>> all(const std::vector<double>& freqs_hz) const;
+  const StateSpace& state_space() const { return ss_; }
+
+ private:
+  StateSpace ss_;
+  Eigen::MatrixXcd H_;   // Hessenberg form of A (complex copy)
+  Eigen::MatrixXcd QtB_; // Q^T B
+  Eigen::MatrixXcd CQ_;  // C Q
+  // (s I - H)^-1 rhs for an upper Hessenberg H.
+  Eigen::MatrixXcd solve(std::complex<double> s, const Eigen::MatrixXcd& rhs) const;
+};
+
+// One pair; reduces A for this call (use FreqRespSolver for many pairs).
+FreqResp freqresp(const StateSpace& ss, int input_index, int output_index,
+                  const std::vector<double>& freqs_hz);
+
+// Build a FreqResp from complex samples (magnitude, dB, unwrapped phase).
+FreqResp make_freqresp(const std::string& input, const std::string& output,
+                       const std::vector<double>& freqs_hz,
+                       const std::vector<std::complex<double>>& h);
+
+// SI unit of a named input / output ("m/s^2", "rad/s^2", "N", "m", "rad") and of
+// the pair ("(m/s^2)/N"; "1" when both are the same).
+std::string si_unit(const std::string& name);
+std::string pair_units(const std::string& input, const std::string& output);
+
+// Thesis (English) units: m/s^2 -> ft/s^2, m -> ft, N -> lbf, rad unchanged.
+// scale multiplies an SI magnitude; e.g. rack.force -> rack.accel gives ft/s^2
+// per lbf, so a free mass of 54.916 slug reads 20 log10(1/54.916) = -34.79 dB.
+std::string thesis_unit(const std::string& name);
+double thesis_scale(const std::string& input, const std::string& output);
+FreqResp to_thesis_units(const FreqResp& r);
+
+// {"frequency_hz": [...], "magnitude": [...], "magnitude_db": [...],
+//  "phase_deg": [...], "units": "...", "input": "...", "output": "..."}
+void write_freqresp_json(std::ostream& os, const FreqResp& r);
+
+// n log-spaced frequencies from f0 to f1 inclusive [Hz].
+std::vector<double> logspace_hz(double f0, double f1, int n);
+
+}  // namespace arisim::linear

@@ -1,0 +1,93 @@
+// OrbitalModel: a Scenario turned into a Simbody system in the LVLH frame.
+//
+// Bodies: the station (prescribed: a Bushing mobilizer driven by the station
+// interface motion; free: a Free mobilizer held at its TEA by a PD attitude
+// torque), each rack (Free), each disturber with model "body" (a rotor on a Pin
+// joint on its host, spun by Motion::Steady).  Free mobilizers use 1-2-3 angles
+// about an inboard frame placed at the body's equilibrium pose, so that q stays
+// small and needs no normalisation.  Forces: the orbital force element, one
+// umbilical element each, the disturbance element and the station attitude
+// control.  The constructor also solves the equilibrium (see solve_equilibrium).
+#pragma once
+
+#include <Simbody.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "arisim/disturbance/station_motion.hpp"
+#include "arisim/elements/umbilical.hpp"
+#include "arisim/model/orbital_force.hpp"
+#include "arisim/orbit/reference_orbit.hpp"
+#include "arisim/scenario/scenario.hpp"
+
+namespace arisim {
+
+struct BodyEntry {
+  std::string name;       // HDF5 group: "station", rack names, "rotor_NAME"
+  std::string kind;       // station | rack | rotor
+  TermBody term;          // mobilized body, mass, CM, inertia, external force
+  bool prescribed = false;
+};
+
+struct UmbilicalEntry {
+  std::string name;
+  int rack_body = -1;     // index into bodies()
+  UmbilicalParams* params = nullptr;  // owned by the model, read by the force
+  SimTK::Force::Custom force;
+  const UmbilicalForceImpl* impl = nullptr;
+  Vec3 point_R = Vec3::Zero();
+};
+
+struct EquilibriumReport {
+  double residual = 0.0;         // largest |udot| of the free bodies after the solve [m/s^2 or rad/s^2]
+  std::vector<Vec6> preload;     // per umbilical [N; N m], F axes
+  Vec3 station_torque = Vec3::Zero();  // feed-forward attitude torque [N m], station axes
+};
+
+class OrbitalModel {
+ public:
+  explicit OrbitalModel(const Scenario& sc);
+  ~OrbitalModel();
+  OrbitalModel(const OrbitalModel&) = delete;
+  OrbitalModel& operator=(const OrbitalModel&) = delete;
+
+  const Scenario& scenario() const { return sc_; }
+  const SimTK::MultibodySystem& system() const { return *system_; }
+  const SimTK::SimbodyMatterSubsystem& matter() const { return *matter_; }
+  const SimTK::State& initial_state() const { return state0_; }
+  const ReferenceOrbit& orbit() const { return *orbit_; }
+  const std::vector<BodyEntry>& bodies() const { return bodies_; }
+  const std::vector<UmbilicalEntry>& umbilicals() const { return umbilicals_; }
+  const EquilibriumReport& equilibrium() const { return eq_; }
+  int body_index(const std::string& name) const;  // -1 when absent
+  double total_mass() const { return total_mass_; }
+
+  // Prepares s for evaluation at its (t, q, u): sets prescribed q and u,
+  // realizes through Acceleration.
+  void realize_acceleration(SimTK::State& s) const;
+
+ private:
+  void build();
+  void solve_equilibrium();
+  void set_initial_offsets();
+
+  Scenario sc_;
+  std::unique_ptr<ReferenceOrbit> orbit_;
+  std::unique_ptr<StationMotion> station_motion_;
+  std::unique_ptr<SimTK::MultibodySystem> system_;
+  std::unique_ptr<SimTK::SimbodyMatterSubsystem> matter_;
+  std::unique_ptr<SimTK::GeneralForceSubsystem> forces_;
+  std::vector<BodyEntry> bodies_;
+  std::vector<UmbilicalEntry> umbilicals_;
+  std::vector<std::unique_ptr<UmbilicalParams>> umbilical_params_;
+  SimTK::State state0_;
+  EquilibriumReport eq_;
+  double total_mass_ = 0.0;
+  Vec3 station_ff_torque_ = Vec3::Zero();  // read by the attitude controller
+  struct Control;
+  std::unique_ptr<Control> control_;
+};
+
+}  // namespace arisim

@@ -1,0 +1,55 @@
+// Scenario loader: YAML file (+ --set overrides) -> validated Scenario in SI.
+//
+// Every error is an arisim::InputError with the file, the 1-based line, the
+// dotted key path (racks[0].mass) and the reason.  Overrides are
+// "key.path=value" strings (value parsed as YAML: "30 slug", "false",
+// "[1, 2, 3]"), applied to the YAML tree before validation; an error in a value
+// that came from --set is reported with file "" and line 0.
+//
+// Schema (keys are the comments in scenario.hpp; all values may carry units):
+//   name, description, duration
+//   orbit{altitude | semi_major_axis, eccentricity, true_anomaly, mu, earth_radius}
+//   terms{tidal_gravity, centripetal, coriolis, tangential, gravity_gradient_torque,
+//         gravity_gradient_force, rotational_coupling, external_forces}
+//   integrator{method, accuracy, length_scale, angle_scale, time_scale, max_step}
+//   output{rate, chunk, specific_force}
+//   station{mode, mass, inertia, attitude, attitude_control{kp, kd}, external_force}
+//   racks[{name, mass, inertia, position, attitude, external_force, initial_offset,
+//          initial_rotation, initial_velocity, initial_angular_velocity}]
+//   umbilicals[{name, rack, point, stiffness | k_translation + k_rotation,
+//               damping | damping_ratio, preload}]
+//   disturbers[{name, body, position, axis, speed, imbalance_mass | rotor_mass,
+//               eccentricity | rotor_radius, axial_inertia, transverse_inertia, phase, model}]
+//   disturbances{station{sines[], random[], csv{file, time_column, columns, unit}}, forces[]}
+//   points[{name, body, position}]
+// Value forms: scalar "86.4 lbf/ft" or a bare number (SI) or {value: 86.4, unit: lbf/ft};
+// vector [a, b, c] of scalars or {value: [..], unit: U}; 3x3 matrix [[..],[..],[..]] or
+// {value: [[..]..], unit: U} or {diagonal: [..], unit: U}; 6x6 {value: 6x6, units: thesis|si}
+// (per-block dimensions) or plain 6x6 numbers (SI).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "arisim/scenario/scenario.hpp"
+
+namespace arisim {
+
+// Load and validate a scenario file.  Relative CSV paths are resolved against
+// the scenario file's folder.
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Same from text; `name_for_messages` is the file name used in errors (its
+// folder resolves relative CSV paths; none: the current directory).
+Scenario load_scenario_text(const std::string& text, const std::string& name_for_messages,
+                            const std::vector<std::string>& overrides = {});
+
+// The resolved scenario, SI, every field, as pretty-printed JSON; a "units"
+// object at the top names the unit of each quantity.
+std::string scenario_to_json(const Scenario& s);
+
+// A human-readable summary (several lines) with derived numbers: orbit period,
+// rotor speed in rpm and rev/s, imbalance force amplitude m_p e W^2.
+std::string scenario_summary(const Scenario& s);
+
+}  // namespace arisim

@@ -1,0 +1,217 @@
+// Scenario: the validated description of one run, in SI units throughout.
+//
+// The YAML loader (scenario/loader.hpp) is the only producer of this struct;
+// every downstream step (model builder, thesis linear model, analysis) reads it
+// and nothing else.  Every field below names the YAML key it comes from.
+//
+// Frames (see docs/model.md):
+//   L  LVLH, Simbody's Ground; origin at the composite centre of mass;
+//      z toward nadir, y = -(orbit normal), x = y cross z (along-track for a
+//      circular orbit).  The orbit rate is omega_L = (0, -n, 0).
+//   S  station body frame (principal axes), origin at the station CM.
+//   R  rack body frame, origin at the rack CM.
+// Positions of racks and disturbers are given relative to the station CM in
+// station axes (as the thesis gives them); the builder shifts everything so that
+// the composite CM sits at the LVLH origin.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace arisim {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+constexpr double kG0 = 9.80665;            // m/s^2 per g0 (standard gravity)
+constexpr double kMicroG = 9.80665e-6;     // m/s^2 per micro-g
+constexpr double kMuEarth = 3.986004418e14;  // m^3/s^2
+constexpr double kEarthRadius = 6378137.0;   // m, equatorial (WGS-84)
+
+// YAML: orbit:
+struct OrbitSpec {
+  double mu = kMuEarth;            // orbit.mu            [m^3/s^2]
+  double semi_major_axis = 0.0;    // orbit.semi_major_axis, or orbit.altitude + earth_radius [m]
+  double eccentricity = 0.0;       // orbit.eccentricity  [-]
+  double true_anomaly = 0.0;       // orbit.true_anomaly  [rad] at t = 0
+  double earth_radius = kEarthRadius;  // orbit.earth_radius [m]
+};
+
+// YAML: terms:  (each orbital term, all on by default; names are fixed, the
+// term study and the docs use the same table: orbit/terms.hpp kTermTable)
+struct TermSwitches {
+  bool tidal_gravity = true;            // m [g(R0+p) - g(R0)]
+  bool centripetal = true;              // -m w x (w x p)
+  bool coriolis = true;                 // -2 m w x v
+  bool tangential = true;               // -m w' x p
+  bool gravity_gradient_torque = true;  // 3 mu / R^5 (R x I R)
+  bool gravity_gradient_force = true;   // extended-body force, gradient of the GG potential in position
+  bool rotational_coupling = true;      // -I w' - I(w x W) - w x (I W) - W x (I w) - w x (I w)
+  bool external_forces = true;          // quasi-steady forces (drag) on bodies and on the frame
+};
+
+// YAML: integrator:
+struct IntegratorSpec {
+  std::string method = "dopri5";  // integrator.method: dopri5 | rkm | cpodes | cvode_bdf | cvode_adams | arkode_erk
+  double accuracy = 1e-9;         // integrator.accuracy   relative tolerance [-]
+  double length_scale = 1e-3;     // integrator.length_scale   absolute position scale [m]; atol_q = accuracy*length_scale
+  double angle_scale = 1e-3;      // integrator.angle_scale    [rad]
+  double time_scale = 1.0;        // integrator.time_scale     [s]; atol_u = atol_q / time_scale
+  double max_step = 0.1;          // integrator.max_step   [s]
+};
+
+// YAML: output:
+struct OutputSpec {
+  double rate = 100.0;        // output.rate    samples per second [Hz]
+  int chunk = 1024;           // output.chunk   samples per HDF5 chunk
+  // output.specific_force: "consistent" (f = contact force / mass; a term that is
+  // off is off in f too) or "kinematic" (f = a_inertial - g with every term).
+  std::string specific_force = "consistent";
+};
+
+// YAML: station:
+struct StationSpec {
+  std::string mode = "prescribed";  // station.mode: prescribed | free
+  double mass = 4.0e5;              // station.mass [kg]
+  Mat3 inertia = Mat3::Identity();  // station.inertia [kg m^2], about CM, station axes
+  Vec3 attitude = Vec3::Zero();     // station.attitude: TEA as body-fixed 1-2-3 angles L->S [rad]
+  Vec3 attitude_kp = Vec3::Zero();  // station.attitude_control.kp [N m/rad] per station axis (free mode)
+  Vec3 attitude_kd = Vec3::Zero();  // station.attitude_control.kd [N m s/rad] (free mode)
+  Vec3 external_force = Vec3::Zero();  // station.external_force: constant force (drag) in LVLH [N]
+};
+
+// YAML: racks: [ {name: rack, ...}, ... ]
+struct RackSpec {
+  std::string name = "rack";        // racks[i].name   (HDF5 group /NAME)
+  double mass = 0.0;                // racks[i].mass [kg]
+  Mat3 inertia = Mat3::Zero();      // racks[i].inertia [kg m^2] about CM, rack axes (need not be principal)
+  Vec3 position = Vec3::Zero();     // racks[i].position: rack CM from station CM, station axes [m]
+  Vec3 attitude = Vec3::Zero();     // racks[i].attitude: 1-2-3 angles S->R [rad]
+  Vec3 external_force = Vec3::Zero();  // racks[i].external_force: constant force in LVLH [N] (a rack inside the station has none)
+  Vec3 initial_offset = Vec3::Zero();    // racks[i].initial_offset: CM offset from equilibrium, rack axes [m]
+  Vec3 initial_rotation = Vec3::Zero();  // racks[i].initial_rotation: rotation vector from equilibrium, rack axes [rad]
+  Vec3 initial_velocity = Vec3::Zero();  // racks[i].initial_velocity: CM velocity relative to LVLH, rack axes [m/s]
+  Vec3 initial_angular_velocity = Vec3::Zero();  // racks[i].initial_angular_velocity: rel. LVLH, rack axes [rad/s]
+};
+
+// YAML: umbilicals: [ {name: umbilical, rack: rack, ...} ]
+// A 6-DOF spring-damper between a frame F on the station and a frame M on the
+// rack that coincide at equilibrium.  Its 6x6 stiffness relates the wrench
+// [force; torque at the connection point] to [translation; rotation vector] of M
+// relative to F.
+struct UmbilicalSpec {
+  std::string name = "umbilical";   // umbilicals[i].name (HDF5 /elements/NAME)
+  std::string rack = "rack";        // umbilicals[i].rack
+  Vec3 point = Vec3::Zero();        // umbilicals[i].point: connection point (the thesis's centroid d) in rack axes from rack CM [m]
+  Mat6 stiffness = Mat6::Zero();    // umbilicals[i].stiffness (6x6, or from k_translation/k_rotation diagonals) [N/m, N, N m/rad]
+  Mat6 damping = Mat6::Zero();      // umbilicals[i].damping (6x6) [N s/m, N s, N m s/rad]
+  std::optional<double> damping_ratio;  // umbilicals[i].damping_ratio: modal zeta (Appendix D) instead of a matrix
+  std::string preload = "station";  // umbilicals[i].preload: station | rack | none
+                                    //   station: constant wrench held in station axes (default)
+                                    //   rack: constant wrench held in rack axes
+                                    //   none: no preload (rack is not in equilibrium)
+};
+
+// YAML: disturbers: [ {name: fan, body: rack, ...} ]
+// A rotor on a pin joint, spun at a prescribed speed, carrying an imbalance
+// point mass m_p at radius e from the axis.
+struct DisturberSpec {
+  std::string name = "disturber";
+  std::string body = "rack";        // disturbers[i].body: a rack name or "station"
+  Vec3 position = Vec3::Zero();     // disturbers[i].position: rotor centre in that body's axes from its CM [m]
+  Vec3 axis = Vec3::UnitZ();        // disturbers[i].axis: spin axis, that body's axes (unit)
+  double speed = 0.0;               // disturbers[i].speed [rad/s]
+  double imbalance_mass = 0.0;      // disturbers[i].imbalance_mass m_p [kg]
+  double eccentricity = 0.0;        // disturbers[i].eccentricity e [m]
+  double rotor_mass = 0.0;          // disturbers[i].rotor_mass [kg] (balanced part)
+  double rotor_radius = 0.0;        // disturbers[i].rotor_radius [m] (Appendix C: m_p = 0.5% rotor_mass, e = 0.5% radius when those are not given)
+  double axial_inertia = 0.0;       // disturbers[i].axial_inertia [kg m^2] (balanced part, about its axis)
+  double transverse_inertia = 0.0;  // disturbers[i].transverse_inertia [kg m^2]
+  double phase = 0.0;               // disturbers[i].phase: initial rotor angle [rad]
+  std::string model = "body";       // disturbers[i].model: body (rotor body in Simbody) | force (prescribed m e W^2 force)
+};
+
+// One sinusoidal component.  YAML: disturbances.station.sines[i]
+struct SineSpec {
+  std::string kind = "translation";  // translation (m/s^2) | rotation (rad/s^2)
+  Vec3 axis = Vec3::UnitX();         // unit vector, station axes
+  double amplitude = 0.0;            // [m/s^2] or [rad/s^2]
+  double frequency = 0.0;            // [Hz]
+  double phase = 0.0;                // [rad]
+};
+
+// Band-limited random acceleration from a one-sided PSD.
+struct RandomSpec {
+  std::string kind = "translation";
+  Vec3 axis = Vec3::UnitX();
+  std::vector<double> psd_frequency;  // [Hz], increasing
+  std::vector<double> psd_value;      // [(m/s^2)^2/Hz] or [(rad/s^2)^2/Hz], >= 0
+  double f_min = 0.01, f_max = 10.0;  // [Hz]
+  int components = 400;               // number of sines the noise is built from
+  unsigned seed = 1;
+};
+
+// Measured acceleration history.  YAML: disturbances.station.csv
+struct CsvSeriesSpec {
+  std::string file;                   // path (relative to the scenario file)
+  std::string time_column = "time";   // column name with time [s]
+  std::vector<std::string> columns;   // ax, ay, az (translation, station axes) in the given unit
+  double scale = 1.0;                 // unit of the columns converted to m/s^2
+  // Filled by the loader: the samples.
+  std::vector<double> t;
+  std::vector<Vec3> a;
+};
+
+struct StationMotionSpec {  // YAML: disturbances.station
+  std::vector<SineSpec> sines;
+  std::vector<RandomSpec> random;
+  std::optional<CsvSeriesSpec> csv;
+};
+
+// A force on a body at a point.  YAML: disturbances.forces[i]
+struct PointForceSpec {
+  std::string name = "force";
+  std::string body = "rack";
+  Vec3 point = Vec3::Zero();      // body axes from body CM [m]
+  Vec3 direction = Vec3::UnitX(); // unit, body axes
+  std::string shape = "sine";     // sine | step | impulse
+  double amplitude = 0.0;         // [N] (impulse: [N s])
+  double frequency = 0.0;         // [Hz] (sine)
+  double phase = 0.0;             // [rad] (sine)
+  double start = 0.0;             // [s] step / impulse time
+  double duration = 1e-3;         // [s] impulse width (a rectangle of area amplitude)
+};
+
+// Science points where specific force is recorded.  YAML: points[i]
+struct PointSpec {
+  std::string name;
+  std::string body = "rack";
+  Vec3 position = Vec3::Zero();   // body axes from body CM [m]
+};
+
+struct Scenario {
+  std::string name;          // name
+  std::string description;   // description
+  std::string source_file;   // path of the YAML file (for messages)
+  std::string source_text;   // the YAML text as given (stored in the HDF5 root)
+  std::vector<std::string> overrides;  // --set KEY=VALUE strings applied on top of source_text
+  double duration = 100.0;   // duration [s]
+  OrbitSpec orbit;
+  TermSwitches terms;
+  IntegratorSpec integrator;
+  OutputSpec output;
+  StationSpec station;
+  std::vector<RackSpec> racks;
+  std::vector<UmbilicalSpec> umbilicals;
+  std::vector<DisturberSpec> disturbers;
+  StationMotionSpec station_motion;
+  std::vector<PointForceSpec> forces;
+  std::vector<PointSpec> points;
+};
+
+}  // namespace arisim

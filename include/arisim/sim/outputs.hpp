@@ -1,0 +1,61 @@
+// What a run records, computed from a state realized through Acceleration.
+//
+// Specific force (what an accelerometer reads) at a point P of a body:
+//   f_P = a_P,inertial - g(P) = a_P,rel - orbital_acceleration(p_P, v_P)
+// (orbit/terms.hpp), and at a body's CM also minus the extended-body gravity
+// force per unit mass.  output.specific_force selects which terms enter:
+//   consistent: the terms switched on in the model, so that f_CM is the
+//               body's contact force (plus external force) over its mass;
+//   kinematic:  every term, whatever the model integrated.
+#pragma once
+
+#include <Simbody.h>
+
+#include <string>
+#include <vector>
+
+#include "arisim/io/recorder.hpp"
+#include "arisim/model/orbital_model.hpp"
+
+namespace arisim {
+
+struct BodySample {
+  Vec3 position, velocity;          // CM, LVLH [m], [m/s]
+  Eigen::Vector4d attitude;         // quaternion w,x,y,z of R_LB (LVLH -> body)
+  Vec3 angular_velocity;            // relative to LVLH, body axes [rad/s]
+  Vec3 specific_force_cm;           // body axes [m/s^2]
+  Vec3 angular_acceleration;        // inertial, body axes [rad/s^2]
+};
+
+BodySample sample_body(const OrbitalModel& m, int body, const SimTK::State& s, const FrameState& fs,
+                       const TermSwitches& f_terms);
+// Specific force at a point of a body (body axes from its CM), body axes.
+Vec3 point_specific_force(const OrbitalModel& m, int body, const Vec3& point_B, const SimTK::State& s,
+                          const FrameState& fs, const TermSwitches& f_terms);
+// The term switches the specific force uses for this scenario (see header comment).
+TermSwitches specific_force_terms(const Scenario& sc);
+
+// Declares the datasets of a run on a recorder and appends one sample row per call.
+class OutputWriter {
+ public:
+  OutputWriter(const OrbitalModel& model, Recorder& rec);
+  void write(const SimTK::State& s);
+
+ private:
+  const OrbitalModel& m_;
+  Recorder& rec_;
+  TermSwitches f_terms_;
+  int time_id_ = -1;
+  struct BodyIds {
+    int body, pos, vel, att, w, f, alpha;
+  };
+  std::vector<BodyIds> bodies_;
+  struct PointIds {
+    int body, id;
+    Vec3 point;
+  };
+  std::vector<PointIds> points_;
+  std::vector<int> elements_;
+};
+
+}  // namespace arisim

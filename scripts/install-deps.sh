@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package arisim needs to build, test and plot.
+# Run as root (or with sudo). Safe to run again: apt skips what is present.
+set -euo pipefail
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends \
+  build-essential cmake pkg-config git \
+  libeigen3-dev libsimbody-dev libsundials-dev libhdf5-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev libcli11-dev \
+  python3 python3-numpy python3-h5py python3-matplotlib >/dev/null
+echo "install-deps: done"

@@ -1,0 +1,41 @@
+# The SUNDIALS backend is its own shared library (stack-notes trap 2), built first.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sundials/CMakeLists.txt)
+  add_subdirectory(sundials)
+endif()
+
+# Everything a module may need: our headers, Simbody (with -UNDEBUG), Eigen,
+# yaml-cpp, HDF5.
+add_library(arisim_base INTERFACE)
+target_include_directories(arisim_base INTERFACE
+  ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(arisim_base INTERFACE
+  arisim_simbody Eigen3::Eigen yaml-cpp hdf5::hdf5_cpp hdf5::hdf5)
+
+# One static library per module folder under src/ (files globbed, so adding one
+# needs no edit here), in dependency order: a module links those before it.
+set(ARISIM_MODULES units elements orbit scenario io disturbance model integrate linear sim analysis)
+set(ARISIM_MODULE_LIBS "")
+foreach(mod ${ARISIM_MODULES})
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/*.cpp)
+  if(srcs)
+    add_library(arisim_${mod} STATIC ${srcs})
+    target_link_libraries(arisim_${mod} PUBLIC arisim_base ${ARISIM_MODULE_LIBS} PRIVATE arisim_warnings)
+    if(TARGET arisim_sundials)
+      target_link_libraries(arisim_${mod} PUBLIC arisim_sundials)
+    endif()
+    list(PREPEND ARISIM_MODULE_LIBS arisim_${mod})
+  endif()
+endforeach()
+set(ARISIM_MODULE_LIBS ${ARISIM_MODULE_LIBS} PARENT_SCOPE)
+
+add_library(arisim_core INTERFACE)
+target_link_libraries(arisim_core INTERFACE ${ARISIM_MODULE_LIBS} arisim_base)
+
+file(GLOB ARISIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+if(ARISIM_CLI_SOURCES)
+  add_executable(arisim ${ARISIM_CLI_SOURCES})
+  target_link_libraries(arisim PRIVATE arisim_core CLI11::CLI11 arisim_warnings)
+  target_compile_definitions(arisim PRIVATE ARISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The binary lives at build/arisim, where the README and the issues expect it.
+  set_target_properties(arisim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()

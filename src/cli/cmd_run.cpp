@@ -1,0 +1,76 @@
+// arisim run / arisim validate
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "arisim/error.hpp"
+#include "arisim/scenario/loader.hpp"
+#include "arisim/sim/simulation.hpp"
+#include "command.hpp"
+
+namespace arisim::cli {
+namespace {
+
+std::string default_scenario() {
+  // the shipped baseline, found beside the binary's source tree or in the working directory
+  for (const char* p : {"scenarios/baseline_passive.yaml", ARISIM_SOURCE_DIR "/scenarios/baseline_passive.yaml"})
+    if (std::filesystem::exists(p)) return p;
+  return ARISIM_SOURCE_DIR "/scenarios/baseline_passive.yaml";
+}
+
+struct RunArgs {
+  std::string scenario;
+  std::string output;
+  std::vector<std::string> sets;
+  double duration = -1.0;
+  std::string model = "full";
+  bool no_progress = false;
+};
+
+Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
+  auto a = std::make_shared<RunArgs>();
+  app.description(
+      "Run a scenario in the time domain and write an HDF5 file (/time, /BODY/..., /points/..., /elements/...).\n"
+      "Without SCENARIO, runs the shipped scenarios/baseline_passive.yaml.");
+  app.add_option("scenario", a->scenario, "scenario YAML file");
+  app.add_option("-o,--output", a->output, "output HDF5 file (default: SCENARIO_NAME.h5 in the current directory)");
+  app.add_option("--set", a->sets, "override a scenario value: key.path=value (e.g. racks[0].mass=30 slug)")
+      ->take_all();
+  app.add_option("--duration", a->duration, "run length in seconds (overrides the scenario's duration)");
+  app.add_option("--model", a->model, "model to run: full (nonlinear orbital multibody)")
+      ->check(CLI::IsMember({"full"}));
+  app.add_flag("--no-progress", a->no_progress, "no progress bar on stderr");
+  return [a]() {
+    if (a->scenario.empty()) a->scenario = default_scenario();
+    std::vector<std::string> sets = a->sets;
+    if (a->duration >= 0) sets.push_back("duration=" + std::to_string(a->duration));
+    Scenario sc = load_scenario(a->scenario, sets);
+    RunOptions opt;
+    opt.output_path = a->output.empty() ? (sc.name.empty() ? "arisim_out" : sc.name) + ".h5" : a->output;
+    opt.progress = !a->no_progress && isatty(STDERR_FILENO);
+    install_stop_signal_handlers();
+    const RunResult r = run_to_file(sc, opt);
+    std::printf("wrote %s: %ld samples over %.3f s simulated, %ld steps, %.3f s wall (%.0fx real time)\n",
+                opt.output_path.c_str(), r.stats.samples, r.stats.t_end, r.stats.steps, r.wall_seconds,
+                r.stats.t_end / std::max(r.wall_seconds, 1e-9));
+    return 0;
+  };
+});
+
+Registrar validate_cmd("validate", 20, [](CLI::App& app) -> std::function<int()> {
+  auto a = std::make_shared<RunArgs>();
+  app.description("Check a scenario and print it resolved in SI units (JSON). Exit status 2 on bad input.");
+  app.add_option("scenario", a->scenario, "scenario YAML file")->required();
+  app.add_option("--set", a->sets, "override a scenario value: key.path=value")->take_all();
+  return [a]() {
+    Scenario sc = load_scenario(a->scenario, a->sets);
+    std::cout << scenario_to_json(sc) << "\n";
+    std::cerr << scenario_summary(sc) << "\n";
+    return 0;
+  };
+});
+
+}  // namespace
+}  // namespace arisim::cli

@@ -1,0 +1,100 @@
+#include "arisim/disturbance/station_motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace arisim {
+namespace {
+constexpr double kTwoPi = 6.283185307179586;
+
+double interp_psd(const RandomSpec& r, double f) {
+  const auto& fx = r.psd_frequency;
+  const auto& fy = r.psd_value;
+  if (fx.empty()) return 0.0;
+  if (f <= fx.front()) return fy.front();
+  if (f >= fx.back()) return fy.back();
+  const auto it = std::upper_bound(fx.begin(), fx.end(), f);
+  const size_t k = static_cast<size_t>(it - fx.begin());
+  const double u = (f - fx[k - 1]) / (fx[k] - fx[k - 1]);
+  return fy[k - 1] + u * (fy[k] - fy[k - 1]);
+}
+
+void add_sine(Kinematics3& k, const Vec3& axis, double amp, double omega, double phase, double t) {
+  const double arg = omega * t + phase;
+  k.a += axis * (amp * std::sin(arg));
+  k.v += axis * (-amp / omega * std::cos(arg));
+  k.x += axis * (-amp / (omega * omega) * std::sin(arg));
+}
+}  // namespace
+
+StationMotion::StationMotion(const StationMotionSpec& spec) {
+  for (const auto& s : spec.sines)
+    sines_.push_back({s.kind == "rotation", s.axis.normalized(), s.amplitude, kTwoPi * s.frequency, s.phase});
+  for (const auto& r : spec.random) {
+    std::mt19937 gen(r.seed);
+    std::uniform_real_distribution<double> phase(0.0, kTwoPi);
+    const int n = std::max(1, r.components);
+    const double df = (r.f_max - r.f_min) / n;
+    for (int k = 0; k < n; ++k) {
+      const double f = r.f_min + (k + 0.5) * df;
+      const double amp = std::sqrt(2.0 * interp_psd(r, f) * df);
+      sines_.push_back({r.kind == "rotation", r.axis.normalized(), amp, kTwoPi * f, phase(gen)});
+    }
+  }
+  if (spec.csv) add_csv(*spec.csv);
+}
+
+void StationMotion::add_csv(const CsvSeriesSpec& csv) {
+  csv_t_ = csv.t;
+  csv_a_ = csv.a;
+  const size_t n = csv_t_.size();
+  csv_v_.assign(n, Vec3::Zero());
+  csv_x_.assign(n, Vec3::Zero());
+  // At rest until the first sample; acceleration linear between samples.
+  for (size_t k = 1; k < n; ++k) {
+    const double h = csv_t_[k] - csv_t_[k - 1];
+    const Vec3& a0 = csv_a_[k - 1];
+    const Vec3& a1 = csv_a_[k];
+    csv_v_[k] = csv_v_[k - 1] + h * 0.5 * (a0 + a1);
+    csv_x_[k] = csv_x_[k - 1] + h * csv_v_[k - 1] + h * h * (a0 / 3.0 + a1 / 6.0);
+  }
+}
+
+Kinematics3 StationMotion::csv_at(double t) const {
+  Kinematics3 k;
+  if (csv_t_.empty() || t <= csv_t_.front()) return k;
+  const size_t n = csv_t_.size();
+  if (t >= csv_t_.back()) {
+    const double dt = t - csv_t_.back();
+    k.a = csv_a_[n - 1];
+    k.v = csv_v_[n - 1] + dt * k.a;
+    k.x = csv_x_[n - 1] + dt * csv_v_[n - 1] + 0.5 * dt * dt * k.a;
+    return k;
+  }
+  const size_t i =
+      static_cast<size_t>(std::upper_bound(csv_t_.begin(), csv_t_.end(), t) - csv_t_.begin()) - 1;
+  const double h = csv_t_[i + 1] - csv_t_[i], s = t - csv_t_[i];
+  const Vec3& a0 = csv_a_[i];
+  const Vec3 j = (csv_a_[i + 1] - a0) / h;
+  k.a = a0 + s * j;
+  k.v = csv_v_[i] + s * a0 + 0.5 * s * s * j;
+  k.x = csv_x_[i] + s * csv_v_[i] + 0.5 * s * s * a0 + s * s * s * j / 6.0;
+  return k;
+}
+
+Kinematics3 StationMotion::translation(double t) const {
+  Kinematics3 k = csv_at(t);
+  for (const auto& s : sines_)
+    if (!s.rotation) add_sine(k, s.axis, s.amplitude, s.omega, s.phase, t);
+  return k;
+}
+
+Kinematics3 StationMotion::rotation(double t) const {
+  Kinematics3 k;
+  for (const auto& s : sines_)
+    if (s.rotation) add_sine(k, s.axis, s.amplitude, s.omega, s.phase, t);
+  return k;
+}
+
+}  // namespace arisim

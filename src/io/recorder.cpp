@@ -1,0 +1,695 @@
+// HDF5 recorder (C API).  See include/arisim/io/recorder.hpp for the layout.
+//
+// Design notes:
+//  * Every series is an extendible chunked dataset (chunk = chunk_rows x width,
+//    IEEE f64 LE).  Rows are buffered per series (chunk_rows rows at most), and
+//    a full buffer is appended with one hyperslab write followed by H5Fflush, so
+//    memory is flat in the run length and the file on disk is consistent after
+//    each chunk.  The HDF5 chunk cache is disabled for these datasets (full
+//    chunks go straight to the file), so HDF5 holds no growing raw-data cache.
+//  * Object time tracking is off for the root group, groups and datasets, and
+//    the fill value is fixed, so two identical runs give identical bytes except
+//    for the root "created" attribute.
+//  * HDF5's automatic error printing is silenced; failures become RunError
+//    (InputError for missing objects in the readers) naming the file, what
+//    failed and the innermost HDF5 message.
+#include "arisim/io/recorder.hpp"
+
+#include "arisim/error.hpp"
+
+#include <hdf5.h>
+
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <limits>
+#include <utility>
+
+namespace arisim {
+namespace {
+
+// ---------------------------------------------------------------- errors
+
+void quiet_hdf5() {
+  // Cheap; called at every entry point so that no code path prints HDF5's stack.
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
+
+herr_t collect_error(unsigned /*n*/, const H5E_error2_t* e, void* data) {
+  auto* out = static_cast<std::vector<std::string>*>(data);
+  std::string s = e->desc ? e->desc : "";
+  if (s.empty()) {
+    char buf[256] = {0};
+    if (H5Eget_msg(e->min_num, nullptr, buf, sizeof buf) > 0) s = buf;
+  }
+  if (!s.empty()) out->push_back(s);
+  return 0;
+}
+
+// HDF5's low-level messages look like
+//   "file write failed: time = ..., filename = '...', errno = 28, error message = 'No space left on device', ..."
+// Keep the summary and the OS error: "file write failed: No space left on device (errno 28)".
+std::string simplify(const std::string& desc) {
+  const std::string key = "error message = '";
+  size_t k = desc.find(key);
+  if (k == std::string::npos) {
+    std::string s = desc;
+    for (char& c : s)
+      if (c == '\n') c = ' ';
+    return s;
+  }
+  size_t colon = desc.find(':');
+  std::string s = desc.substr(0, colon == std::string::npos || colon > k ? 0 : colon);
+  size_t b = k + key.size(), e = desc.find('\'', b);
+  std::string os = desc.substr(b, e == std::string::npos ? std::string::npos : e - b);
+  s += (s.empty() ? "" : ": ") + os;
+  size_t en = desc.find("errno = ");
+  if (en != std::string::npos) {
+    size_t d = en + 8, de = d;
+    while (de < desc.size() && desc[de] >= '0' && desc[de] <= '9') ++de;
+    if (de > d) s += " (errno " + desc.substr(d, de - d) + ")";
+  }
+  return s;
+}
+
+// The innermost HDF5 message (where the problem was detected, e.g. the errno
+// text of a failed write), prefixed by the outermost one when different.
+std::string hdf5_error_text() {
+  std::vector<std::string> msgs;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect_error, &msgs);
+  if (msgs.empty()) return "";
+  std::string s = simplify(msgs.front());
+  if (msgs.size() > 1 && msgs.back() != msgs.front()) s = simplify(msgs.back()) + ": " + s;
+  return s;
+}
+
+[[noreturn]] void fail(const std::string& file, const std::string& what) {
+  std::string detail = hdf5_error_text();
+  std::string msg = file + ": HDF5: " + what;
+  if (!detail.empty()) msg += " (" + detail + ")";
+  throw RunError(msg);
+}
+
+hid_t check_id(hid_t id, const std::string& file, const std::string& what) {
+  if (id < 0) fail(file, what);
+  return id;
+}
+void check(herr_t r, const std::string& file, const std::string& what) {
+  if (r < 0) fail(file, what);
+}
+
+// ---------------------------------------------------------------- handles
+
+class Handle {
+ public:
+  Handle() = default;
+  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  ~Handle() { reset(); }
+  Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+  Handle& operator=(Handle&& o) noexcept {
+    if (this != &o) {
+      reset();
+      id_ = o.id_;
+      close_ = o.close_;
+      o.id_ = -1;
+    }
+    return *this;
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  void reset() noexcept {
+    if (id_ >= 0 && close_) close_(id_);
+    id_ = -1;
+  }
+  hid_t get() const { return id_; }
+  hid_t release() {
+    hid_t id = id_;
+    id_ = -1;
+    return id;
+  }
+
+ private:
+  hid_t id_ = -1;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+Handle make(hid_t id, herr_t (*close)(hid_t), const std::string& file, const std::string& what) {
+  return Handle(check_id(id, file, what), close);
+}
+
+// ---------------------------------------------------------------- paths
+
+std::vector<std::string> split_path(const std::string& p) {
+  std::vector<std::string> parts;
+  std::string cur;
+  for (char c : p) {
+    if (c == '/') {
+      if (!cur.empty()) parts.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) parts.push_back(cur);
+  return parts;
+}
+
+// "/a/b" form; "/" for the root.
+std::string norm_path(const std::string& p) {
+  std::string s;
+  for (const auto& part : split_path(p)) s += "/" + part;
+  return s.empty() ? std::string("/") : s;
+}
+
+std::string parent_path(const std::string& p) {
+  auto parts = split_path(p);
+  std::string s;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) s += "/" + parts[i];
+  return s.empty() ? std::string("/") : s;
+}
+
+// 1 exists, 0 missing (any component), throws on HDF5 failure.
+bool object_exists(hid_t file, const std::string& path, const std::string& fname) {
+  std::string prefix;
+  for (const auto& part : split_path(path)) {
+    prefix += "/" + part;
+    htri_t e = H5Lexists(file, prefix.c_str(), H5P_DEFAULT);
+    if (e < 0) fail(fname, "cannot look up '" + prefix + "'");
+    if (e == 0) return false;
+    htri_t o = H5Oexists_by_name(file, prefix.c_str(), H5P_DEFAULT);
+    if (o <= 0) return false;  // dangling soft link, or error resolving it
+  }
+  return true;
+}
+
+// HDF5 object type of an existing object.
+H5O_type_t object_type(hid_t file, const std::string& path, const std::string& fname) {
+  H5O_info_t info;
+  check(H5Oget_info_by_name2(file, path.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT), fname,
+        "cannot get info on '" + path + "'");
+  return info.type;
+}
+
+Handle group_create_plist(const std::string& fname) {
+  Handle gcpl = make(H5Pcreate(H5P_GROUP_CREATE), H5Pclose, fname, "cannot create group property list");
+  check(H5Pset_obj_track_times(gcpl.get(), 0), fname, "cannot disable time tracking");
+  return gcpl;
+}
+
+// Creates every missing group on `path` (time tracking off).
+void ensure_group(hid_t file, const std::string& path, const std::string& fname) {
+  std::string prefix;
+  Handle gcpl;
+  for (const auto& part : split_path(path)) {
+    prefix += "/" + part;
+    htri_t e = H5Lexists(file, prefix.c_str(), H5P_DEFAULT);
+    if (e < 0) fail(fname, "cannot look up '" + prefix + "'");
+    if (e > 0) {
+      if (object_type(file, prefix, fname) != H5O_TYPE_GROUP)
+        throw RunError(fname + ": HDF5: '" + prefix + "' exists and is not a group");
+      continue;
+    }
+    if (gcpl.get() < 0) gcpl = group_create_plist(fname);
+    make(H5Gcreate2(file, prefix.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose, fname,
+         "cannot create group '" + prefix + "'");
+  }
+}
+
+// ---------------------------------------------------------------- attributes
+
+void delete_attribute_if_present(hid_t obj, const std::string& name, const std::string& fname,
+                                 const std::string& where) {
+  htri_t e = H5Aexists(obj, name.c_str());
+  if (e < 0) fail(fname, "cannot look up attribute '" + name + "' on '" + where + "'");
+  if (e > 0) check(H5Adelete(obj, name.c_str()), fname, "cannot replace attribute '" + name + "' on '" + where + "'");
+}
+
+// Scalar variable-length UTF-8 string (h5py reads it as str).
+void write_string_attribute(hid_t obj, const std::string& name, const std::string& value, const std::string& fname,
+                            const std::string& where) {
+  const std::string what = "cannot write attribute '" + name + "' on '" + where + "'";
+  delete_attribute_if_present(obj, name, fname, where);
+  Handle type = make(H5Tcopy(H5T_C_S1), H5Tclose, fname, what);
+  check(H5Tset_size(type.get(), H5T_VARIABLE), fname, what);
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), fname, what);
+  Handle space = make(H5Screate(H5S_SCALAR), H5Sclose, fname, what);
+  Handle attr = make(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                     fname, what);
+  const char* p = value.c_str();
+  check(H5Awrite(attr.get(), type.get(), &p), fname, what);
+}
+
+void write_numeric_attribute(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type, const void* value,
+                             const std::string& fname, const std::string& where) {
+  const std::string what = "cannot write attribute '" + name + "' on '" + where + "'";
+  delete_attribute_if_present(obj, name, fname, where);
+  Handle space = make(H5Screate(H5S_SCALAR), H5Sclose, fname, what);
+  Handle attr =
+      make(H5Acreate2(obj, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, fname, what);
+  check(H5Awrite(attr.get(), mem_type, value), fname, what);
+}
+
+void write_int_attribute(hid_t obj, const std::string& name, int value, const std::string& fname,
+                         const std::string& where) {
+  write_numeric_attribute(obj, name, H5T_STD_I32LE, H5T_NATIVE_INT, &value, fname, where);
+}
+
+void write_double_attribute(hid_t obj, const std::string& name, double value, const std::string& fname,
+                            const std::string& where) {
+  write_numeric_attribute(obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value, fname, where);
+}
+
+std::string iso_now_utc() {
+  std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+// ---------------------------------------------------------------- files
+
+bool file_exists(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+Handle create_file(const std::string& path, unsigned flags) {
+  Handle fcpl = make(H5Pcreate(H5P_FILE_CREATE), H5Pclose, path, "cannot create file property list");
+  // The root group is created from the file creation list: no time stamps on it.
+  check(H5Pset_obj_track_times(fcpl.get(), 0), path, "cannot disable time tracking");
+  return make(H5Fcreate(path.c_str(), flags, fcpl.get(), H5P_DEFAULT), H5Fclose, path, "cannot create file");
+}
+
+// For the readers: a file that cannot be opened is bad input.
+Handle open_for_reading(const std::string& file, const std::string& key) {
+  quiet_hdf5();
+  hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) {
+    std::string detail = hdf5_error_text();
+    throw InputError(file, 0, key, "cannot open HDF5 file" + (detail.empty() ? std::string() : " (" + detail + ")"));
+  }
+  return Handle(f, H5Fclose);
+}
+
+// Opens an attribute for reading; invalid Handle when the object or attribute is missing.
+Handle open_attribute(hid_t f, const std::string& file, const std::string& object_path, const std::string& name) {
+  std::string obj_path = norm_path(object_path);
+  if (!object_exists(f, obj_path, file)) return Handle();
+  Handle obj = make(H5Oopen(f, obj_path.c_str(), H5P_DEFAULT), H5Oclose, file, "cannot open '" + obj_path + "'");
+  htri_t e = H5Aexists(obj.get(), name.c_str());
+  if (e < 0) fail(file, "cannot look up attribute '" + name + "' on '" + obj_path + "'");
+  if (e == 0) return Handle();
+  return make(H5Aopen(obj.get(), name.c_str(), H5P_DEFAULT), H5Aclose, file,
+              "cannot open attribute '" + name + "' on '" + obj_path + "'");
+}
+
+std::string format_double(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace
+
+// ====================================================================== Recorder
+
+struct Recorder::Impl {
+  struct Series {
+    std::string path;
+    int width = 1;
+    hid_t dset = -1;
+    std::vector<double> buf;  // chunk_rows x width, row-major
+    int nbuf = 0;             // rows in buf
+    long written = 0;         // rows in the file
+  };
+
+  std::string path;
+  int chunk_rows = 1024;
+  hid_t file = -1;
+  std::vector<Series> series;
+  bool finished = false;
+
+  ~Impl() { close_all(); }
+
+  void require_open(const char* op) const {
+    if (file < 0)
+      throw RunError(path + ": HDF5: " + op + " after the recorder was " + (finished ? "finished" : "closed"));
+  }
+
+  Series& get(int id, const char* op) {
+    if (id < 0 || id >= static_cast<int>(series.size()))
+      throw RunError(path + ": HDF5: " + op + ": no series with id " + std::to_string(id));
+    return series[static_cast<size_t>(id)];
+  }
+
+  // Appends the buffered rows of `s` to its dataset (no flush).
+  void write_buffer(Series& s) {
+    if (s.nbuf == 0) return;
+    const std::string what = "cannot append " + std::to_string(s.nbuf) + " rows to '" + s.path + "'";
+    const int rank = s.width == 1 ? 1 : 2;
+    hsize_t new_dims[2] = {static_cast<hsize_t>(s.written + s.nbuf), static_cast<hsize_t>(s.width)};
+    check(H5Dset_extent(s.dset, new_dims), path, what);
+    Handle fspace = make(H5Dget_space(s.dset), H5Sclose, path, what);
+    hsize_t start[2] = {static_cast<hsize_t>(s.written), 0};
+    hsize_t count[2] = {static_cast<hsize_t>(s.nbuf), static_cast<hsize_t>(s.width)};
+    check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), path, what);
+    Handle mspace = make(H5Screate_simple(rank, count, nullptr), H5Sclose, path, what);
+    check(H5Dwrite(s.dset, H5T_NATIVE_DOUBLE, mspace.get(), fspace.get(), H5P_DEFAULT, s.buf.data()), path, what);
+    s.written += s.nbuf;
+    s.nbuf = 0;
+  }
+
+  void flush_file() { check(H5Fflush(file, H5F_SCOPE_LOCAL), path, "cannot flush file"); }
+
+  void flush_all() {
+    if (file < 0) return;
+    for (auto& s : series) write_buffer(s);
+    flush_file();
+  }
+
+  // Closes every id; returns false when the final close failed.
+  bool close_all() noexcept {
+    for (auto& s : series) {
+      if (s.dset >= 0) H5Dclose(s.dset);
+      s.dset = -1;
+    }
+    bool ok = true;
+    if (file >= 0) ok = H5Fclose(file) >= 0;
+    file = -1;
+    return ok;
+  }
+};
+
+Recorder::Recorder(const std::string& path, const RecorderInfo& info, int chunk_rows) : impl_(new Impl) {
+  quiet_hdf5();
+  impl_->path = path;
+  if (chunk_rows < 1) throw RunError(path + ": HDF5: chunk_rows must be positive (got " + std::to_string(chunk_rows) + ")");
+  impl_->chunk_rows = chunk_rows;
+  impl_->file = create_file(path, H5F_ACC_TRUNC).release();
+
+  Handle root = make(H5Gopen2(impl_->file, "/", H5P_DEFAULT), H5Gclose, path, "cannot open root group");
+  hid_t r = root.get();
+  write_string_attribute(r, "program_version", info.program_version, path, "/");
+  write_string_attribute(r, "git_commit", info.git_commit, path, "/");
+  write_string_attribute(r, "scenario_yaml", info.scenario_yaml, path, "/");
+  write_string_attribute(r, "scenario_json", info.scenario_json, path, "/");
+  write_string_attribute(r, "model", info.model, path, "/");
+  write_string_attribute(r, "created", iso_now_utc(), path, "/");
+  write_int_attribute(r, "complete", 0, path, "/");
+  write_string_attribute(r, "status", "running", path, "/");
+  root.reset();
+  impl_->flush_file();
+}
+
+Recorder::~Recorder() {
+  if (!impl_) return;
+  try {
+    quiet_hdf5();
+    impl_->flush_all();
+  } catch (...) {
+    // A destructor never throws; the file keeps complete = 0.
+  }
+  impl_->close_all();
+}
+
+int Recorder::add_series(const std::string& path, int width, const std::string& units, const std::string& frame,
+                         const std::string& description) {
+  quiet_hdf5();
+  Impl& m = *impl_;
+  m.require_open("add_series");
+  const std::string p = norm_path(path);
+  if (p == "/") throw RunError(m.path + ": HDF5: add_series: empty dataset path");
+  if (width < 1)
+    throw RunError(m.path + ": HDF5: add_series '" + p + "': width must be positive (got " + std::to_string(width) + ")");
+  for (const auto& s : m.series)
+    if (s.path == p) throw RunError(m.path + ": HDF5: add_series: series '" + p + "' already declared");
+
+  const std::string what = "cannot create dataset '" + p + "'";
+  ensure_group(m.file, parent_path(p), m.path);
+
+  const int rank = width == 1 ? 1 : 2;
+  hsize_t dims[2] = {0, static_cast<hsize_t>(width)};
+  hsize_t maxdims[2] = {H5S_UNLIMITED, static_cast<hsize_t>(width)};
+  hsize_t chunk[2] = {static_cast<hsize_t>(m.chunk_rows), static_cast<hsize_t>(width)};
+  Handle space = make(H5Screate_simple(rank, dims, maxdims), H5Sclose, m.path, what);
+  Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, m.path, what);
+  check(H5Pset_chunk(dcpl.get(), rank, chunk), m.path, what + " (chunk layout)");
+  check(H5Pset_obj_track_times(dcpl.get(), 0), m.path, what);
+  // Rows not (yet) written read as NaN, never as plausible zeros: if a kill
+  // lands in the middle of an H5Fflush, the extent may reach the disk before
+  // the chunk's index entry, and the reader sees NaN in the torn tail.
+  const double fill = std::numeric_limits<double>::quiet_NaN();
+  check(H5Pset_fill_value(dcpl.get(), H5T_NATIVE_DOUBLE, &fill), m.path, what);
+  Handle dapl = make(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose, m.path, what);
+  // No raw-data chunk cache: rows are buffered here and written a chunk at a time.
+  check(H5Pset_chunk_cache(dapl.get(), H5D_CHUNK_CACHE_NSLOTS_DEFAULT, 0, H5D_CHUNK_CACHE_W0_DEFAULT), m.path, what);
+  Handle dset = make(H5Dcreate2(m.file, p.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(), dapl.get()),
+                     H5Dclose, m.path, what);
+  write_string_attribute(dset.get(), "units", units, m.path, p);
+  write_string_attribute(dset.get(), "frame", frame, m.path, p);
+  write_string_attribute(dset.get(), "description", description, m.path, p);
+
+  Impl::Series s;
+  s.path = p;
+  s.width = width;
+  s.buf.assign(static_cast<size_t>(m.chunk_rows) * static_cast<size_t>(width), 0.0);
+  m.series.push_back(std::move(s));
+  m.series.back().dset = dset.release();
+  m.flush_file();
+  return static_cast<int>(m.series.size()) - 1;
+}
+
+void Recorder::append(int id, const double* row) {
+  Impl& m = *impl_;
+  m.require_open("append");
+  Impl::Series& s = m.get(id, "append");
+  if (s.nbuf == m.chunk_rows) {  // an earlier chunk write failed: retry before buffering more
+    quiet_hdf5();
+    m.write_buffer(s);
+    m.flush_file();
+  }
+  std::memcpy(s.buf.data() + static_cast<size_t>(s.nbuf) * static_cast<size_t>(s.width), row,
+              sizeof(double) * static_cast<size_t>(s.width));
+  ++s.nbuf;
+  if (s.nbuf == m.chunk_rows) {
+    quiet_hdf5();
+    m.write_buffer(s);
+    m.flush_file();
+  }
+}
+
+void Recorder::flush() {
+  quiet_hdf5();
+  impl_->flush_all();
+}
+
+void Recorder::set_attribute(const std::string& object_path, const std::string& name, const std::string& value) {
+  quiet_hdf5();
+  Impl& m = *impl_;
+  m.require_open("set_attribute");
+  const std::string p = norm_path(object_path);
+  if (!object_exists(m.file, p, m.path)) ensure_group(m.file, p, m.path);
+  Handle obj = make(H5Oopen(m.file, p.c_str(), H5P_DEFAULT), H5Oclose, m.path, "cannot open '" + p + "'");
+  write_string_attribute(obj.get(), name, value, m.path, p);
+  obj.reset();
+  m.flush_file();
+}
+
+void Recorder::set_attribute(const std::string& object_path, const std::string& name, double value) {
+  quiet_hdf5();
+  Impl& m = *impl_;
+  m.require_open("set_attribute");
+  const std::string p = norm_path(object_path);
+  if (!object_exists(m.file, p, m.path)) ensure_group(m.file, p, m.path);
+  Handle obj = make(H5Oopen(m.file, p.c_str(), H5P_DEFAULT), H5Oclose, m.path, "cannot open '" + p + "'");
+  write_double_attribute(obj.get(), name, value, m.path, p);
+  obj.reset();
+  m.flush_file();
+}
+
+void Recorder::finish(bool complete, const std::string& status) {
+  quiet_hdf5();
+  Impl& m = *impl_;
+  if (m.finished || m.file < 0) return;
+  // Even when the data cannot be flushed (disk full) try to record the status;
+  // the first error is the one reported.
+  std::string first_error;
+  try {
+    m.flush_all();
+  } catch (const RunError& e) {
+    first_error = e.what();
+    complete = false;
+  }
+  try {
+    Handle root = make(H5Gopen2(m.file, "/", H5P_DEFAULT), H5Gclose, m.path, "cannot open root group");
+    write_string_attribute(root.get(), "status", status, m.path, "/");
+    write_int_attribute(root.get(), "complete", complete ? 1 : 0, m.path, "/");
+    root.reset();
+    m.flush_file();
+  } catch (const RunError& e) {
+    if (first_error.empty()) first_error = e.what();
+  }
+  if (!first_error.empty()) throw RunError(first_error);  // the destructor closes the file
+  m.finished = true;
+  if (!m.close_all()) fail(m.path, "cannot close file");
+}
+
+long Recorder::rows(int id) const {
+  const Impl::Series& s = impl_->get(id, "rows");
+  return s.written + s.nbuf;
+}
+
+const std::string& Recorder::path() const { return impl_->path; }
+
+// ====================================================================== free functions
+
+void h5_write_matrix(const std::string& file, const std::string& path, const Eigen::MatrixXd& mat,
+                     const std::string& units, const std::string& frame, const std::string& description) {
+  quiet_hdf5();
+  const std::string p = norm_path(path);
+  if (p == "/") throw RunError(file + ": HDF5: h5_write_matrix: empty dataset path");
+  const std::string what = "cannot write dataset '" + p + "'";
+  Handle f;
+  if (file_exists(file))
+    f = make(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, file, "cannot open file for writing");
+  else
+    f = create_file(file, H5F_ACC_EXCL);
+
+  ensure_group(f.get(), parent_path(p), file);
+  htri_t e = H5Lexists(f.get(), p.c_str(), H5P_DEFAULT);
+  if (e < 0) fail(file, "cannot look up '" + p + "'");
+  if (e > 0) check(H5Ldelete(f.get(), p.c_str(), H5P_DEFAULT), file, "cannot replace dataset '" + p + "'");
+
+  hsize_t dims[2] = {static_cast<hsize_t>(mat.rows()), static_cast<hsize_t>(mat.cols())};
+  Handle space = make(H5Screate_simple(2, dims, nullptr), H5Sclose, file, what);
+  Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, file, what);
+  check(H5Pset_obj_track_times(dcpl.get(), 0), file, what);
+  Handle dset = make(H5Dcreate2(f.get(), p.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                     H5Dclose, file, what);
+  if (mat.size() > 0) {
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm = mat;
+    check(H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, rm.data()), file, what);
+  }
+  write_string_attribute(dset.get(), "units", units, file, p);
+  write_string_attribute(dset.get(), "frame", frame, file, p);
+  write_string_attribute(dset.get(), "description", description, file, p);
+  dset.reset();
+  check(H5Fflush(f.get(), H5F_SCOPE_LOCAL), file, "cannot flush file");
+  hid_t fid = f.release();
+  check(H5Fclose(fid), file, "cannot close file");
+}
+
+Eigen::MatrixXd h5_read_matrix(const std::string& file, const std::string& path) {
+  const std::string p = norm_path(path);
+  Handle f = open_for_reading(file, path);
+  if (p == "/" || !object_exists(f.get(), p, file)) throw InputError(file, 0, path, "no such dataset");
+  if (object_type(f.get(), p, file) != H5O_TYPE_DATASET) throw InputError(file, 0, path, "not a dataset");
+  const std::string what = "cannot read dataset '" + p + "'";
+  Handle dset = make(H5Dopen2(f.get(), p.c_str(), H5P_DEFAULT), H5Dclose, file, what);
+  Handle type = make(H5Dget_type(dset.get()), H5Tclose, file, what);
+  H5T_class_t cls = H5Tget_class(type.get());
+  if (cls != H5T_FLOAT && cls != H5T_INTEGER) throw InputError(file, 0, path, "dataset is not numeric");
+  Handle space = make(H5Dget_space(dset.get()), H5Sclose, file, what);
+  int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 0) fail(file, what);
+  if (rank > 2) throw InputError(file, 0, path, "dataset has rank " + std::to_string(rank) + " (at most 2 supported)");
+  hsize_t dims[2] = {1, 1};
+  if (rank > 0 && H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0) fail(file, what);
+  const Eigen::Index nr = static_cast<Eigen::Index>(dims[0]);
+  const Eigen::Index nc = rank == 2 ? static_cast<Eigen::Index>(dims[1]) : 1;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm(nr, nc);
+  if (rm.size() > 0)
+    check(H5Dread(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, rm.data()), file, what);
+  return rm;
+}
+
+std::string h5_read_string_attribute(const std::string& file, const std::string& object_path,
+                                     const std::string& name) {
+  Handle f = open_for_reading(file, object_path);
+  Handle attr = open_attribute(f.get(), file, object_path, name);
+  if (attr.get() < 0) return "";
+  const std::string what = "cannot read attribute '" + name + "' on '" + norm_path(object_path) + "'";
+  Handle type = make(H5Aget_type(attr.get()), H5Tclose, file, what);
+  Handle space = make(H5Aget_space(attr.get()), H5Sclose, file, what);
+  if (H5Sget_simple_extent_npoints(space.get()) != 1) return "";
+  H5T_class_t cls = H5Tget_class(type.get());
+  if (cls == H5T_INTEGER || cls == H5T_FLOAT) {
+    double v = 0;
+    check(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v), file, what);
+    if (cls == H5T_INTEGER) return std::to_string(static_cast<long long>(v));
+    return format_double(v);
+  }
+  if (cls != H5T_STRING) return "";
+  htri_t is_vlen = H5Tis_variable_str(type.get());
+  if (is_vlen < 0) fail(file, what);
+  Handle mem = make(H5Tcopy(H5T_C_S1), H5Tclose, file, what);
+  check(H5Tset_cset(mem.get(), H5Tget_cset(type.get())), file, what);
+  if (is_vlen) {
+    check(H5Tset_size(mem.get(), H5T_VARIABLE), file, what);
+    char* s = nullptr;
+    check(H5Aread(attr.get(), mem.get(), &s), file, what);
+    std::string out = s ? s : "";
+    if (s) H5free_memory(s);
+    return out;
+  }
+  size_t n = H5Tget_size(type.get());
+  if (n == 0) fail(file, what);
+  check(H5Tset_size(mem.get(), n), file, what);
+  check(H5Tset_strpad(mem.get(), H5T_STR_NULLPAD), file, what);
+  std::vector<char> buf(n + 1, '\0');
+  check(H5Aread(attr.get(), mem.get(), buf.data()), file, what);
+  std::string out(buf.data(), strnlen(buf.data(), n));
+  while (!out.empty() && out.back() == ' ') out.pop_back();  // space-padded strings
+  return out;
+}
+
+std::optional<double> h5_read_number_attribute(const std::string& file, const std::string& object_path,
+                                               const std::string& name) {
+  Handle f = open_for_reading(file, object_path);
+  Handle attr = open_attribute(f.get(), file, object_path, name);
+  if (attr.get() < 0) return std::nullopt;
+  const std::string what = "cannot read attribute '" + name + "' on '" + norm_path(object_path) + "'";
+  Handle type = make(H5Aget_type(attr.get()), H5Tclose, file, what);
+  Handle space = make(H5Aget_space(attr.get()), H5Sclose, file, what);
+  H5T_class_t cls = H5Tget_class(type.get());
+  if ((cls != H5T_INTEGER && cls != H5T_FLOAT) || H5Sget_simple_extent_npoints(space.get()) != 1)
+    return std::nullopt;
+  double v = 0;
+  check(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v), file, what);
+  return v;
+}
+
+namespace {
+herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* data) {
+  static_cast<std::vector<std::string>*>(data)->push_back(name);
+  return 0;
+}
+}  // namespace
+
+std::vector<std::string> h5_list_group(const std::string& file, const std::string& group_path) {
+  const std::string p = norm_path(group_path);
+  Handle f = open_for_reading(file, group_path);
+  if (!object_exists(f.get(), p, file)) throw InputError(file, 0, group_path, "no such group");
+  if (object_type(f.get(), p, file) != H5O_TYPE_GROUP) throw InputError(file, 0, group_path, "not a group");
+  Handle g = make(H5Gopen2(f.get(), p.c_str(), H5P_DEFAULT), H5Gclose, file, "cannot open group '" + p + "'");
+  std::vector<std::string> names;
+  hsize_t idx = 0;
+  check(H5Literate(g.get(), H5_INDEX_NAME, H5_ITER_INC, &idx, collect_name, &names), file,
+        "cannot list group '" + p + "'");
+  return names;
+}
+
+bool h5_exists(const std::string& file, const std::string& path) {
+  quiet_hdf5();
+  if (!file_exists(file)) return false;
+  hid_t fid = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (fid < 0) return false;
+  Handle f(fid, H5Fclose);
+  return object_exists(f.get(), norm_path(path), file);
+}
+
+}  // namespace arisim

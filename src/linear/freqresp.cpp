@@ -1,0 +1,206 @@
+#include "arisim/linear/freqresp.hpp"
+
+#include "arisim/error.hpp"
+#include "json_util.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <map>
+
+namespace arisim::linear {
+
+namespace {
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+constexpr double kFt = 0.3048;             // m per ft
+constexpr double kLbf = 4.4482216152605;   // N per lbf
+
+std::string prefix(const std::string& name) {
+  const auto p = name.rfind('.');
+  return p == std::string::npos ? name : name.substr(0, p);
+}
+}  // namespace
+
+FreqRespSolver::FreqRespSolver(const StateSpace& ss) : ss_(ss) {
+  const Eigen::Index n = ss.A.rows();
+  if (ss.A.cols() != n || ss.B.rows() != n || ss.C.cols() != n || ss.D.rows() != ss.C.rows() ||
+      ss.D.cols() != ss.B.cols())
+    throw RunError("freqresp: inconsistent state-space dimensions");
+  if (n == 0) {
+    H_.resize(0, 0);
+    QtB_.resize(0, ss.B.cols());
+    CQ_.resize(ss.C.rows(), 0);
+    return;
+  }
+  Eigen::HessenbergDecomposition<Eigen::MatrixXd> hd(ss.A);
+  const Eigen::MatrixXd Q = hd.matrixQ();
+  Eigen::MatrixXd H = hd.matrixH();
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = j + 2; i < n; ++i) H(i, j) = 0.0;  // exact Hessenberg
+  H_ = H.cast<std::complex<double>>();
+  QtB_ = (Q.transpose() * ss.B).cast<std::complex<double>>();
+  CQ_ = (ss.C * Q).cast<std::complex<double>>();
+}
+
+Eigen::MatrixXcd FreqRespSolver::solve(std::complex<double> s, const Eigen::MatrixXcd& rhs) const {
+  const Eigen::Index n = H_.rows();
+  Eigen::MatrixXcd a = -H_;
+  a.diagonal().array() += s;
+  Eigen::MatrixXcd x = rhs;
+  // Gaussian elimination of the upper Hessenberg matrix, adjacent-row pivoting.
+  for (Eigen::Index k = 0; k + 1 < n; ++k) {
+    if (std::abs(a(k + 1, k)) > std::abs(a(k, k))) {
+      a.row(k).segment(k, n - k).swap(a.row(k + 1).segment(k, n - k));
+      x.row(k).swap(x.row(k + 1));
+    }
+    if (a(k + 1, k) == 0.0) continue;
+    const std::complex<double> l = a(k + 1, k) / a(k, k);
+    a.row(k + 1).segment(k, n - k) -= l * a.row(k).segment(k, n - k);
+    x.row(k + 1) -= l * x.row(k);
+  }
+  for (Eigen::Index k = n - 1; k >= 0; --k) {
+    if (k + 1 < n) x.row(k) -= a.row(k).segment(k + 1, n - k - 1) * x.bottomRows(n - k - 1);
+    x.row(k) /= a(k, k);
+  }
+  return x;
+}
+
+Eigen::MatrixXcd FreqRespSolver::evaluate(double f_hz) const {
+  const std::complex<double> s(0.0, kTwoPi * f_hz);
+  return CQ_ * solve(s, QtB_) + ss_.D.cast<std::complex<double>>();
+}
+
+Eigen::VectorXcd FreqRespSolver::evaluate_input(double f_hz, int input) const {
+  const std::complex<double> s(0.0, kTwoPi * f_hz);
+  return CQ_ * solve(s, QtB_.col(input)) + ss_.D.col(input).cast<std::complex<double>>();
+}
+
+FreqResp FreqRespSolver::response(int input, int output, const std::vector<double>& f) const {
+  if (input < 0 || input >= ss_.B.cols() || output < 0 || output >= ss_.C.rows())
+    throw InputError("", 0, "freqresp", "input/output index out of range");
+  std::vector<std::complex<double>> h;
+  h.reserve(f.size());
+  for (double fi : f) h.push_back(evaluate_input(fi, input)(output));
+  return make_freqresp(ss_.inputs.at(input), ss_.outputs.at(output), f, h);
+}
+
+std::vector<std::vector<FreqResp>> FreqRespSolver::all(const std::vector<double>& f) const {
+  const Eigen::Index nu = ss_.B.cols(), ny = ss_.C.rows();
+  std::vector<std::vector<std::vector<std::complex<double>>>> h(
+      nu, std::vector<std::vector<std::complex<double>>>(ny));
+  for (double fi : f) {
+    const Eigen::MatrixXcd g = evaluate(fi);
+    for (Eigen::Index i = 0; i < nu; ++i)
+      for (Eigen::Index o = 0; o < ny; ++o) h[i][o].push_back(g(o, i));
+  }
+  std::vector<std::vector<FreqResp>> r(nu);
+  for (Eigen::Index i = 0; i < nu; ++i)
+    for (Eigen::Index o = 0; o < ny; ++o)
+      r[i].push_back(make_freqresp(ss_.inputs.at(i), ss_.outputs.at(o), f, h[i][o]));
+  return r;
+}
+
+FreqResp freqresp(const StateSpace& ss, int input_index, int output_index,
+                  const std::vector<double>& freqs_hz) {
+  return FreqRespSolver(ss).response(input_index, output_index, freqs_hz);
+}
+
+FreqResp make_freqresp(const std::string& input, const std::string& output,
+                       const std::vector<double>& f, const std::vector<std::complex<double>>& h) {
+  FreqResp r;
+  r.input = input;
+  r.output = output;
+  r.frequency_hz = f;
+  r.units = pair_units(input, output);
+  double prev = 0.0;
+  for (size_t k = 0; k < h.size(); ++k) {
+    const double mag = std::abs(h[k]);
+    r.magnitude.push_back(mag);
+    r.magnitude_db.push_back(20.0 * std::log10(mag));
+    double ph = std::arg(h[k]) * 180.0 / M_PI;
+    if (k > 0) ph -= 360.0 * std::round((ph - prev) / 360.0);
+    r.phase_deg.push_back(ph);
+    prev = ph;
+  }
+  return r;
+}
+
+std::string si_unit(const std::string& name) {
+  static const std::map<std::string, std::string> u = {
+      {"station.accel", "m/s^2"}, {"station.angaccel", "rad/s^2"}, {"rack.force", "N"},
+      {"rack.accel", "m/s^2"},    {"rack.angaccel", "rad/s^2"},    {"rack.pos", "m"},
+      {"rack.rot", "rad"}};
+  const auto it = u.find(prefix(name));
+  if (it == u.end()) throw InputError("", 0, "name", "no unit known for '" + name + "'");
+  return it->second;
+}
+
+std::string thesis_unit(const std::string& name) {
+  static const std::map<std::string, std::string> u = {{"m/s^2", "ft/s^2"}, {"m", "ft"},
+                                                       {"N", "lbf"}};
+  const std::string si = si_unit(name);
+  const auto it = u.find(si);
+  return it == u.end() ? si : it->second;
+}
+
+namespace {
+double to_thesis(const std::string& si) {  // multiply an SI value to get the thesis unit
+  if (si == "m/s^2" || si == "m") return 1.0 / kFt;
+  if (si == "N") return 1.0 / kLbf;
+  return 1.0;
+}
+std::string ratio(const std::string& out, const std::string& in) {
+  if (out == in) return "1";
+  auto wrap = [](const std::string& s) {
+    return s.find('/') == std::string::npos ? s : "(" + s + ")";
+  };
+  return wrap(out) + "/" + wrap(in);
+}
+}  // namespace
+
+std::string pair_units(const std::string& input, const std::string& output) {
+  return ratio(si_unit(output), si_unit(input));
+}
+
+double thesis_scale(const std::string& input, const std::string& output) {
+  return to_thesis(si_unit(output)) / to_thesis(si_unit(input));
+}
+
+FreqResp to_thesis_units(const FreqResp& r) {
+  FreqResp t = r;
+  const double k = thesis_scale(r.input, r.output);
+  const double kdb = 20.0 * std::log10(k);
+  for (auto& m : t.magnitude) m *= k;
+  for (auto& d : t.magnitude_db) d += kdb;
+  t.units = ratio(thesis_unit(r.output), thesis_unit(r.input));
+  return t;
+}
+
+void write_freqresp_json(std::ostream& os, const FreqResp& r) {
+  os << "{\"frequency_hz\": ";
+  json::write_array(os, r.frequency_hz);
+  os << ", \"magnitude\": ";
+  json::write_array(os, r.magnitude);
+  os << ", \"magnitude_db\": ";
+  json::write_array(os, r.magnitude_db);
+  os << ", \"phase_deg\": ";
+  json::write_array(os, r.phase_deg);
+  os << ", \"units\": ";
+  json::write_string(os, r.units);
+  os << ", \"input\": ";
+  json::write_string(os, r.input);
+  os << ", \"output\": ";
+  json::write_string(os, r.output);
+  os << "}\n";
+}
+
+std::vector<double> logspace_hz(double f0, double f1, int n) {
+  std::vector<double> f;
+  if (n <= 0) return f;
+  if (n == 1) return {f0};
+  const double l0 = std::log10(f0), l1 = std::log10(f1);
+  for (int i = 0; i < n; ++i) f.push_back(std::pow(10.0, l0 + (l1 - l0) * i / (n - 1)));
+  return f;
+}
+
+}  // namespace arisim::linear

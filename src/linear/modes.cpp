@@ -1,0 +1,100 @@
+#include "arisim/linear/modes.hpp"
+
+#include "json_util.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numeric>
+
+namespace arisim::linear {
+
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+
+Vec6 normalise_shape(const Vec6& v) {
+  Eigen::Index imax = 0;
+  v.cwiseAbs().maxCoeff(&imax);
+  const double a = v(imax);
+  return a != 0.0 ? Vec6(v / a) : v;  // unit max abs, largest component positive
+}
+
+}  // namespace
+
+ModalResult modes(const ThesisModel& m) {
+  ModalResult r;
+  const Mat6 K = m.K();
+  const Mat6 Minv = m.M.inverse();
+
+  // Undamped: eig(M^-1 K).
+  std::vector<std::pair<double, Vec6>> und;
+  const double ksym = (K - K.transpose()).norm();
+  if (ksym <= 1e-12 * std::max(1.0, K.norm())) {
+    Eigen::GeneralizedSelfAdjointEigenSolver<Mat6> es(0.5 * (K + K.transpose()), m.M);
+    for (int j = 0; j < 6; ++j) und.emplace_back(es.eigenvalues()(j), es.eigenvectors().col(j));
+  } else {
+    Eigen::EigenSolver<Mat6> es(Minv * K);
+    for (int j = 0; j < 6; ++j)
+      und.emplace_back(es.eigenvalues()(j).real(), Vec6(es.eigenvectors().col(j).real()));
+  }
+  for (auto& u : und) {
+    const double w2 = u.first;
+    u.first = (w2 >= 0 ? std::sqrt(w2) : -std::sqrt(-w2)) / kTwoPi;
+  }
+  std::sort(und.begin(), und.end(), [](auto& a, auto& b) { return a.first < b.first; });
+  for (auto& u : und) {
+    r.undamped_hz.push_back(u.first);
+    r.shapes.push_back(normalise_shape(u.second));
+  }
+
+  // Damped: eig of the rack block A_zz.
+  Eigen::Matrix<double, 12, 12> A = Eigen::Matrix<double, 12, 12>::Zero();
+  A.block<6, 6>(0, 6) = Mat6::Identity();
+  A.block<6, 6>(6, 0) = -Minv * K;
+  A.block<6, 6>(6, 6) = -Minv * m.C();
+  Eigen::EigenSolver<Eigen::Matrix<double, 12, 12>> es(A, false);
+  std::vector<std::complex<double>> lam(es.eigenvalues().data(), es.eigenvalues().data() + 12);
+  std::vector<std::pair<double, double>> damped;  // (Hz, zeta)
+  std::vector<double> real_roots;
+  for (const auto& l : lam) {
+    const double scale = std::max(std::abs(l), 1e-300);
+    if (std::abs(l.imag()) > 1e-12 * scale) {
+      if (l.imag() > 0) damped.emplace_back(l.imag() / kTwoPi, -l.real() / std::abs(l));
+    } else {
+      real_roots.push_back(l.real());
+    }
+  }
+  // Real roots (overdamped or rigid modes) pair up: lambda^2 + 2 zeta w lambda + w^2.
+  std::sort(real_roots.begin(), real_roots.end());
+  for (size_t i = 0; i + 1 < real_roots.size(); i += 2) {
+    const double l1 = real_roots[i], l2 = real_roots[i + 1];
+    const double w = std::sqrt(std::max(0.0, l1 * l2));
+    damped.emplace_back(0.0, w > 0 ? -(l1 + l2) / (2 * w) : 0.0);
+  }
+  std::sort(damped.begin(), damped.end());
+  for (auto& d : damped) {
+    r.damped_hz.push_back(d.first);
+    r.damping_ratio.push_back(d.second);
+  }
+  return r;
+}
+
+void write_modes_json(std::ostream& os, const ModalResult& r) {
+  os << "{\"undamped_hz\": ";
+  json::write_array(os, r.undamped_hz);
+  os << ", \"damped_hz\": ";
+  json::write_array(os, r.damped_hz);
+  os << ", \"damping_ratio\": ";
+  json::write_array(os, r.damping_ratio);
+  os << ", \"shapes\": [";
+  for (size_t j = 0; j < r.shapes.size(); ++j) {
+    if (j) os << ", ";
+    json::write_array(os, std::vector<double>(r.shapes[j].data(), r.shapes[j].data() + 6));
+  }
+  os << "]}\n";
+}
+
+}  // namespace arisim::linear

@@ -1,0 +1,37 @@
+#include "arisim/model/orbital_force.hpp"
+
+#include "arisim/model/convert.hpp"
+
+namespace arisim {
+
+TermWrench orbital_wrench(const TermBody& b, const SimTK::State& s, const FrameState& fs, const TermSwitches& on) {
+  const SimTK::Transform& X_GB = b.mobod.getBodyTransform(s);
+  const Mat3 R = to_eigen(X_GB.R().asMat33());
+  const Vec3 p = to_eigen(X_GB * to_simtk(b.com_B));
+  const Vec3 v = to_eigen(b.mobod.findStationVelocityInGround(s, to_simtk(b.com_B)));
+  const Vec3 w = to_eigen(b.mobod.getBodyAngularVelocity(s));
+  const Mat3 I = R * b.inertia_B * R.transpose();
+  TermWrench tw;
+  const double m = b.mass;
+  if (on.tidal_gravity) tw.force += tidal_force(m, p, fs);
+  if (on.centripetal) tw.force += centripetal_force(m, p, fs);
+  if (on.coriolis) tw.force += coriolis_force(m, v, fs);
+  if (on.tangential) tw.force += tangential_force(m, p, fs);
+  if (on.external_forces) tw.force += frame_acceleration_force(m, fs) + b.external_force_L;
+  if (on.gravity_gradient_force) tw.force += gravity_gradient_force(I, p, fs);
+  if (on.gravity_gradient_torque) tw.torque += gravity_gradient_torque(I, p, fs);
+  if (on.rotational_coupling) tw.torque += rotational_coupling_torque(I, w, fs);
+  return tw;
+}
+
+void OrbitalForceImpl::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
+  const FrameState fs = orbit_->at(s.getTime());
+  for (const auto& b : bodies_) {
+    const TermWrench tw = orbital_wrench(b, s, fs, *terms_);
+    b.mobod.applyForceToBodyPoint(s, to_simtk(b.com_B), to_simtk(tw.force), bodyForces);
+    b.mobod.applyBodyTorque(s, to_simtk(tw.torque), bodyForces);
+  }
+}
+
+}  // namespace arisim

@@ -1,0 +1,410 @@
+#include "arisim/model/orbital_model.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "arisim/elements/stiffness.hpp"
+#include "arisim/error.hpp"
+#include "arisim/model/convert.hpp"
+
+namespace arisim {
+namespace {
+constexpr double kTwoPi = 6.283185307179586;
+
+// The station's prescribed motion: Bushing q = [angles; translation] from the
+// station interface motion (small angles: the angle rates are the angular velocity).
+class StationMotionImpl : public SimTK::Motion::Custom::Implementation {
+ public:
+  explicit StationMotionImpl(const StationMotion* m) : m_(m) {}
+  SimTK::Motion::Level getLevel(const SimTK::State&) const override { return SimTK::Motion::Position; }
+  void calcPrescribedPosition(const SimTK::State& s, int nq, SimTK::Real* q) const override {
+    fill(m_->rotation(s.getTime()).x, m_->translation(s.getTime()).x, q);
+  }
+  void calcPrescribedPositionDot(const SimTK::State& s, int nq, SimTK::Real* qd) const override {
+    fill(m_->rotation(s.getTime()).v, m_->translation(s.getTime()).v, qd);
+  }
+  void calcPrescribedPositionDotDot(const SimTK::State& s, int nq, SimTK::Real* qdd) const override {
+    fill(m_->rotation(s.getTime()).a, m_->translation(s.getTime()).a, qdd);
+  }
+
+ private:
+  static void fill(const Vec3& r, const Vec3& x, SimTK::Real* q) {
+    for (int i = 0; i < 3; ++i) {
+      q[i] = r[i];
+      q[3 + i] = x[i];
+    }
+  }
+  const StationMotion* m_;
+};
+
+}  // namespace
+
+// Time-dependent loads (point forces, prescribed imbalance forces, the free
+// station's interface motion as force and torque) and the station's attitude
+// control: one force element so that there is one place that reads the clock.
+struct OrbitalModel::Control : SimTK::Force::Custom::Implementation {
+  const OrbitalModel* model = nullptr;
+  int station = -1;
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bf, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector&) const override {
+    const double t = s.getTime();
+    const Scenario& sc = model->sc_;
+    for (const auto& f : sc.forces) {
+      const int bi = model->body_index(f.body);
+      const auto& mb = model->bodies_[bi].term.mobod;
+      double mag = 0.0;
+      if (f.shape == "sine") mag = f.amplitude * std::sin(kTwoPi * f.frequency * t + f.phase);
+      else if (f.shape == "step") mag = t >= f.start ? f.amplitude : 0.0;
+      else if (f.shape == "impulse") mag = (t >= f.start && t < f.start + f.duration) ? f.amplitude / f.duration : 0.0;
+      const SimTK::Vec3 F_G = mb.getBodyRotation(s) * to_simtk(Vec3(mag * f.direction.normalized()));
+      mb.applyForceToBodyPoint(s, to_simtk(f.point), F_G, bf);
+    }
+    for (const auto& d : sc.disturbers) {
+      if (d.model != "force") continue;
+      const int bi = model->body_index(d.body);
+      const auto& mb = model->bodies_[bi].term.mobod;
+      const Vec3 ax = d.axis.normalized();
+      const Vec3 u1 = ax.unitOrthogonal(), u2 = ax.cross(u1);
+      const double ang = d.speed * t + d.phase;
+      const Vec3 F_B = d.imbalance_mass * d.eccentricity * d.speed * d.speed * (std::cos(ang) * u1 + std::sin(ang) * u2);
+      mb.applyForceToBodyPoint(s, to_simtk(d.position), mb.getBodyRotation(s) * to_simtk(F_B), bf);
+    }
+    if (station >= 0 && !model->bodies_[station].prescribed) {
+      const BodyEntry& st = model->bodies_[station];
+      const auto& mb = st.term.mobod;
+      const SimTK::Rotation& R_GS = mb.getBodyRotation(s);
+      // interface motion as force and torque (free station)
+      if (model->station_motion_ && !model->station_motion_->empty()) {
+        const Vec3 a = model->station_motion_->translation(t).a;
+        const Vec3 al = model->station_motion_->rotation(t).a;
+        mb.applyForceToBodyPoint(s, SimTK::Vec3(0), R_GS * to_simtk(Vec3(st.term.mass * a)), bf);
+        mb.applyBodyTorque(s, R_GS * to_simtk(Vec3(st.term.inertia_B * al)), bf);
+      }
+      // PD attitude control about the TEA (the mobilizer's inboard frame) + feed-forward
+      const Vec3& kp = sc.station.attitude_kp;
+      const Vec3& kd = sc.station.attitude_kd;
+      const SimTK::Rotation R_FS = ~mb.getInboardFrame(s).R() * R_GS;
+      const Vec3 err_S = rotation_vector(to_eigen(R_FS.asMat33()));  // F and S axes agree to first order
+      const Vec3 w_S = to_eigen(~R_GS * mb.getBodyAngularVelocity(s));
+      const Vec3 tau_S = -kp.cwiseProduct(err_S) - kd.cwiseProduct(w_S) + model->station_ff_torque_;
+      mb.applyBodyTorque(s, R_GS * to_simtk(tau_S), bf);
+    }
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+};
+
+OrbitalModel::OrbitalModel(const Scenario& sc) : sc_(sc) {
+  build();
+  solve_equilibrium();
+  set_initial_offsets();
+}
+
+OrbitalModel::~OrbitalModel() = default;
+
+int OrbitalModel::body_index(const std::string& name) const {
+  for (size_t i = 0; i < bodies_.size(); ++i)
+    if (bodies_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+void OrbitalModel::build() {
+  using namespace SimTK;
+  system_ = std::make_unique<MultibodySystem>();
+  matter_ = std::make_unique<SimbodyMatterSubsystem>(*system_);
+  forces_ = std::make_unique<GeneralForceSubsystem>(*system_);
+  station_motion_ = std::make_unique<StationMotion>(sc_.station_motion);
+
+  // --- geometry relative to the station CM (LVLH axes), then the composite CM
+  const Mat3 R_LS = to_eigen(rotation_123(sc_.station.attitude).asMat33());
+  struct Placed {
+    Vec3 p_rel;  // CM from station CM, LVLH
+    Mat3 R_LB;
+  };
+  std::vector<Placed> racks;
+  for (const auto& r : sc_.racks)
+    racks.push_back({R_LS * r.position, R_LS * to_eigen(rotation_123(r.attitude).asMat33())});
+  double M = sc_.station.mass;
+  Vec3 mp = Vec3::Zero();
+  for (size_t i = 0; i < sc_.racks.size(); ++i) {
+    M += sc_.racks[i].mass;
+    mp += sc_.racks[i].mass * racks[i].p_rel;
+  }
+  auto host_pose = [&](const std::string& body, Vec3& p, Mat3& R) {
+    if (body == "station") {
+      p = Vec3::Zero();
+      R = R_LS;
+      return;
+    }
+    for (size_t i = 0; i < sc_.racks.size(); ++i)
+      if (sc_.racks[i].name == body) {
+        p = racks[i].p_rel;
+        R = racks[i].R_LB;
+        return;
+      }
+    throw InputError(sc_.source_file, 0, "disturbers.body", "no body named '" + body + "'");
+  };
+  for (const auto& d : sc_.disturbers) {
+    if (d.model != "body") continue;
+    Vec3 p;
+    Mat3 R;
+    host_pose(d.body, p, R);
+    const double m = d.rotor_mass + d.imbalance_mass;
+    M += m;
+    const Vec3 ax = d.axis.normalized();
+    const Vec3 u1 = ax.unitOrthogonal(), u2 = ax.cross(u1);
+    const Vec3 e_B = d.eccentricity * (std::cos(d.phase) * u1 + std::sin(d.phase) * u2);
+    mp += d.rotor_mass * (p + R * d.position) + d.imbalance_mass * (p + R * (d.position + e_B));
+  }
+  total_mass_ = M;
+  const Vec3 c = mp / M;  // composite CM from station CM
+
+  // --- reference orbit with the composite's external acceleration
+  Vec3 F_ext = sc_.station.external_force;
+  for (const auto& r : sc_.racks) F_ext += r.external_force;
+  orbit_ = std::make_unique<ReferenceOrbit>(sc_.orbit, sc_.terms.external_forces ? Vec3(F_ext / M) : Vec3::Zero(),
+                                            sc_.duration + 1.0);
+
+  // --- bodies
+  std::vector<TermBody> term_bodies;
+  {
+    Body::Rigid body(MassProperties(sc_.station.mass, SimTK::Vec3(0), Inertia(to_simtk(sc_.station.inertia))));
+    const Transform X_GF(Rotation(to_simtk(R_LS)), to_simtk(Vec3(-c)));
+    BodyEntry e;
+    e.name = "station";
+    e.kind = "station";
+    e.prescribed = sc_.station.mode == "prescribed";
+    if (e.prescribed) {
+      MobilizedBody::Bushing mb(matter_->updGround(), X_GF, body, Transform());
+      Motion::Custom(mb, new StationMotionImpl(station_motion_.get()));
+      e.term.mobod = mb;
+    } else {
+      MobilizedBody::Free mb(matter_->updGround(), X_GF, body, Transform());
+      e.term.mobod = mb;
+    }
+    e.term.mass = sc_.station.mass;
+    e.term.inertia_B = sc_.station.inertia;
+    e.term.external_force_L = sc_.station.external_force;
+    bodies_.push_back(e);
+    if (!e.prescribed) term_bodies.push_back(e.term);
+  }
+  for (size_t i = 0; i < sc_.racks.size(); ++i) {
+    const auto& r = sc_.racks[i];
+    Body::Rigid body(MassProperties(r.mass, SimTK::Vec3(0), Inertia(to_simtk(r.inertia))));
+    const Transform X_GF(Rotation(to_simtk(racks[i].R_LB)), to_simtk(Vec3(racks[i].p_rel - c)));
+    MobilizedBody::Free mb(matter_->updGround(), X_GF, body, Transform());
+    BodyEntry e;
+    e.name = r.name;
+    e.kind = "rack";
+    e.term.mobod = mb;
+    e.term.mass = r.mass;
+    e.term.inertia_B = r.inertia;
+    e.term.external_force_L = r.external_force;
+    bodies_.push_back(e);
+    term_bodies.push_back(e.term);
+  }
+  for (const auto& d : sc_.disturbers) {
+    if (d.model != "body") continue;
+    const int hi = body_index(d.body);
+    if (hi < 0) throw InputError(sc_.source_file, 0, "disturbers.body", "no body named '" + d.body + "'");
+    const double m = d.rotor_mass + d.imbalance_mass;
+    const double e = d.eccentricity;
+    // rotor frame: z along the spin axis, imbalance mass on +x at angle 0
+    const Mat3 I_origin = Vec3(d.transverse_inertia, d.transverse_inertia, d.axial_inertia).asDiagonal().toDenseMatrix() +
+                          d.imbalance_mass * Vec3(0, e * e, e * e).asDiagonal().toDenseMatrix();
+    const Vec3 com(m > 0 ? d.imbalance_mass * e / m : 0.0, 0, 0);
+    Body::Rigid body(MassProperties(m, to_simtk(com), Inertia(to_simtk(I_origin))));
+    const Vec3 ax = d.axis.normalized();
+    const Vec3 u1 = ax.unitOrthogonal(), u2 = ax.cross(u1);
+    Mat3 R_HF;
+    R_HF.col(0) = u1;
+    R_HF.col(1) = u2;
+    R_HF.col(2) = ax;
+    MobilizedBody::Pin mb(bodies_[hi].term.mobod, Transform(Rotation(to_simtk(R_HF)), to_simtk(d.position)), body,
+                          Transform());
+    Motion::Steady(mb, d.speed);
+    BodyEntry be;
+    be.name = "rotor_" + d.name;
+    be.kind = "rotor";
+    be.term.mobod = mb;
+    be.term.mass = m;
+    be.term.com_B = com;
+    // inertia about the CM (parallel axis)
+    be.term.inertia_B = I_origin - m * (com.squaredNorm() * Mat3::Identity() - com * com.transpose());
+    bodies_.push_back(be);
+    term_bodies.push_back(be.term);
+  }
+
+  // --- umbilicals
+  for (const auto& u : sc_.umbilicals) {
+    const int ri = body_index(u.rack);
+    if (ri < 0) throw InputError(sc_.source_file, 0, "umbilicals.rack", "no rack named '" + u.rack + "'");
+    const auto& rs = sc_.racks[ri - 1];
+    auto params = std::make_unique<UmbilicalParams>();
+    params->name = u.name;
+    params->K = u.stiffness;
+    params->preload = preload_mode_from_name(u.preload);
+    if (u.damping_ratio) {
+      // Appendix D on this element's stiffness seen at the rack CM, mapped back to the point.
+      const Mat6 Mr = rigid_body_mass_matrix(rs.mass, rs.inertia);
+      const Mat6 Ccm = modal_damping(Mr, transfer_to_origin(u.stiffness, u.point), *u.damping_ratio);
+      params->C = transfer_from_origin(Ccm, u.point);
+    } else {
+      params->C = u.damping;
+    }
+    const Mat3 R_SR = to_eigen(rotation_123(rs.attitude).asMat33());
+    const Transform X_SF(Rotation(to_simtk(R_SR)), to_simtk(Vec3(rs.position + R_SR * u.point)));
+    const Transform X_RM(Rotation(), to_simtk(u.point));
+    auto* impl = new UmbilicalForceImpl(bodies_[0].term.mobod, X_SF, bodies_[ri].term.mobod, X_RM, params.get());
+    UmbilicalEntry ue;
+    ue.name = u.name;
+    ue.rack_body = ri;
+    ue.params = params.get();
+    ue.impl = impl;
+    ue.point_R = u.point;
+    ue.force = Force::Custom(*forces_, impl);
+    umbilicals_.push_back(ue);
+    umbilical_params_.push_back(std::move(params));
+  }
+
+  // --- orbital terms, loads and station control
+  Force::Custom(*forces_, new OrbitalForceImpl(orbit_.get(), &sc_.terms, term_bodies));
+  auto* ctl = new Control;
+  ctl->model = this;
+  ctl->station = 0;
+  Force::Custom(*forces_, ctl);
+
+  system_->realizeTopology();
+  state0_ = system_->getDefaultState();
+  matter_->setUseEulerAngles(state0_, true);
+  system_->realizeModel(state0_);
+  for (const auto& d : sc_.disturbers) {
+    if (d.model != "body") continue;
+    const int bi = body_index("rotor_" + d.name);
+    bodies_[bi].term.mobod.setOneQ(state0_, 0, d.phase);
+  }
+  realize_acceleration(state0_);
+}
+
+void OrbitalModel::realize_acceleration(SimTK::State& s) const {
+  system_->prescribe(s);
+  system_->realize(s, SimTK::Stage::Acceleration);
+}
+
+// Equilibrium (thesis Sec. 4.1): the racks at rest in LVLH at their nominal
+// pose, the preloads chosen so that every free body's acceleration vanishes.
+// The accelerations are affine in the unknowns (each rack's preload wrench, the
+// free station's feed-forward torque), so the solve is linear: one evaluation
+// at zero and one per unknown.  Rotating imbalances give a force of zero mean:
+// the accelerations are averaged over 8 rotor phases.
+void OrbitalModel::solve_equilibrium() {
+  const bool free_station = !bodies_[0].prescribed;
+  std::vector<int> unknown_owner;  // per unknown: umbilical index, or -1 for station torque
+  std::vector<int> unknown_comp;
+  for (size_t k = 0; k < umbilicals_.size(); ++k) {
+    if (umbilicals_[k].params->preload == PreloadMode::None) continue;
+    for (int j = 0; j < 6; ++j) {
+      unknown_owner.push_back(static_cast<int>(k));
+      unknown_comp.push_back(j);
+    }
+  }
+  if (free_station)
+    for (int j = 0; j < 3; ++j) {
+      unknown_owner.push_back(-1);
+      unknown_comp.push_back(j);
+    }
+  const int n = static_cast<int>(unknown_owner.size());
+  if (n == 0) return;
+
+  // equations: u-dots of the racks (6 each) and the station's rotation (3)
+  std::vector<std::pair<int, int>> eqs;  // (body, u index)
+  for (size_t b = 0; b < bodies_.size(); ++b)
+    if (bodies_[b].kind == "rack")
+      for (int j = 0; j < 6; ++j) eqs.push_back({static_cast<int>(b), j});
+  if (free_station)
+    for (int j = 0; j < 3; ++j) eqs.push_back({0, j});
+  const int m = static_cast<int>(eqs.size());
+
+  auto set_unknowns = [&](const Eigen::VectorXd& x) {
+    for (auto& u : umbilicals_) {
+      u.params->w0.setZero();
+      u.params->x0.setZero();
+    }
+    station_ff_torque_.setZero();
+    for (int i = 0; i < n; ++i) {
+      if (unknown_owner[i] < 0) station_ff_torque_[unknown_comp[i]] = x[i];
+      else umbilicals_[unknown_owner[i]].params->w0[unknown_comp[i]] = x[i];
+    }
+  };
+  auto residual = [&](const Eigen::VectorXd& x) {
+    set_unknowns(x);
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(m);
+    const int phases = sc_.disturbers.empty() ? 1 : 8;
+    for (int ph = 0; ph < phases; ++ph) {
+      SimTK::State s = state0_;
+      s.setTime(0.0);
+      s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);  // the preloads changed under the cache
+      for (const auto& d : sc_.disturbers) {
+        if (d.model != "body") continue;
+        bodies_[body_index("rotor_" + d.name)].term.mobod.setOneQ(s, 0, d.phase + kTwoPi * ph / phases);
+      }
+      realize_acceleration(s);
+      for (int i = 0; i < m; ++i) r[i] += bodies_[eqs[i].first].term.mobod.getOneUDot(s, SimTK::MobilizerUIndex(eqs[i].second));
+    }
+    return Eigen::VectorXd(r / phases);
+  };
+  // Spring preloads act through the rest offset; solve with the wrench form
+  // (identical at the equilibrium pose) and convert afterwards.
+  std::vector<PreloadMode> modes;
+  for (auto& u : umbilicals_) {
+    modes.push_back(u.params->preload);
+    if (u.params->preload == PreloadMode::Spring) u.params->preload = PreloadMode::Station;
+  }
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd r0 = residual(x0);
+  Eigen::MatrixXd G(m, n);
+  for (int i = 0; i < n; ++i) {
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(n);
+    e[i] = 1.0;
+    G.col(i) = residual(e) - r0;
+  }
+  // several umbilicals on one rack share its load: minimum-norm solution
+  const Eigen::VectorXd x = G.completeOrthogonalDecomposition().solve(-r0);
+  set_unknowns(x);
+  const Eigen::VectorXd r1 = residual(x);
+  eq_.residual = r1.cwiseAbs().maxCoeff();
+  for (size_t k = 0; k < umbilicals_.size(); ++k) {
+    auto& p = *umbilicals_[k].params;
+    p.preload = modes[k];
+    if (p.preload == PreloadMode::Spring) {
+      // at the equilibrium pose the spring pushes with -K (0 - x0) = K x0: that must be w0
+      Eigen::CompleteOrthogonalDecomposition<Mat6> cod(p.K);
+      p.x0 = cod.solve(p.w0);
+      const double miss = (p.K * p.x0 - p.w0).norm();
+      if (miss > 1e-9 * (1.0 + p.w0.norm()))
+        throw InputError(sc_.source_file, 0, "umbilicals[" + std::to_string(k) + "].preload",
+                         "stiffness is singular in the direction of the required preload; use preload: station");
+    }
+    eq_.preload.push_back(p.w0);
+  }
+  eq_.station_torque = station_ff_torque_;
+}
+
+void OrbitalModel::set_initial_offsets() {
+  for (size_t i = 0; i < sc_.racks.size(); ++i) {
+    const auto& r = sc_.racks[i];
+    const auto& mb = bodies_[i + 1].term.mobod;
+    // Free mobilizer with Euler angles: q = [1-2-3 angles; p_FM], u = [w_FM; v_FM] in F (= rack equilibrium axes)
+    const SimTK::Rotation R(SimTK::Real(r.initial_rotation.norm()),
+                            SimTK::UnitVec3(to_simtk(r.initial_rotation.norm() > 0 ? Vec3(r.initial_rotation.normalized())
+                                                                                     : Vec3::UnitX())));
+    SimTK::Vec3 ang = R.convertRotationToBodyFixedXYZ();
+    for (int j = 0; j < 3; ++j) mb.setOneQ(state0_, j, ang[j]);
+    for (int j = 0; j < 3; ++j) mb.setOneQ(state0_, 3 + j, r.initial_offset[j]);
+    for (int j = 0; j < 3; ++j) mb.setOneU(state0_, j, r.initial_angular_velocity[j]);
+    for (int j = 0; j < 3; ++j) mb.setOneU(state0_, 3 + j, r.initial_velocity[j]);
+  }
+  realize_acceleration(state0_);
+}
+
+}  // namespace arisim

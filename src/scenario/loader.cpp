@@ -1,0 +1,428 @@
+// Scenario loader: one small reader per YAML section, validation as we go.
+// Sections are read in dependency order (racks before the umbilicals,
+// disturbers, forces and points that name them), whatever the file's order.
+#include "arisim/scenario/loader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "arisim/error.hpp"
+#include "loader_parts.hpp"
+
+namespace arisim {
+namespace scen {
+namespace {
+
+namespace u = units;
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+// Names of the bodies a disturber, force or point may sit on.
+struct Bodies {
+  std::vector<std::string> racks;
+  bool has(const std::string& b) const {
+    return b == "station" || std::find(racks.begin(), racks.end(), b) != racks.end();
+  }
+  std::string list() const {
+    std::string s = "station";
+    for (const auto& r : racks) s += ", " + r;
+    return s;
+  }
+};
+
+std::string read_body(const MapView& m, const Bodies& bodies, const std::string& fallback) {
+  const auto c = m.get("body");
+  const std::string b = c ? read_string(*c) : fallback;
+  if (!bodies.has(b)) {
+    const std::string reason = "no body named '" + b + "' (bodies: " + bodies.list() + ")";
+    if (c) c->fail(reason);
+    m.ctx().fail_key("body", reason);
+  }
+  return b;
+}
+
+// A name unique within its list.
+std::string unique_name(const MapView& m, const std::string& fallback, std::set<std::string>& seen,
+                        const std::string& what) {
+  const auto c = m.get("name");
+  const std::string n = c ? read_name(*c) : fallback;
+  if (!seen.insert(n).second) {
+    const std::string reason = "duplicate " + what + " name '" + n + "'";
+    if (c) c->fail(reason);
+    m.ctx().fail_key("name", reason);
+  }
+  return n;
+}
+
+void read_orbit(const Ctx& c, OrbitSpec& o) {
+  MapView m(c, {"altitude", "semi_major_axis", "eccentricity", "true_anomaly", "mu", "earth_radius"});
+  if (auto v = m.get("mu")) o.mu = read_positive(*v, u::kGravParam);
+  if (auto v = m.get("earth_radius")) o.earth_radius = read_positive(*v, u::kLength);
+  if (auto v = m.get("eccentricity")) {
+    o.eccentricity = read_scalar(*v, u::kDimensionless);
+    if (!(o.eccentricity >= 0 && o.eccentricity < 1))
+      v->fail("eccentricity must be in [0, 1) (a closed orbit), got " + fmt(o.eccentricity));
+  }
+  if (auto v = m.get("true_anomaly")) o.true_anomaly = read_scalar(*v, u::kAngle);
+  const auto alt = m.get("altitude"), sma = m.get("semi_major_axis");
+  if (alt && sma) sma->fail("give either altitude or semi_major_axis, not both");
+  if (!alt && !sma) m.fail_missing("altitude", "or 'semi_major_axis'");
+  const Ctx& at = alt ? *alt : *sma;
+  o.semi_major_axis = alt ? read_scalar(*alt, u::kLength) + o.earth_radius : read_scalar(*sma, u::kLength);
+  const double perigee = o.semi_major_axis * (1 - o.eccentricity);
+  if (!(perigee > o.earth_radius))
+    at.fail("perigee radius a(1-e) = " + fmt(perigee / 1e3) + " km is inside the Earth (earth_radius " +
+            fmt(o.earth_radius / 1e3) + " km)");
+}
+
+void read_terms(const Ctx& c, TermSwitches& t) {
+  const std::vector<std::pair<const char*, bool*>> table = {
+      {"tidal_gravity", &t.tidal_gravity},
+      {"centripetal", &t.centripetal},
+      {"coriolis", &t.coriolis},
+      {"tangential", &t.tangential},
+      {"gravity_gradient_torque", &t.gravity_gradient_torque},
+      {"gravity_gradient_force", &t.gravity_gradient_force},
+      {"rotational_coupling", &t.rotational_coupling},
+      {"external_forces", &t.external_forces}};
+  std::vector<std::string> keys;
+  for (const auto& e : table) keys.push_back(e.first);
+  MapView m(c, keys);
+  for (const auto& e : table)
+    if (auto v = m.get(e.first)) *e.second = read_bool(*v);
+}
+
+void read_integrator(const Ctx& c, IntegratorSpec& s) {
+  MapView m(c, {"method", "accuracy", "length_scale", "angle_scale", "time_scale", "max_step"});
+  if (auto v = m.get("method"))
+    s.method = read_choice(*v, {"dopri5", "rkm", "cpodes", "cvode_bdf", "cvode_adams", "arkode_erk"});
+  if (auto v = m.get("accuracy")) {
+    s.accuracy = read_positive(*v, u::kDimensionless);
+    if (s.accuracy >= 1) v->fail("accuracy is a relative tolerance and must be < 1, got " + fmt(s.accuracy));
+  }
+  if (auto v = m.get("length_scale")) s.length_scale = read_positive(*v, u::kLength);
+  if (auto v = m.get("angle_scale")) s.angle_scale = read_positive(*v, u::kAngle);
+  if (auto v = m.get("time_scale")) s.time_scale = read_positive(*v, u::kTime);
+  if (auto v = m.get("max_step")) s.max_step = read_positive(*v, u::kTime);
+}
+
+void read_output(const Ctx& c, OutputSpec& s) {
+  MapView m(c, {"rate", "chunk", "specific_force"});
+  if (auto v = m.get("rate")) s.rate = read_positive(*v, u::kFrequency);
+  if (auto v = m.get("chunk")) s.chunk = static_cast<int>(read_int(*v, 1, 1 << 24));
+  if (auto v = m.get("specific_force")) s.specific_force = read_choice(*v, {"consistent", "kinematic"});
+}
+
+Vec3 read_gains(const Ctx& c, const u::Dimension& d) {
+  const Vec3 g = read_vec3(c, d);
+  if ((g.array() < 0).any()) c.fail("gains must not be negative");
+  return g;
+}
+
+void read_station(const Ctx& c, StationSpec& s) {
+  MapView m(c, {"mode", "mass", "inertia", "attitude", "attitude_control", "external_force"});
+  if (auto v = m.get("mode")) s.mode = read_choice(*v, {"prescribed", "free"});
+  if (auto v = m.get("mass")) s.mass = read_positive(*v, u::kMass);
+  if (auto v = m.get("inertia")) {
+    s.inertia = read_mat3(*v, u::kInertia);
+    check_inertia(*v, s.inertia);
+  }
+  if (auto v = m.get("attitude")) s.attitude = read_vec3(*v, u::kAngle);
+  if (auto v = m.get("attitude_control")) {
+    MapView ac(*v, {"kp", "kd"});
+    if (auto k = ac.get("kp")) s.attitude_kp = read_gains(*k, u::kRotStiffness);
+    if (auto k = ac.get("kd")) s.attitude_kd = read_gains(*k, u::kDampingRot);
+  }
+  if (auto v = m.get("external_force")) s.external_force = read_vec3(*v, u::kForce);
+}
+
+RackSpec read_rack(const Ctx& c, std::set<std::string>& names) {
+  MapView m(c, {"name", "mass", "inertia", "position", "attitude", "external_force", "initial_offset",
+                "initial_rotation", "initial_velocity", "initial_angular_velocity"});
+  RackSpec r;
+  r.name = unique_name(m, r.name, names, "rack");
+  if (r.name == "station" || r.name == "elements") m.require("name").fail("rack name '" + r.name + "' is reserved");
+  r.mass = read_positive(m.require("mass"), u::kMass);
+  const Ctx ic = m.require("inertia");
+  r.inertia = read_mat3(ic, u::kInertia);
+  check_inertia(ic, r.inertia);
+  if (auto v = m.get("position")) r.position = read_vec3(*v, u::kLength);
+  if (auto v = m.get("attitude")) r.attitude = read_vec3(*v, u::kAngle);
+  if (auto v = m.get("external_force")) r.external_force = read_vec3(*v, u::kForce);
+  if (auto v = m.get("initial_offset")) r.initial_offset = read_vec3(*v, u::kLength);
+  if (auto v = m.get("initial_rotation")) r.initial_rotation = read_vec3(*v, u::kAngle);
+  if (auto v = m.get("initial_velocity")) r.initial_velocity = read_vec3(*v, u::kVelocity);
+  if (auto v = m.get("initial_angular_velocity")) r.initial_angular_velocity = read_vec3(*v, u::kAngularRate);
+  return r;
+}
+
+const std::array<u::Dimension, 4> kStiffnessBlocks = {u::kStiffness, u::kForcePerAngle, u::kForce, u::kRotStiffness};
+const std::array<u::Dimension, 4> kDampingBlocks = {u::kDampingTr, u::kDampingCross, u::kImpulse, u::kDampingRot};
+
+Mat6 read_umbilical_stiffness(const MapView& m) {
+  const auto full = m.get("stiffness"), ktr = m.get("k_translation"), krot = m.get("k_rotation");
+  if (full && (ktr || krot))
+    full->fail("give either 'stiffness' (6x6) or 'k_translation' and 'k_rotation', not both");
+  if (full) {
+    const Mat6 k = read_mat6(*full, kStiffnessBlocks);
+    check_sym_psd(*full, k, "stiffness matrix");
+    return k;
+  }
+  if (!ktr && !krot) m.fail_missing("stiffness", "or 'k_translation' and 'k_rotation'");
+  if (!ktr) m.fail_missing("k_translation", "'k_rotation' is given");
+  if (!krot) m.fail_missing("k_rotation", "'k_translation' is given");
+  const Vec3 kt = read_vec3(*ktr, u::kStiffness), kr = read_vec3(*krot, u::kRotStiffness);
+  if ((kt.array() < 0).any()) ktr->fail("stiffness must not be negative");
+  if ((kr.array() < 0).any()) krot->fail("stiffness must not be negative");
+  Mat6 k = Mat6::Zero();
+  k.diagonal() << kt, kr;
+  return k;
+}
+
+UmbilicalSpec read_umbilical(const Ctx& c, const Bodies& bodies, std::set<std::string>& names) {
+  MapView m(c, {"name", "rack", "point", "stiffness", "k_translation", "k_rotation", "damping", "damping_ratio",
+                "preload"});
+  UmbilicalSpec s;
+  s.name = unique_name(m, s.name, names, "umbilical");
+  const auto rc = m.get("rack");
+  s.rack = rc ? read_string(*rc) : s.rack;
+  if (std::find(bodies.racks.begin(), bodies.racks.end(), s.rack) == bodies.racks.end()) {
+    std::string have;
+    for (const auto& r : bodies.racks) have += (have.empty() ? "" : ", ") + r;
+    const std::string reason = "no rack named '" + s.rack + "' (racks: " + have + ")";
+    if (rc) rc->fail(reason);
+    c.fail_key("rack", reason);
+  }
+  if (auto v = m.get("point")) s.point = read_vec3(*v, u::kLength);
+  s.stiffness = read_umbilical_stiffness(m);
+  const auto dm = m.get("damping"), dr = m.get("damping_ratio");
+  if (dm && dr) dr->fail("give either 'damping' (6x6) or 'damping_ratio', not both");
+  if (dm) {
+    s.damping = read_mat6(*dm, kDampingBlocks);
+    check_sym_psd(*dm, s.damping, "damping matrix");
+  }
+  if (dr) s.damping_ratio = read_nonnegative(*dr, u::kDimensionless);
+  if (auto v = m.get("preload")) s.preload = read_choice(*v, {"station", "rack", "none"});
+  return s;
+}
+
+DisturberSpec read_disturber(const Ctx& c, const Bodies& bodies, std::set<std::string>& names) {
+  MapView m(c, {"name", "body", "position", "axis", "speed", "imbalance_mass", "eccentricity", "rotor_mass",
+                "rotor_radius", "axial_inertia", "transverse_inertia", "phase", "model"});
+  DisturberSpec d;
+  d.name = unique_name(m, d.name, names, "disturber");
+  d.body = read_body(m, bodies, d.body);
+  if (auto v = m.get("position")) d.position = read_vec3(*v, u::kLength);
+  if (auto v = m.get("axis")) d.axis = read_axis(*v);
+  d.speed = read_angular_speed(m.require("speed", "rad/s, rpm, or Hz = revolutions per second"));
+  if (auto v = m.get("rotor_mass")) d.rotor_mass = read_nonnegative(*v, u::kMass);
+  if (auto v = m.get("rotor_radius")) d.rotor_radius = read_nonnegative(*v, u::kLength);
+  // Appendix C: m_p = 0.5 % of the rotor mass, e = 0.5 % of its radius.
+  if (auto v = m.get("imbalance_mass")) d.imbalance_mass = read_nonnegative(*v, u::kMass);
+  else if (m.has("rotor_mass")) d.imbalance_mass = 0.005 * d.rotor_mass;
+  else m.fail_missing("imbalance_mass", "or 'rotor_mass' for the Appendix C rule m_p = 0.5% of the rotor mass");
+  if (auto v = m.get("eccentricity")) d.eccentricity = read_nonnegative(*v, u::kLength);
+  else if (m.has("rotor_radius")) d.eccentricity = 0.005 * d.rotor_radius;
+  else m.fail_missing("eccentricity", "or 'rotor_radius' for the Appendix C rule e = 0.5% of the radius");
+  // Balanced rotor: a uniform disc unless given.
+  const double disc = d.rotor_mass * d.rotor_radius * d.rotor_radius;
+  d.axial_inertia = 0.5 * disc;
+  d.transverse_inertia = 0.25 * disc;
+  if (auto v = m.get("axial_inertia")) d.axial_inertia = read_nonnegative(*v, u::kInertia);
+  if (auto v = m.get("transverse_inertia")) d.transverse_inertia = read_nonnegative(*v, u::kInertia);
+  if (auto v = m.get("phase")) d.phase = read_scalar(*v, u::kAngle);
+  if (auto v = m.get("model")) d.model = read_choice(*v, {"body", "force"});
+  return d;
+}
+
+std::string read_kind(const MapView& m) {
+  const auto v = m.get("kind");
+  return v ? read_choice(*v, {"translation", "rotation"}) : "translation";
+}
+
+SineSpec read_sine(const Ctx& c) {
+  MapView m(c, {"kind", "axis", "amplitude", "frequency", "phase"});
+  SineSpec s;
+  s.kind = read_kind(m);
+  if (auto v = m.get("axis")) s.axis = read_axis(*v);
+  s.amplitude = read_scalar(m.require("amplitude"),
+                            s.kind == "rotation" ? u::kAngularAcceleration : u::kAcceleration);
+  s.frequency = read_nonnegative(m.require("frequency"), u::kFrequency);
+  if (auto v = m.get("phase")) s.phase = read_scalar(*v, u::kAngle);
+  return s;
+}
+
+RandomSpec read_random(const Ctx& c) {
+  MapView m(c, {"kind", "axis", "psd_frequency", "psd_value", "f_min", "f_max", "components", "seed"});
+  RandomSpec r;
+  r.kind = read_kind(m);
+  if (auto v = m.get("axis")) r.axis = read_axis(*v);
+  const Ctx fc = m.require("psd_frequency"), vc = m.require("psd_value");
+  r.psd_frequency = read_list(fc, u::kFrequency);
+  r.psd_value = read_list(vc, r.kind == "rotation" ? u::kPsdAngAccel : u::kPsdAccel);
+  if (r.psd_frequency.empty()) fc.fail("needs at least one frequency");
+  if (r.psd_value.size() != r.psd_frequency.size())
+    vc.fail("has " + std::to_string(r.psd_value.size()) + " values for " + std::to_string(r.psd_frequency.size()) +
+            " frequencies");
+  for (size_t i = 0; i < r.psd_frequency.size(); ++i) {
+    if (r.psd_frequency[i] < 0) fc.fail("frequency " + std::to_string(i) + " is negative");
+    if (i > 0 && !(r.psd_frequency[i] > r.psd_frequency[i - 1]))
+      fc.fail("frequencies must increase strictly: entry " + std::to_string(i) + " (" + fmt(r.psd_frequency[i]) +
+              " Hz) is not above entry " + std::to_string(i - 1) + " (" + fmt(r.psd_frequency[i - 1]) + " Hz)");
+    if (r.psd_value[i] < 0) vc.fail("PSD value at entry " + std::to_string(i) + " is negative (" + fmt(r.psd_value[i]) + ")");
+  }
+  if (auto v = m.get("f_min")) r.f_min = read_nonnegative(*v, u::kFrequency);
+  if (auto v = m.get("f_max")) r.f_max = read_positive(*v, u::kFrequency);
+  if (!(r.f_max > r.f_min))
+    c.fail_key(m.has("f_max") ? "f_max" : "f_min", "f_max (" + fmt(r.f_max) + " Hz) must exceed f_min (" + fmt(r.f_min) + " Hz)");
+  if (auto v = m.get("components")) r.components = static_cast<int>(read_int(*v, 1, 1000000));
+  if (auto v = m.get("seed")) r.seed = static_cast<unsigned>(read_int(*v, 0, 4294967295L));
+  return r;
+}
+
+std::string folder_join(const std::string& dir, const std::string& file) {
+  if (file.empty() || file[0] == '/' || dir.empty()) return file;
+  return dir + "/" + file;
+}
+
+CsvSeriesSpec read_csv_spec(const Ctx& c) {
+  MapView m(c, {"file", "time_column", "columns", "unit"});
+  CsvSeriesSpec s;
+  const Ctx fc = m.require("file");
+  s.file = folder_join(c.source().dir, read_string(fc));
+  if (auto v = m.get("time_column")) s.time_column = read_string(*v);
+  const Ctx cc = m.require("columns", "the three acceleration columns x, y, z");
+  for (const auto& e : read_seq(cc)) s.columns.push_back(read_string(e));
+  if (s.columns.size() != 3) cc.fail("expected 3 column names (x, y, z), got " + std::to_string(s.columns.size()));
+  if (auto v = m.get("unit")) {
+    try {
+      s.scale = u::unit_factor(read_string(*v), u::kAcceleration);
+    } catch (const std::invalid_argument& e) {
+      v->fail(e.what());
+    }
+  }
+  load_csv(s, fc);
+  return s;
+}
+
+void read_station_motion(const Ctx& c, StationMotionSpec& s) {
+  MapView m(c, {"sines", "random", "csv"});
+  if (auto v = m.get("sines"))
+    for (const auto& e : read_seq(*v)) s.sines.push_back(read_sine(e));
+  if (auto v = m.get("random"))
+    for (const auto& e : read_seq(*v)) s.random.push_back(read_random(e));
+  if (auto v = m.get("csv")) s.csv = read_csv_spec(*v);
+}
+
+PointForceSpec read_force(const Ctx& c, const Bodies& bodies, std::set<std::string>& names) {
+  MapView m(c, {"name", "body", "point", "direction", "shape", "amplitude", "frequency", "phase", "start", "duration"});
+  PointForceSpec f;
+  f.name = unique_name(m, f.name, names, "force");
+  f.body = read_body(m, bodies, f.body);
+  if (auto v = m.get("point")) f.point = read_vec3(*v, u::kLength);
+  if (auto v = m.get("direction")) f.direction = read_axis(*v);
+  if (auto v = m.get("shape")) f.shape = read_choice(*v, {"sine", "step", "impulse"});
+  f.amplitude = read_scalar(m.require("amplitude"), f.shape == "impulse" ? u::kImpulse : u::kForce);
+  if (auto v = m.get("frequency")) f.frequency = read_nonnegative(*v, u::kFrequency);
+  else if (f.shape == "sine") m.fail_missing("frequency", "a sine force needs one");
+  if (auto v = m.get("phase")) f.phase = read_scalar(*v, u::kAngle);
+  if (auto v = m.get("start")) f.start = read_nonnegative(*v, u::kTime);
+  if (auto v = m.get("duration")) f.duration = read_positive(*v, u::kTime);
+  return f;
+}
+
+void read_disturbances(const Ctx& c, Scenario& s, const Bodies& bodies) {
+  MapView m(c, {"station", "forces"});
+  if (auto v = m.get("station")) read_station_motion(*v, s.station_motion);
+  std::set<std::string> names;
+  if (auto v = m.get("forces"))
+    for (const auto& e : read_seq(*v)) s.forces.push_back(read_force(e, bodies, names));
+}
+
+PointSpec read_point(const Ctx& c, const Bodies& bodies, std::set<std::string>& names) {
+  MapView m(c, {"name", "body", "position"});
+  PointSpec p;
+  p.name = read_name(m.require("name"));
+  if (!names.insert(p.name).second) m.require("name").fail("duplicate point name '" + p.name + "'");
+  p.body = read_body(m, bodies, p.body);
+  if (auto v = m.get("position")) p.position = read_vec3(*v, u::kLength);
+  return p;
+}
+
+std::string stem(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  const size_t dot = base.find_last_of('.');
+  return dot == std::string::npos || dot == 0 ? base : base.substr(0, dot);
+}
+
+}  // namespace
+
+Scenario build_scenario(const Ctx& root) {
+  MapView m(root, {"name", "description", "duration", "orbit", "terms", "integrator", "output", "station", "racks",
+                   "umbilicals", "disturbers", "disturbances", "points"});
+  Scenario s;
+  s.name = stem(root.source().file);
+  if (auto v = m.get("name")) s.name = read_string(*v);
+  if (auto v = m.get("description")) s.description = read_string(*v);
+  if (auto v = m.get("duration")) s.duration = read_positive(*v, u::kTime);
+  read_orbit(m.require("orbit"), s.orbit);
+  if (auto v = m.get("terms")) read_terms(*v, s.terms);
+  if (auto v = m.get("integrator")) read_integrator(*v, s.integrator);
+  if (auto v = m.get("output")) read_output(*v, s.output);
+  if (auto v = m.get("station")) read_station(*v, s.station);
+
+  const Ctx rc = m.require("racks", "a list with at least one rack");
+  std::set<std::string> names;
+  for (const auto& e : read_seq(rc)) s.racks.push_back(read_rack(e, names));
+  if (s.racks.empty()) rc.fail("needs at least one rack");
+  Bodies bodies;
+  for (const auto& r : s.racks) bodies.racks.push_back(r.name);
+
+  names.clear();
+  if (auto v = m.get("umbilicals"))
+    for (const auto& e : read_seq(*v)) s.umbilicals.push_back(read_umbilical(e, bodies, names));
+  names.clear();
+  if (auto v = m.get("disturbers"))
+    for (const auto& e : read_seq(*v)) s.disturbers.push_back(read_disturber(e, bodies, names));
+  if (auto v = m.get("disturbances")) read_disturbances(*v, s, bodies);
+  names.clear();
+  if (auto v = m.get("points"))
+    for (const auto& e : read_seq(*v)) s.points.push_back(read_point(e, bodies, names));
+  return s;
+}
+
+}  // namespace scen
+
+Scenario load_scenario_text(const std::string& text, const std::string& name_for_messages,
+                            const std::vector<std::string>& overrides) {
+  scen::Source src;
+  src.file = name_for_messages;
+  const size_t slash = name_for_messages.find_last_of('/');
+  if (slash != std::string::npos) src.dir = name_for_messages.substr(0, slash == 0 ? 1 : slash);
+  YAML::Node root = scen::parse_document(text, src);
+  scen::apply_overrides(root, overrides, src);
+  Scenario s = scen::build_scenario(scen::Ctx(root, "", &src));
+  s.source_file = name_for_messages;
+  s.source_text = text;
+  s.overrides = overrides;
+  return s;
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "", "cannot open scenario file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return load_scenario_text(ss.str(), path, overrides);
+}
+
+}  // namespace arisim

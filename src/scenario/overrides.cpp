@@ -1,0 +1,134 @@
+// YAML document parsing and --set overrides ("racks[0].mass=30 slug").
+#include <cctype>
+
+#include "arisim/error.hpp"
+#include "loader_parts.hpp"
+
+namespace arisim::scen {
+namespace {
+
+struct Segment {
+  std::string key;  // empty for an index
+  long index = -1;
+};
+
+[[noreturn]] void bad_override(const std::string& spec, const std::string& path, const std::string& reason) {
+  throw InputError("", 0, path.empty() ? "--set" : path, reason + " (in --set '" + spec + "')");
+}
+
+std::vector<Segment> split_path(const std::string& path, const std::string& spec) {
+  std::vector<Segment> segs;
+  size_t i = 0;
+  while (i < path.size()) {
+    size_t start = i;
+    while (i < path.size() && (std::isalnum(static_cast<unsigned char>(path[i])) || path[i] == '_')) ++i;
+    if (i == start) bad_override(spec, path, "bad key path '" + path + "'");
+    segs.push_back({path.substr(start, i - start), -1});
+    while (i < path.size() && path[i] == '[') {
+      const size_t close = path.find(']', i);
+      const std::string digits = close == std::string::npos ? "" : path.substr(i + 1, close - i - 1);
+      if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
+        bad_override(spec, path, "bad index in key path '" + path + "'");
+      segs.push_back({"", std::stol(digits)});
+      i = close + 1;
+    }
+    if (i < path.size()) {
+      if (path[i] != '.' || i + 1 == path.size()) bad_override(spec, path, "bad key path '" + path + "'");
+      ++i;
+    }
+  }
+  if (segs.empty()) bad_override(spec, path, "empty key path");
+  return segs;
+}
+
+// Keys that exclude each other: setting one by --set removes the others.
+std::vector<std::string> exclusive_with(const std::string& key) {
+  if (key == "altitude") return {"semi_major_axis"};
+  if (key == "semi_major_axis") return {"altitude"};
+  if (key == "stiffness") return {"k_translation", "k_rotation"};
+  if (key == "k_translation" || key == "k_rotation") return {"stiffness"};
+  if (key == "damping") return {"damping_ratio"};
+  if (key == "damping_ratio") return {"damping"};
+  return {};
+}
+
+std::string prefix_path(const std::vector<Segment>& segs, size_t n) {
+  std::string p;
+  for (size_t i = 0; i < n; ++i)
+    p += segs[i].index >= 0 ? "[" + std::to_string(segs[i].index) + "]" : (p.empty() ? "" : ".") + segs[i].key;
+  return p;
+}
+
+// Recursion (not Node assignment, which would alias nodes in yaml-cpp).
+void set_at(YAML::Node node, const std::vector<Segment>& segs, size_t i, const YAML::Node& value,
+            const std::string& spec) {
+  const Segment& s = segs[i];
+  const bool last = i + 1 == segs.size();
+  const std::string here = prefix_path(segs, i + 1);
+  if (s.index >= 0) {
+    if (!node.IsSequence()) bad_override(spec, here, "'" + prefix_path(segs, i) + "' is not a list");
+    if (static_cast<size_t>(s.index) >= node.size())
+      bad_override(spec, here, "index " + std::to_string(s.index) + " out of range ('" + prefix_path(segs, i) +
+                                   "' has " + std::to_string(node.size()) + " entries)");
+    if (last) {
+      node[static_cast<size_t>(s.index)] = value;
+      return;
+    }
+    set_at(node[static_cast<size_t>(s.index)], segs, i + 1, value, spec);
+    return;
+  }
+  if (!node.IsMap() && !node.IsNull())
+    bad_override(spec, here, "'" + prefix_path(segs, i) + "' is not a mapping");
+  if (last) {
+    if (node.IsMap())
+      for (const auto& other : exclusive_with(s.key)) node.remove(other);
+    node[s.key] = value;
+    return;
+  }
+  const YAML::Node existing = node.IsMap() ? static_cast<const YAML::Node&>(node)[s.key] : YAML::Node();
+  if (!existing.IsDefined() || existing.IsNull()) node[s.key] = YAML::Node(YAML::NodeType::Map);
+  set_at(node[s.key], segs, i + 1, value, spec);
+}
+
+YAML::Node parse_value(const std::string& text, const std::string& spec, const std::string& path) {
+  if (text.find_first_not_of(" \t") == std::string::npos) return YAML::Node(std::string());
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    bad_override(spec, path, "value is not valid YAML: " + e.msg);
+  }
+}
+
+}  // namespace
+
+YAML::Node parse_document(const std::string& text, const Source& src) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(src.file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid YAML: " + e.msg);
+  }
+  if (docs.empty() || docs[0].IsNull())
+    throw InputError(src.file, 0, "", "the scenario file is empty (no YAML document)");
+  if (docs.size() > 1) {
+    const int line = docs[1].Mark().line >= 0 ? docs[1].Mark().line + 1 : 0;
+    throw InputError(src.file, line, "", "more than one YAML document ('---'); a scenario is one document");
+  }
+  if (!docs[0].IsMap()) throw InputError(src.file, docs[0].Mark().line + 1, "", "the top level must be a mapping of keys");
+  return docs[0];
+}
+
+void apply_overrides(YAML::Node root, const std::vector<std::string>& overrides, Source& src) {
+  for (const auto& spec : overrides) {
+    const size_t eq = spec.find('=');
+    if (eq == std::string::npos) bad_override(spec, "", "expected KEY=VALUE");
+    std::string path = spec.substr(0, eq);
+    while (!path.empty() && std::isspace(static_cast<unsigned char>(path.back()))) path.pop_back();
+    while (!path.empty() && std::isspace(static_cast<unsigned char>(path.front()))) path.erase(0, 1);
+    const auto segs = split_path(path, spec);
+    set_at(root, segs, 0, parse_value(spec.substr(eq + 1), spec, path), spec);
+    src.overrides.emplace_back(prefix_path(segs, segs.size()), spec);
+  }
+}
+
+}  // namespace arisim::scen

@@ -1,0 +1,118 @@
+// scenario_summary: a few lines per section for humans, SI with the thesis's
+// English units alongside where they help, and derived numbers (orbit period,
+// disturber force amplitude m_p e W^2 and its frequency).
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <sstream>
+
+#include "arisim/scenario/loader.hpp"
+
+namespace arisim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kSlug = 14.593902937206364;
+constexpr double kFt = 0.3048;
+
+std::string g(double v, int prec = 6) {
+  std::ostringstream os;
+  os.precision(prec);
+  os << v;
+  return os.str();
+}
+
+std::string v3(const Vec3& v, double scale = 1.0) {
+  return "[" + g(v.x() / scale) + ", " + g(v.y() / scale) + ", " + g(v.z() / scale) + "]";
+}
+
+std::string deg(const Vec3& v) { return v3(v, kPi / 180.0) + " deg"; }
+
+void orbit_line(std::ostream& os, const OrbitSpec& o) {
+  const double n = std::sqrt(o.mu / std::pow(o.semi_major_axis, 3));
+  os << "  orbit: a = " << g(o.semi_major_axis / 1e3, 7) << " km (altitude "
+     << g((o.semi_major_axis - o.earth_radius) / 1e3) << " km), e = " << g(o.eccentricity)
+     << ", mean motion " << g(n, 4) << " rad/s, period " << g(2 * kPi / n, 6) << " s\n";
+}
+
+void terms_line(std::ostream& os, const TermSwitches& t) {
+  const std::pair<const char*, bool> all[] = {
+      {"tidal_gravity", t.tidal_gravity}, {"centripetal", t.centripetal}, {"coriolis", t.coriolis},
+      {"tangential", t.tangential}, {"gravity_gradient_torque", t.gravity_gradient_torque},
+      {"gravity_gradient_force", t.gravity_gradient_force}, {"rotational_coupling", t.rotational_coupling},
+      {"external_forces", t.external_forces}};
+  std::string off;
+  for (const auto& [name, on] : all)
+    if (!on) off += std::string(off.empty() ? "" : ", ") + name;
+  os << "  terms: " << (off.empty() ? "all on" : "off: " + off) << "\n";
+}
+
+void station_lines(std::ostream& os, const StationSpec& s) {
+  os << "  station: " << s.mode << ", mass " << g(s.mass) << " kg, inertia diag "
+     << v3(s.inertia.diagonal()) << " kg m^2, attitude (TEA) " << deg(s.attitude) << "\n";
+  if (s.mode == "free")
+    os << "    attitude control kp " << v3(s.attitude_kp) << " N m/rad, kd " << v3(s.attitude_kd) << " N m s/rad\n";
+}
+
+void rack_lines(std::ostream& os, const RackSpec& r) {
+  Eigen::SelfAdjointEigenSolver<Mat3> es(r.inertia);
+  os << "  rack '" << r.name << "': mass " << g(r.mass) << " kg (" << g(r.mass / kSlug) << " slug), position "
+     << v3(r.position) << " m, principal moments " << v3(es.eigenvalues()) << " kg m^2\n";
+  if (r.initial_velocity.norm() > 0) os << "    initial velocity " << v3(r.initial_velocity) << " m/s\n";
+}
+
+void umbilical_lines(std::ostream& os, const UmbilicalSpec& u) {
+  os << "  umbilical '" << u.name << "' -> rack '" << u.rack << "': point " << v3(u.point) << " m ("
+     << v3(u.point, kFt) << " ft), K diag " << v3(u.stiffness.diagonal().head<3>()) << " N/m, "
+     << v3(u.stiffness.diagonal().tail<3>()) << " N m/rad; damping "
+     << (u.damping_ratio ? "modal zeta " + g(*u.damping_ratio) : "matrix") << ", preload " << u.preload << "\n";
+}
+
+void disturber_lines(std::ostream& os, const DisturberSpec& d) {
+  const double f = d.imbalance_mass * d.eccentricity * d.speed * d.speed;
+  os << "  disturber '" << d.name << "' on " << d.body << " at " << v3(d.position) << " m, axis " << v3(d.axis)
+     << ": speed " << g(d.speed) << " rad/s = " << g(d.speed * 60 / (2 * kPi)) << " rpm = "
+     << g(d.speed / (2 * kPi)) << " rev/s (a speed in Hz is read as rev/s)\n"
+     << "    imbalance m_p = " << g(d.imbalance_mass) << " kg at e = " << g(d.eccentricity)
+     << " m -> force m_p e W^2 = " << g(f) << " N at " << g(d.speed / (2 * kPi)) << " Hz; model " << d.model << "\n";
+}
+
+void motion_lines(std::ostream& os, const StationMotionSpec& m) {
+  for (const auto& s : m.sines)
+    os << "  station sine: " << s.kind << " along " << v3(s.axis) << ", amplitude " << g(s.amplitude)
+       << (s.kind == "rotation" ? " rad/s^2" : " m/s^2 (" + g(s.amplitude / kMicroG) + " ug)") << " at "
+       << g(s.frequency) << " Hz\n";
+  for (const auto& r : m.random)
+    os << "  station random: " << r.kind << " along " << v3(r.axis) << ", PSD at " << r.psd_frequency.size()
+       << " frequencies, " << g(r.f_min) << "-" << g(r.f_max) << " Hz, " << r.components << " components\n";
+  if (m.csv)
+    os << "  station csv: " << m.csv->file << ", " << m.csv->t.size() << " samples, t = " << g(m.csv->t.front())
+       << " .. " << g(m.csv->t.back()) << " s\n";
+}
+
+}  // namespace
+
+std::string scenario_summary(const Scenario& s) {
+  std::ostringstream os;
+  os << "scenario '" << s.name << "'" << (s.source_file.empty() ? "" : " (" + s.source_file + ")") << "\n";
+  if (!s.description.empty()) os << "  " << s.description << "\n";
+  for (const auto& o : s.overrides) os << "  --set " << o << "\n";
+  os << "  duration " << g(s.duration) << " s, output " << g(s.output.rate) << " Hz ("
+     << static_cast<long long>(std::floor(s.duration * s.output.rate + 1e-9)) + 1 << " samples), specific force "
+     << s.output.specific_force << "; integrator " << s.integrator.method << ", accuracy "
+     << g(s.integrator.accuracy) << ", max step " << g(s.integrator.max_step) << " s\n";
+  orbit_line(os, s.orbit);
+  terms_line(os, s.terms);
+  station_lines(os, s.station);
+  for (const auto& r : s.racks) rack_lines(os, r);
+  for (const auto& u : s.umbilicals) umbilical_lines(os, u);
+  for (const auto& d : s.disturbers) disturber_lines(os, d);
+  motion_lines(os, s.station_motion);
+  for (const auto& f : s.forces)
+    os << "  force '" << f.name << "' on " << f.body << ": " << f.shape << ", amplitude " << g(f.amplitude)
+       << (f.shape == "impulse" ? " N s" : " N") << " along " << v3(f.direction) << "\n";
+  for (const auto& p : s.points) os << "  point '" << p.name << "' on " << p.body << " at " << v3(p.position) << " m\n";
+  return os.str();
+}
+
+}  // namespace arisim

@@ -1,0 +1,107 @@
+#include "arisim/sim/outputs.hpp"
+
+#include "arisim/model/convert.hpp"
+
+namespace arisim {
+
+TermSwitches specific_force_terms(const Scenario& sc) {
+  if (sc.output.specific_force == "kinematic") return TermSwitches{};
+  return sc.terms;
+}
+
+BodySample sample_body(const OrbitalModel& m, int body, const SimTK::State& s, const FrameState& fs,
+                       const TermSwitches& on) {
+  const TermBody& b = m.bodies()[body].term;
+  const SimTK::Transform& X_GB = b.mobod.getBodyTransform(s);
+  const Mat3 R_GB = to_eigen(X_GB.R().asMat33());
+  const SimTK::Vec3 com(to_simtk(b.com_B));
+  BodySample o;
+  o.position = to_eigen(X_GB * com);
+  o.velocity = to_eigen(b.mobod.findStationVelocityInGround(s, com));
+  const Eigen::Quaterniond q(R_GB);
+  o.attitude << q.w(), q.x(), q.y(), q.z();
+  const Vec3 w_G = to_eigen(b.mobod.getBodyAngularVelocity(s));
+  o.angular_velocity = R_GB.transpose() * w_G;
+  const Vec3 a_rel = to_eigen(b.mobod.findStationAccelerationInGround(s, com));
+  Vec3 f = a_rel - orbital_acceleration(o.position, o.velocity, fs, on);
+  if (on.gravity_gradient_force) {
+    const Mat3 I = R_GB * b.inertia_B * R_GB.transpose();
+    f -= gravity_gradient_force(I, o.position, fs) / b.mass;
+  }
+  o.specific_force_cm = R_GB.transpose() * f;
+  Vec3 alpha = to_eigen(b.mobod.getBodyAngularAcceleration(s));
+  if (on.rotational_coupling) alpha += fs.omega_dot + fs.omega.cross(w_G);
+  o.angular_acceleration = R_GB.transpose() * alpha;
+  return o;
+}
+
+Vec3 point_specific_force(const OrbitalModel& m, int body, const Vec3& point_B, const SimTK::State& s,
+                          const FrameState& fs, const TermSwitches& on) {
+  const TermBody& b = m.bodies()[body].term;
+  const SimTK::Vec3 pt = to_simtk(point_B);
+  const Vec3 p = to_eigen(b.mobod.findStationLocationInGround(s, pt));
+  const Vec3 v = to_eigen(b.mobod.findStationVelocityInGround(s, pt));
+  const Vec3 a = to_eigen(b.mobod.findStationAccelerationInGround(s, pt));
+  const Mat3 R_GB = to_eigen(b.mobod.getBodyRotation(s).asMat33());
+  return R_GB.transpose() * (a - orbital_acceleration(p, v, fs, on));
+}
+
+OutputWriter::OutputWriter(const OrbitalModel& model, Recorder& rec)
+    : m_(model), rec_(rec), f_terms_(specific_force_terms(model.scenario())) {
+  time_id_ = rec_.add_series("/time", 1, "s", "", "simulation time since the start of the run");
+  const std::string fmode = model.scenario().output.specific_force;
+  for (size_t i = 0; i < m_.bodies().size(); ++i) {
+    const auto& b = m_.bodies()[i];
+    if (b.kind == "rotor") continue;
+    const std::string g = "/" + b.name;
+    BodyIds ids;
+    ids.body = static_cast<int>(i);
+    ids.pos = rec_.add_series(g + "/position", 3, "m", "LVLH", "CM position from the composite CM");
+    ids.vel = rec_.add_series(g + "/velocity", 3, "m/s", "LVLH", "CM velocity relative to LVLH");
+    ids.att = rec_.add_series(g + "/attitude", 4, "1", "LVLH->body",
+                              "quaternion w,x,y,z of the rotation taking body components to LVLH ones");
+    ids.w = rec_.add_series(g + "/angular_velocity", 3, "rad/s", "body", "angular velocity relative to LVLH");
+    ids.f = rec_.add_series(g + "/specific_force_cm", 3, "m/s^2", "body",
+                            "specific force at the CM (what an accelerometer reads), mode " + fmode);
+    ids.alpha = rec_.add_series(g + "/angular_acceleration", 3, "rad/s^2", "body", "inertial angular acceleration");
+    bodies_.push_back(ids);
+  }
+  for (const auto& p : model.scenario().points) {
+    const int bi = m_.body_index(p.body);
+    const int id = rec_.add_series("/points/" + p.name + "/specific_force", 3, "m/s^2", "body:" + p.body,
+                                   "specific force at the point (what an accelerometer reads), mode " + fmode);
+    rec_.set_attribute("/points/" + p.name, "position_body_m", std::to_string(p.position.x()) + "," +
+                                                                 std::to_string(p.position.y()) + "," +
+                                                                 std::to_string(p.position.z()));
+    points_.push_back({bi, id, p.position});
+  }
+  for (const auto& u : m_.umbilicals())
+    elements_.push_back(rec_.add_series("/elements/" + u.name + "/force_torque", 6, "N,N,N,N*m,N*m,N*m",
+                                        "umbilical F (station side, rack equilibrium axes)",
+                                        "wrench on the rack at the connection point [force; torque]"));
+}
+
+void OutputWriter::write(const SimTK::State& s) {
+  const double t = s.getTime();
+  const FrameState fs = m_.orbit().at(t);
+  rec_.append(time_id_, &t);
+  for (const auto& ids : bodies_) {
+    const BodySample o = sample_body(m_, ids.body, s, fs, f_terms_);
+    rec_.append(ids.pos, o.position.data());
+    rec_.append(ids.vel, o.velocity.data());
+    rec_.append(ids.att, o.attitude.data());
+    rec_.append(ids.w, o.angular_velocity.data());
+    rec_.append(ids.f, o.specific_force_cm.data());
+    rec_.append(ids.alpha, o.angular_acceleration.data());
+  }
+  for (const auto& p : points_) {
+    const Vec3 f = point_specific_force(m_, p.body, p.point, s, fs, f_terms_);
+    rec_.append(p.id, f.data());
+  }
+  for (size_t k = 0; k < elements_.size(); ++k) {
+    const Vec6 w = m_.umbilicals()[k].impl->read(s).wrench;
+    rec_.append(elements_[k], w.data());
+  }
+}
+
+}  // namespace arisim

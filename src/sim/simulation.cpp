@@ -1,0 +1,155 @@
+#include "arisim/sim/simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+
+#include "arisim/error.hpp"
+#include "arisim/integrate/dopri5.hpp"
+#include "arisim/scenario/loader.hpp"
+#include "arisim/sim/outputs.hpp"
+#include "arisim/version.hpp"
+
+namespace arisim {
+
+std::atomic<int> g_stop_signal{0};
+
+namespace {
+extern "C" void on_stop_signal(int sig) { g_stop_signal.store(sig); }
+}  // namespace
+
+void install_stop_signal_handlers() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+}
+
+Simulator::Simulator(const OrbitalModel& model) : m_(model) {
+  const auto& st = model.initial_state();
+  const auto& spec = model.scenario().integrator;
+  const int nq = st.getNQ(), nu = st.getNU();
+  atol_.assign(nq + nu, spec.accuracy * spec.length_scale);
+  // per mobilizer: rotational coordinates first, then translational (Free, Bushing, Pin)
+  for (const auto& b : model.bodies()) {
+    const auto& mb = b.term.mobod;
+    const int q0 = mb.getFirstQIndex(st), nqb = mb.getNumQ(st);
+    const int u0 = mb.getFirstUIndex(st), nub = mb.getNumU(st);
+    const int nrot = b.kind == "rotor" ? 1 : 3;
+    for (int j = 0; j < nqb; ++j)
+      atol_[q0 + j] = spec.accuracy * (j < nrot ? spec.angle_scale : spec.length_scale);
+    for (int j = 0; j < nub; ++j)
+      atol_[nq + u0 + j] = spec.accuracy * (j < nrot ? spec.angle_scale : spec.length_scale) / spec.time_scale;
+  }
+}
+
+void Simulator::check_finite(const SimTK::State& s) const {
+  for (const auto& b : m_.bodies()) {
+    const auto& mb = b.term.mobod;
+    bool ok = true;
+    for (int j = 0; j < mb.getNumQ(s); ++j) ok = ok && std::isfinite(mb.getOneQ(s, j));
+    for (int j = 0; j < mb.getNumU(s); ++j) ok = ok && std::isfinite(mb.getOneU(s, SimTK::MobilizerUIndex(j)));
+    if (!ok)
+      throw RunError("NaN or Inf in the state of body '" + b.name + "' at t = " + std::to_string(s.getTime()) + " s");
+  }
+}
+
+SimulationStats Simulator::run(double t_end, double dt_out, const std::function<void(const SimTK::State&)>& on_sample,
+                               const std::function<void(double)>& on_progress) {
+  const auto& spec = m_.scenario().integrator;
+  SimTK::State s = m_.initial_state();
+  const int ny = s.getNY();
+  auto rhs = [&](double t, const std::vector<double>& y, std::vector<double>& dy) {
+    SimTK::Vector& Y = s.updY();
+    for (int i = 0; i < ny; ++i) Y[i] = y[i];
+    s.setTime(t);
+    m_.realize_acceleration(s);
+    const SimTK::Vector& Yd = s.getYDot();
+    dy.resize(ny);
+    for (int i = 0; i < ny; ++i) dy[i] = Yd[i];
+  };
+  Dopri5 ode(rhs, atol_, spec.accuracy, spec.max_step);
+  std::vector<double> y(ny), yi(ny);
+  for (int i = 0; i < ny; ++i) y[i] = s.getY()[i];
+  ode.reset(0.0, y);
+  ode.set_limit(t_end);
+  SimulationStats st;
+  auto emit = [&](double t, const std::vector<double>& yv) {
+    SimTK::Vector& Y = s.updY();
+    for (int i = 0; i < ny; ++i) Y[i] = yv[i];
+    s.setTime(t);
+    m_.realize_acceleration(s);
+    check_finite(s);
+    on_sample(s);
+    ++st.samples;
+  };
+  const long n_out = static_cast<long>(std::floor(t_end / dt_out + 1e-9));
+  long k = 0;
+  emit(0.0, y);
+  ++k;
+  while (k <= n_out) {
+    if (g_stop_signal.load())
+      throw RunError("interrupted by signal " + std::to_string(g_stop_signal.load()) + " at t = " +
+                     std::to_string(ode.t()) + " s");
+    try {
+      ode.step();
+    } catch (const RunError& e) {
+      check_finite(s);
+      throw;
+    }
+    while (k <= n_out && k * dt_out <= ode.t() + 1e-12) {
+      ode.interpolate(k * dt_out, yi);
+      emit(k * dt_out, yi);
+      ++k;
+    }
+    if (on_progress) on_progress(ode.t());
+  }
+  st.steps = ode.steps();
+  st.rejected = ode.rejected();
+  st.evaluations = ode.evaluations();
+  st.t_end = ode.t();
+  return st;
+}
+
+RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  OrbitalModel model(sc);
+  RecorderInfo info;
+  info.program_version = kVersion;
+  info.git_commit = kGitCommit;
+  info.scenario_yaml = sc.source_text;
+  info.scenario_json = scenario_to_json(sc);
+  info.model = "full";
+  Recorder rec(opt.output_path, info, sc.output.chunk);
+  rec.set_attribute("/", "specific_force_mode", sc.output.specific_force);
+  rec.set_attribute("/", "equilibrium_residual", model.equilibrium().residual);
+  OutputWriter out(model, rec);
+  Simulator sim(model);
+  RunResult res;
+  int last_pct = -1;
+  auto progress = [&](double t) {
+    if (!opt.progress) return;
+    const int pct = static_cast<int>(100.0 * t / sc.duration);
+    if (pct != last_pct) {
+      last_pct = pct;
+      std::fprintf(stderr, "\r[%-50s] %3d%%  t = %.1f s", std::string(pct / 2, '#').c_str(), pct, t);
+      std::fflush(stderr);
+    }
+  };
+  try {
+    res.stats = sim.run(sc.duration, 1.0 / sc.output.rate, [&](const SimTK::State& s) { out.write(s); }, progress);
+  } catch (const std::exception& e) {
+    if (opt.progress) std::fprintf(stderr, "\n");
+    rec.finish(false, std::string("incomplete: ") + e.what());
+    throw;
+  }
+  if (opt.progress) std::fprintf(stderr, "\n");
+  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.complete = true;
+  res.status = "complete: " + std::to_string(res.stats.samples) + " samples, " + std::to_string(res.stats.steps) +
+               " steps";
+  rec.set_attribute("/", "integrator_steps", static_cast<double>(res.stats.steps));
+  rec.finish(true, res.status);
+  return res;
+}
+
+}  // namespace arisim

@@ -1,0 +1,43 @@
+# ctest sundials_exports: verify with `nm -D` that libarisim_sundials.so
+# neither exports nor imports any SUNDIALS C symbol (stack-notes trap 2).
+#   cmake -DNM=/usr/bin/nm -DLIB=build/lib/libarisim_sundials.so -P check_exports.cmake
+# Fails if the dynamic symbol table holds
+#   * any SUNDIALS-named symbol, defined or undefined (N_V*, Dense*, Band*,
+#     dense*, band*, CVode*, ARKStep*, ERKStep*, SUN*, ...), or
+#   * any defined C (unmangled) symbol at all: the library's interface is C++.
+if(NOT NM OR NOT LIB)
+  message(FATAL_ERROR "usage: cmake -DNM=<nm> -DLIB=<libarisim_sundials.so> -P check_exports.cmake")
+endif()
+execute_process(COMMAND ${NM} -D ${LIB} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${NM} -D ${LIB} failed (${rc})")
+endif()
+string(REPLACE "\n" ";" lines "${out}")
+set(bad "")
+set(n_defined 0)
+set(n_arisim 0)
+foreach(line ${lines})
+  if(line MATCHES "^[0-9a-fA-F ]* ([A-Za-z]) ([^ @]+)")
+    set(type "${CMAKE_MATCH_1}")
+    set(name "${CMAKE_MATCH_2}")
+    if(name MATCHES "^(N_V|Dense|Band|dense|band|denseGETRF|newDense|newBand|destroy|SUN|sun|CV|cv|ARK|ark|ERK|erk|MRI|mri|Butcher|sundials|SUNDIALS)")
+      list(APPEND bad "${line}")
+    elseif(NOT type STREQUAL "U" AND NOT type STREQUAL "w" AND NOT type STREQUAL "v")
+      math(EXPR n_defined "${n_defined} + 1")
+      if(NOT name MATCHES "^_Z")
+        list(APPEND bad "${line}")
+      elseif(name MATCHES "6arisim")
+        math(EXPR n_arisim "${n_arisim} + 1")
+      endif()
+    endif()
+  endif()
+endforeach()
+message(STATUS "${LIB}: ${n_defined} defined dynamic symbols, ${n_arisim} of them arisim::")
+if(bad)
+  string(REPLACE ";" "\n  " bad_s "${bad}")
+  message(FATAL_ERROR "forbidden dynamic symbols in ${LIB}:\n  ${bad_s}")
+endif()
+if(n_arisim EQUAL 0)
+  message(FATAL_ERROR "${LIB} exports no arisim:: symbol at all")
+endif()
+message(STATUS "OK: no SUNDIALS symbol exported or imported")

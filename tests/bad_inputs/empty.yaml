@@ -1,0 +1,1 @@
+# bad input: empty file (only the header comment)

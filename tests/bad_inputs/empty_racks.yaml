@@ -1,0 +1,5 @@
+# bad input: racks: [] (no rack)
+name: bad
+orbit:
+  altitude: 400 km
+racks: []

@@ -1,0 +1,4 @@
+# bad input: no racks section
+name: bad
+orbit:
+  altitude: 400 km

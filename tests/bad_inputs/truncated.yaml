@@ -1,0 +1,24 @@
+# bad input: truncated YAML: file ends inside a flow list
+name: bad
+duration: 10 s
+orbit:
+  altitude: 400 km
+  eccentricity: 0
+terms:
+  coriolis: true
+output:
+  rate: 100 Hz
+station:
+  mode: prescribed
+  mass: 4.0e5 kg
+  inertia: {diagonal: [1.02e8, 0.91e8, 1.64e8], unit: kg*m^2}
+racks:
+  - name: rack
+    mass: 54.916 slug
+    inertia:
+      value:
+        - [183, -0.0076831, 0.11565]
+        - [-0.0076831, 194.99, -7.1478]
+        - [0.11565, -7.1478, 81.279]
+      unit: slug*ft^2
+    position: [0 m, 3 m,

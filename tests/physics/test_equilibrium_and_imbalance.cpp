@@ -1,0 +1,72 @@
+// Equilibrium (nothing moves without a disturbance) and the rotating imbalance
+// force m_p e W^2 on a free rack.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "arisim/model/orbital_model.hpp"
+#include "arisim/sim/outputs.hpp"
+#include "arisim/sim/simulation.hpp"
+#include "fixtures.hpp"
+
+using namespace arisim;
+
+TEST(Equilibrium, BaselineRestsForAThousandSeconds) {
+  for (const char* mode : {"spring", "station", "rack"}) {
+    Scenario s = test::baseline();
+    s.umbilicals[0].preload = mode;
+    s.duration = 1000.0;
+    s.output.rate = 0.1;
+    OrbitalModel m(s);
+    EXPECT_LT(m.equilibrium().residual, 1e-15) << mode;
+    // the preload is a few mN (thesis: tidal + centripetal ~0.39 ug/m radial)
+    EXPECT_GT(m.equilibrium().preload[0].head<3>().norm(), 1e-4) << mode;
+    Simulator sim(m);
+    const int rack = m.body_index("rack");
+    const TermSwitches on = specific_force_terms(s);
+    Vec3 f0 = Vec3::Zero();
+    double worst = 0.0;
+    bool first = true;
+    sim.run(s.duration, 1.0 / s.output.rate, [&](const SimTK::State& st) {
+      const Vec3 f = sample_body(m, rack, st, m.orbit().at(st.getTime()), on).specific_force_cm;
+      if (first) f0 = f, first = false;
+      worst = std::max(worst, (f - f0).norm());
+    });
+    // 1e-6 micro-g
+    EXPECT_LT(worst, 1e-6 * kMicroG) << mode << ": specific force moved by " << worst / kMicroG << " ug";
+    EXPECT_GT(f0.norm(), 0.1 * kMicroG) << "a rack 3 m from the CM feels a quasi-steady specific force";
+  }
+}
+
+TEST(Imbalance, FreeRackCmAccelerationIsMpEOmega2OverM) {
+  Scenario s = test::baseline();
+  s.umbilicals.clear();
+  s.terms = TermSwitches{false, false, false, false, false, false, false, false};
+  DisturberSpec d;
+  d.name = "fan";
+  d.body = "rack";
+  d.position = Vec3::Zero();  // at the rack CM, so the rack's rotation cannot move the pin
+  d.axis = Vec3(0.3, -0.2, 1.0).normalized();
+  d.speed = 2 * M_PI * 10.0;
+  d.rotor_mass = 2.0;
+  d.imbalance_mass = 0.01;
+  d.eccentricity = 5e-4;
+  d.axial_inertia = 0.01;
+  d.transverse_inertia = 0.005;
+  s.disturbers.push_back(d);
+  s.duration = 1.0;
+  s.integrator.max_step = 1e-3;
+  OrbitalModel m(s);
+  Simulator sim(m);
+  const int rack = m.body_index("rack");
+  const double M = s.racks[0].mass + d.rotor_mass + d.imbalance_mass;
+  const double expect = d.imbalance_mass * d.eccentricity * d.speed * d.speed / M;
+  double lo = 1e300, hi = 0;
+  sim.run(s.duration, 1e-3, [&](const SimTK::State& st) {
+    const double a = sample_body(m, rack, st, m.orbit().at(st.getTime()), s.terms).specific_force_cm.norm();
+    lo = std::min(lo, a);
+    hi = std::max(hi, a);
+  });
+  EXPECT_NEAR(lo / expect, 1.0, 1e-6);
+  EXPECT_NEAR(hi / expect, 1.0, 1e-6);
+}
