@@ -45,7 +45,7 @@ umbilicals:
     k_rotation: [53.17 lbf*ft/rad, 109.27 lbf*ft/rad, 78.56 lbf*ft/rad]  # K_tor (Appendix B)
     point: [-0.363 ft, -0.342 ft, -2.42 ft]  # centroid d from the rack CM (Appendix B, Sec. 7.3)
     damping_ratio: 0.015    # zeta for every mode, C from the modes of M^-1 K (Appendix D)
-    preload: station        # springs pre-stretched against the quasi-steady loads (Sec. 4.1)
+    preload: spring         # springs pre-stretched against the quasi-steady loads (Sec. 4.1)
 
 disturbances:
   station:

@@ -43,7 +43,7 @@ umbilicals:
     k_rotation: [53.17 lbf*ft/rad, 109.27 lbf*ft/rad, 78.56 lbf*ft/rad]  # K_tor (Appendix B)
     point: [-0.363 ft, -0.342 ft, -2.42 ft]                             # centroid d (Appendix B)
     damping_ratio: 0.015    # Appendix D
-    preload: station
+    preload: spring
 
 disturbers:
   - name: fan

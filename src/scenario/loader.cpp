@@ -103,7 +103,7 @@ void read_terms(const Ctx& c, TermSwitches& t) {
 void read_integrator(const Ctx& c, IntegratorSpec& s) {
   MapView m(c, {"method", "accuracy", "length_scale", "angle_scale", "time_scale", "max_step"});
   if (auto v = m.get("method"))
-    s.method = read_choice(*v, {"dopri5", "rkm", "cpodes", "cvode_bdf", "cvode_adams", "arkode_erk"});
+    s.method = read_choice(*v, {"dopri5", "rkm", "cpodes", "cvode_bdf", "cvode_adams", "arkode_erk", "arkode_dirk", "arkode_imex"});
   if (auto v = m.get("accuracy")) {
     s.accuracy = read_positive(*v, u::kDimensionless);
     if (s.accuracy >= 1) v->fail("accuracy is a relative tolerance and must be < 1, got " + fmt(s.accuracy));
@@ -210,7 +210,7 @@ UmbilicalSpec read_umbilical(const Ctx& c, const Bodies& bodies, std::set<std::s
     check_sym_psd(*dm, s.damping, "damping matrix");
   }
   if (dr) s.damping_ratio = read_nonnegative(*dr, u::kDimensionless);
-  if (auto v = m.get("preload")) s.preload = read_choice(*v, {"station", "rack", "none"});
+  if (auto v = m.get("preload")) s.preload = read_choice(*v, {"spring", "station", "rack", "none"});
   return s;
 }
 

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <memory>
 
 #include "arisim/error.hpp"
 #include "arisim/integrate/dopri5.hpp"
+#include "arisim/integrate/ode_solver.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/outputs.hpp"
 #include "arisim/version.hpp"
@@ -58,55 +60,120 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
   const auto& spec = m_.scenario().integrator;
   SimTK::State s = m_.initial_state();
   const int ny = s.getNY();
-  auto rhs = [&](double t, const std::vector<double>& y, std::vector<double>& dy) {
+  auto load = [&](double t, const double* y) {
     SimTK::Vector& Y = s.updY();
     for (int i = 0; i < ny; ++i) Y[i] = y[i];
     s.setTime(t);
     m_.realize_acceleration(s);
+  };
+  auto rhs = [&](double t, const double* y, double* dy) {
+    load(t, y);
     const SimTK::Vector& Yd = s.getYDot();
-    dy.resize(ny);
     for (int i = 0; i < ny; ++i) dy[i] = Yd[i];
   };
-  Dopri5 ode(rhs, atol_, spec.accuracy, spec.max_step);
   std::vector<double> y(ny), yi(ny);
   for (int i = 0; i < ny; ++i) y[i] = s.getY()[i];
-  ode.reset(0.0, y);
-  ode.set_limit(t_end);
   SimulationStats st;
   auto emit = [&](double t, const std::vector<double>& yv) {
-    SimTK::Vector& Y = s.updY();
-    for (int i = 0; i < ny; ++i) Y[i] = yv[i];
-    s.setTime(t);
-    m_.realize_acceleration(s);
+    load(t, yv.data());
     check_finite(s);
     on_sample(s);
     ++st.samples;
   };
-  const long n_out = static_cast<long>(std::floor(t_end / dt_out + 1e-9));
-  long k = 0;
-  emit(0.0, y);
-  ++k;
-  while (k <= n_out) {
+  auto check_signal = [&](double t) {
     if (g_stop_signal.load())
       throw RunError("interrupted by signal " + std::to_string(g_stop_signal.load()) + " at t = " +
-                     std::to_string(ode.t()) + " s");
-    try {
-      ode.step();
-    } catch (const RunError& e) {
-      check_finite(s);
-      throw;
+                     std::to_string(t) + " s");
+  };
+  const long n_out = static_cast<long>(std::floor(t_end / dt_out + 1e-9));
+  emit(0.0, y);
+  if (spec.method == "dopri5") {
+    Dopri5 ode([&](double t, const std::vector<double>& yy, std::vector<double>& dy) {
+      dy.resize(ny);
+      rhs(t, yy.data(), dy.data());
+    }, atol_, spec.accuracy, spec.max_step);
+    ode.reset(0.0, y);
+    ode.set_limit(t_end);
+    long k = 1;
+    while (k <= n_out) {
+      check_signal(ode.t());
+      try {
+        ode.step();
+      } catch (const RunError&) {
+        check_finite(s);
+        throw;
+      }
+      while (k <= n_out && k * dt_out <= ode.t() + 1e-12) {
+        ode.interpolate(k * dt_out, yi);
+        emit(k * dt_out, yi);
+        ++k;
+      }
+      if (on_progress) on_progress(ode.t());
     }
-    while (k <= n_out && k * dt_out <= ode.t() + 1e-12) {
-      ode.interpolate(k * dt_out, yi);
+    st.steps = ode.steps();
+    st.rejected = ode.rejected();
+    st.evaluations = ode.evaluations();
+    st.t_end = ode.t();
+    return st;
+  }
+  if (spec.method == "rkm" || spec.method == "cpodes") {
+    // Simbody's own integrators (its error weights, not ours: see docs/performance.md)
+    std::unique_ptr<SimTK::Integrator> integ;
+    if (spec.method == "rkm") integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(m_.system());
+    else integ = std::make_unique<SimTK::CPodesIntegrator>(m_.system(), SimTK::CPodes::BDF, SimTK::CPodes::Newton);
+    integ->setAccuracy(spec.accuracy);
+    integ->setMaximumStepSize(spec.max_step);
+    integ->setInternalStepLimit(100000000);
+    SimTK::TimeStepper ts(m_.system(), *integ);
+    ts.initialize(m_.initial_state());
+    for (long k = 1; k <= n_out; ++k) {
+      check_signal(ts.getTime());
+      try {
+        ts.stepTo(k * dt_out);
+      } catch (const std::exception& e) {
+        throw RunError(std::string("Simbody integrator failed: ") + e.what());
+      }
+      for (int i = 0; i < ny; ++i) yi[i] = ts.getState().getY()[i];
       emit(k * dt_out, yi);
-      ++k;
+      if (on_progress) on_progress(ts.getTime());
     }
-    if (on_progress) on_progress(ode.t());
+    st.steps = integ->getNumStepsTaken();
+    st.evaluations = integ->getNumRealizations();
+    st.t_end = ts.getTime();
+    return st;
+  }
+  // SUNDIALS (CVODE / ARKODE), isolated in libarisim_sundials
+  OdeProblem prob;
+  prob.n = ny;
+  prob.rhs = [&](double t, const double* yy, double* dy) {
+    rhs(t, yy, dy);
+    for (int i = 0; i < ny; ++i)
+      if (!std::isfinite(dy[i])) return 1;  // recoverable: the solver retries with a smaller step
+    return 0;
+  };
+  prob.atol = atol_;
+  prob.rtol = spec.accuracy;
+  prob.max_step = spec.max_step;
+  OdeMethod method;
+  try {
+    method = ode_method_from_name(spec.method);
+  } catch (const std::exception& e) {
+    throw InputError(m_.scenario().source_file, 0, "integrator.method", e.what());
+  }
+  OdeSolver ode(method, prob, 0.0, y.data());
+  for (long k = 1; k <= n_out; ++k) {
+    check_signal(ode.time());
+    try {
+      ode.advance(k * dt_out, yi.data());
+    } catch (const std::runtime_error& e) {
+      throw RunError(std::string("integrator failed: ") + e.what());
+    }
+    emit(k * dt_out, yi);
+    if (on_progress) on_progress(ode.time());
   }
   st.steps = ode.steps();
-  st.rejected = ode.rejected();
-  st.evaluations = ode.evaluations();
-  st.t_end = ode.t();
+  st.evaluations = ode.rhs_evals();
+  st.t_end = ode.time();
   return st;
 }
 

@@ -45,7 +45,7 @@ void expect_baseline_umbilical(const Scenario& s) {
   EXPECT_NEAR(u.point.z(), -2.42 * kFt, 1e-15);
   ASSERT_TRUE(u.damping_ratio.has_value());
   EXPECT_DOUBLE_EQ(*u.damping_ratio, 0.015);
-  EXPECT_EQ(u.preload, "station");
+  EXPECT_EQ(u.preload, "spring");
 }
 
 }  // namespace

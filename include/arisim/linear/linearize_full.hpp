@@ -1,0 +1,183 @@
+// Linearisation of the full nonlinear Simbody model (model/orbital_model.hpp)
+// about its equilibrium, as an LTI StateSpace with the same input and output
+// names as the thesis model (linear/thesis_model.hpp), so that the two can be
+// compared pair by pair with linear/freqresp.hpp.  Equations and conventions:
+// docs/linear-model.md, section "Full-model linearisation".
+//
+// What is linearised
+//   The scenario is first reduced to its time-invariant plant
+//   (linearization_scenario): station sines / PSD / CSV motion, point forces and
+//   "force"-model disturbers are removed, rotor ("body") disturbers are kept as
+//   balanced rotors (imbalance mass 0, so the plant does not change with the
+//   rotor phase), initial offsets are zeroed; a free station is made prescribed
+//   when FullLinearOptions::prescribe_free_station (the default).  The
+//   OrbitalModel built from it solves the equilibrium; the state is linearised
+//   there at t = 0.
+//
+// States (SI), in this order
+//   x  (n_mech = 6 per free body: every rack, then a free station)
+//      [dr (3, CM translation, equilibrium axes); dth (3, the Free mobilizer's
+//      1-2-3 angles = small rotation vector)] per body
+//   x' (n_mech) [v (3); w (3)]: the Free mobilizer's u reordered translation
+//      first (u = [w; v] in the inboard = equilibrium axes)
+//   y, y' (6 + 6, prescribed station only): the station Bushing's q =
+//      [translation of the station CM (station axes); 1-2-3 angles] reordered
+//      translation first, and its qdot.  The station acceleration input is
+//      integrated twice (y'' = Ty u), as in the thesis model's augmented form.
+//   A column of A and C is a central difference of [qdot; udot] and of the
+//   outputs in one state (perturbing the State directly and realizing without
+//   re-prescribing the station), with steps length_step [m], angle_step [rad],
+//   velocity_step [m/s], rate_step [rad/s], each times step_scale.
+//
+// Inputs (input_names(), SI)
+//   station.accel.x|y|z     prescribed station: y''_tr += a (station axes), the
+//                           whole station translating.  Free station: force
+//                           m_s a at its CM (what the model's Control applies).
+//   station.angaccel.x|y|z  prescribed: station rotation about the umbilical
+//                           centroid c of the rack (like the thesis):
+//                           y''_rot += alpha, y''_tr += [r_c x] alpha with r_c the
+//                           centroid from the station CM (station axes).  Free
+//                           station: torque I_s alpha.
+//   rack.force.x|y|z        force in rack axes at force_point (rack axes from
+//                           the CM); B and D from SimbodyMatterSubsystem::
+//                           calcAcceleration with that body force alone (exact:
+//                           the accelerations are linear in applied forces).
+// Outputs (output_names(), SI), computed by full_outputs()
+//   rack.accel.x|y|z     specific force at the rack CM, rack axes (the formula
+//                        of sim/outputs.hpp sample_body, with
+//                        output.specific_force's term set; a test checks they agree)
+//   rack.angaccel.x|y|z  inertial angular acceleration, rack axes (sample_body)
+//   rack.pos.x|y|z       rack CM relative to the station-fixed point that
+//                        coincides with it at equilibrium, rack axes [m]
+//   rack.rot.x|y|z       rotation vector of the rack relative to the station [rad]
+#pragma once
+
+#include <Simbody.h>
+
+#include "arisim/linear/freqresp.hpp"
+#include "arisim/linear/thesis_model.hpp"
+#include "arisim/model/orbital_model.hpp"
+#include "arisim/scenario/scenario.hpp"
+
+#include <Eigen/Dense>
+
+#include <functional>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace arisim::linear {
+
+struct FullLinearOptions {
+  int rack_index = 0;                    // the rack of the rack.* inputs and outputs
+  std::optional<Vec3> force_point;       // rack.force point, rack axes [m]; unset: as the thesis model
+  std::optional<Vec3> angaccel_center;   // station.angaccel centre, rack axes [m]; unset: umbilical centroid
+  bool prescribe_free_station = true;    // linearise a free station as prescribed (freqresp)
+  double length_step = 1e-6;             // [m]
+  double angle_step = 1e-6;              // [rad]
+  double velocity_step = 1e-6;           // [m/s]
+  double rate_step = 1e-6;               // [rad/s]
+  double step_scale = 1.0;               // multiplies every step (accuracy checks)
+};
+
+struct FullLinearModel {
+  StateSpace ss;                     // A, B, C, D as described above
+  int n_mech = 0;                    // 6 per free body; states [0, 2 n_mech) are [x; x']
+  bool station_states = false;       // states [2 n_mech, 2 n_mech + 12) are [y; y']
+  std::vector<std::string> dofs;     // n_mech names, "rack.x" ... "rack.rx"
+  std::string rack;                  // the rack of the rack.* signals
+  int rack_body = -1;                // its index in OrbitalModel::bodies()
+  Vec3 force_point = Vec3::Zero();
+  Vec3 angaccel_center = Vec3::Zero();
+  bool station_was_free = false;     // the scenario's station is free
+  bool station_prescribed_for_analysis = false;  // ... and was prescribed here
+  double equilibrium_residual = 0.0; // largest |udot| at the linearisation point
+  std::vector<std::string> notes;    // what was changed for the analysis (for the CLI to print)
+  Scenario scenario;                 // the scenario that was linearised
+};
+
+// The time-invariant plant of a scenario (see the header comment); `notes`
+// receives one line per change.
+Scenario linearization_scenario(const Scenario& sc, bool prescribe_free_station,
+                                std::vector<std::string>* notes = nullptr);
+
+// Builds the OrbitalModel of linearization_scenario(sc) and linearises it.
+// Throws InputError on a bad rack index.
+FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt = {});
+
+// The 12 outputs (output_names() order) of a state realized through Acceleration.
+// rack_body indexes m.bodies(); the reference pose is the mobilizers' inboard
+// frames (the equilibrium), so initial offsets do not shift it.
+Eigen::VectorXd full_outputs(const OrbitalModel& m, int rack_body, const SimTK::State& s);
+
+// Modes of the linearised mechanical block (the [y; y'] integrators excluded):
+//   undamped_hz   sqrt(eig(Kbar)) / 2 pi, Kbar = -A_xv A_vx (= M^-1 K: the
+//                 stiffness part, orbital stiffness included); negative
+//                 eigenvalue -> -sqrt(|.|)/2 pi
+//   damped_hz     |Im lambda| / 2 pi of eig([A_xx A_xv; A_vx A_vv]), one per pair
+//   damping_ratio -Re lambda / |lambda| (real pairs: as linear/modes.hpp)
+//   shapes        eigenvectors of Kbar (n_mech components, dofs order), unit max
+//                 abs, largest component positive.  Each list sorted by frequency.
+struct FullModalResult {
+  std::vector<double> undamped_hz, damped_hz, damping_ratio;
+  std::vector<Eigen::VectorXd> shapes;
+  std::vector<std::string> dofs;
+};
+FullModalResult full_modes(const FullLinearModel& m);
+// {"undamped_hz": [...], "damped_hz": [...], "damping_ratio": [...], "shapes": [[...], ...], "dofs": [...]}
+void write_full_modes_json(std::ostream& os, const FullModalResult& r);
+
+// ---------------------------------------------------------------------------
+// Sine dwell on the full nonlinear model (freqresp --method sine).
+//
+// For each frequency f: a copy of linearization_scenario(sc) driven by one sine
+// (station.accel: a station translation sine; station.angaccel: a rotation sine
+// plus the translation sine [r_c x] alpha that makes it a rotation about the
+// centroid; rack.force: a sine point force in rack axes at the force point) of
+// amplitude A.  With steady_start (default) every rack starts on the
+// steady-state response of the linearised full model at t = 0 (racks[i].
+// initial_offset / rotation / velocity / angular_velocity), so the run starts
+// on its periodic orbit up to the linearisation error; settle_time seconds
+// (rounded up to whole periods) are then discarded and out(t) is fitted by least
+// squares with c0 + a sin(wt) + b cos(wt) over fit_periods whole periods
+// (samples_per_period samples each).  H = (a + j b) / A.
+//   amplitude 0 (default): per frequency, A = w^2 * 1e-4 m (station.accel),
+//   w^2 * 1e-5 rad (station.angaccel), max(0.01 N, m w^2 * 1e-5 m) (rack.force):
+//   small motions, well above the integrator's absolute tolerance.
+// The integration is left to `run` (the sim module's Simulator; this library
+// sits below it): run(model, t_end, dt, on_sample) must call on_sample at
+// t = 0, dt, 2 dt, ... (Simulator::run does).
+struct SineOptions {
+  double amplitude = 0.0;      // SI unit of the input; 0: automatic (above)
+  bool steady_start = true;
+  double settle_time = 0.0;    // [s] discarded (whole periods)
+  int fit_periods = 0;         // 0: max(2, enough periods to cover min_fit_time)
+  double min_fit_time = 20.0;  // [s]
+  int samples_per_period = 64;
+};
+struct SineDwellPoint {
+  double frequency_hz = 0.0, amplitude = 0.0;
+  std::complex<double> h;         // output / input, SI
+  double settle_s = 0.0, fit_s = 0.0;
+  int periods = 0;
+  double residual_rel = 0.0;      // RMS of the fit residual / fitted amplitude
+  double dc = 0.0;                // fitted constant (quasi-steady part of the output)
+};
+struct SineDwellResult {
+  FreqResp resp;                  // SI; make_freqresp of the fitted h
+  std::vector<SineDwellPoint> points;
+  std::vector<std::string> notes;
+};
+using SimRunner = std::function<void(const OrbitalModel& model, double t_end, double dt,
+                                     const std::function<void(const SimTK::State&)>& on_sample)>;
+SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std::vector<double>& freqs_hz,
+                           const FullLinearOptions& lo, const SineOptions& so, const SimRunner& run);
+
+// Least-squares fit of y ~ c0 + a sin(w t) + b cos(w t); returns (a, b, c0, rms residual).
+struct SineFit {
+  double a = 0.0, b = 0.0, c0 = 0.0, rms = 0.0;
+};
+SineFit fit_sine(const std::vector<double>& t, const std::vector<double>& y, double omega);
+
+}  // namespace arisim::linear

@@ -1,0 +1,159 @@
+#include "arisim/analysis/spectrum.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <stdexcept>
+
+#include "arisim/analysis/fft.hpp"
+
+namespace arisim::analysis {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+Eigen::VectorXd hann_window(int L) {
+  Eigen::VectorXd w(L);
+  for (int i = 0; i < L; ++i) w[i] = 0.5 - 0.5 * std::cos(2.0 * kPi * i / L);
+  return w;
+}
+
+Psd welch_psd(const Eigen::MatrixXd& x, double fs, const WelchOptions& opt) {
+  if (!(fs > 0) || !std::isfinite(fs)) throw std::invalid_argument("welch_psd: sample rate must be > 0");
+  if (!(opt.overlap >= 0.0 && opt.overlap < 1.0))
+    throw std::invalid_argument("welch_psd: overlap must be in [0, 1)");
+  const int N = static_cast<int>(x.rows());
+  int L = opt.segment_samples;
+  if (L <= 0 || L > N) L = N;
+  if (L < 8) throw std::invalid_argument("welch_psd: need at least 8 samples per segment (have " +
+                                         std::to_string(L) + ")");
+  int step = L - static_cast<int>(std::lround(opt.overlap * L));
+  step = std::max(step, 1);
+  const int K = (N - L) / step + 1;
+
+  Psd p;
+  p.fs = fs;
+  p.segment_samples = L;
+  p.step = step;
+  p.segments = K;
+  p.overlap = 1.0 - static_cast<double>(step) / L;
+  p.df = fs / L;
+  const int nf = L / 2 + 1;
+  p.frequency.resize(nf);
+  for (int k = 0; k < nf; ++k) p.frequency[k] = k * p.df;
+  p.density = Eigen::MatrixXd::Zero(nf, x.cols());
+
+  const Eigen::VectorXd w = hann_window(L);
+  const double s2 = w.squaredNorm();
+  FftPlan plan(L);
+  std::vector<std::complex<double>> buf(static_cast<size_t>(L));
+  for (Eigen::Index c = 0; c < x.cols(); ++c) {
+    for (int s = 0; s < K; ++s) {
+      const int start = s * step;
+      const double mean = x.col(c).segment(start, L).mean();
+      for (int i = 0; i < L; ++i) buf[i] = std::complex<double>((x(start + i, c) - mean) * w[i], 0.0);
+      plan.forward(buf);
+      for (int k = 0; k < nf; ++k) p.density(k, c) += std::norm(buf[k]);
+    }
+  }
+  const double scale = 1.0 / (static_cast<double>(K) * fs * s2);
+  p.density *= scale;
+  // one-sided: double everything but DC and (L even) Nyquist
+  const int last_doubled = (L % 2 == 0) ? nf - 2 : nf - 1;
+  for (int k = 1; k <= last_doubled; ++k) p.density.row(k) *= 2.0;
+  return p;
+}
+
+double integrate_psd(const Psd& p, int col, double lo, double hi) {
+  if (!(hi > lo)) return 0.0;
+  const int nf = static_cast<int>(p.frequency.size());
+  const double df = p.df;
+  int k0 = std::max(0, static_cast<int>(std::floor(lo / df - 0.5)));
+  int k1 = std::min(nf - 1, static_cast<int>(std::ceil(hi / df + 0.5)));
+  double sum = 0.0;
+  for (int k = k0; k <= k1; ++k) {
+    const double a = std::max(lo, (k - 0.5) * df), b = std::min(hi, (k + 0.5) * df);
+    if (b > a) sum += p.density(k, col) * (b - a);
+  }
+  return sum;
+}
+
+Band pims_band(int n) {
+  Band b;
+  b.index = n;
+  b.center = std::pow(10.0, n / 10.0);
+  b.lower = b.center * std::pow(10.0, -1.0 / 20.0);
+  b.upper = b.center * std::pow(10.0, 1.0 / 20.0);
+  return b;
+}
+
+std::vector<Band> requirement_bands() {
+  std::vector<Band> v;
+  for (int n = kFirstRequirementBand; n <= kLastRequirementBand; ++n) v.push_back(pims_band(n));
+  return v;
+}
+
+bool band_resolved(const Band& b, double df, double nyquist) {
+  // tiny relative slack so that a band edge equal to df or fs/2 up to rounding counts
+  constexpr double eps = 1e-12;
+  return b.lower >= df * (1.0 - eps) && b.upper <= nyquist * (1.0 + eps);
+}
+
+BandRms third_octave_band_rms(const Psd& p, const std::vector<Band>& candidates) {
+  BandRms r;
+  for (const Band& b : candidates)
+    if (band_resolved(b, p.df, p.nyquist())) r.bands.push_back(b);
+  const int nb = static_cast<int>(r.bands.size());
+  const int nc = static_cast<int>(p.density.cols());
+  r.axes.resize(nb, nc);
+  r.magnitude.resize(nb);
+  for (int i = 0; i < nb; ++i) {
+    double ms = 0.0;
+    for (int c = 0; c < nc; ++c) {
+      const double m = integrate_psd(p, c, r.bands[i].lower, r.bands[i].upper);
+      r.axes(i, c) = std::sqrt(m);
+      ms += m;
+    }
+    r.magnitude[i] = std::sqrt(ms);
+  }
+  return r;
+}
+
+BandRms third_octave_band_rms(const Psd& p) { return third_octave_band_rms(p, requirement_bands()); }
+
+const std::vector<std::string>& requirement_names() {
+  static const std::vector<std::string> names{"iss", "thesis"};
+  return names;
+}
+
+double requirement_ug(const std::string& curve, double f) {
+  double floor_ug = 0, slope_ug = 0;
+  if (curve == "iss") {
+    floor_ug = 1.8;
+    slope_ug = 18.0;
+  } else if (curve == "thesis") {
+    floor_ug = 1.0;
+    slope_ug = 10.0;
+  } else {
+    throw std::invalid_argument("unknown requirement curve '" + curve + "' (use iss or thesis)");
+  }
+  if (!(f > 0) || f > 300.0) return std::numeric_limits<double>::quiet_NaN();
+  if (f <= 0.1) return floor_ug;
+  if (f <= 100.0) return slope_ug * f;
+  return slope_ug * 100.0;
+}
+
+Eigen::VectorXd column_means(const Eigen::MatrixXd& x) {
+  Eigen::VectorXd m = Eigen::VectorXd::Zero(x.cols());
+  if (x.rows() == 0) return m;
+  for (Eigen::Index c = 0; c < x.cols(); ++c) {
+    const double x0 = x(0, c);
+    double s = 0.0;
+    for (Eigen::Index i = 0; i < x.rows(); ++i) s += x(i, c) - x0;
+    m[c] = x0 + s / static_cast<double>(x.rows());
+  }
+  return m;
+}
+
+}  // namespace arisim::analysis
