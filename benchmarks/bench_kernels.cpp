@@ -1,0 +1,173 @@
+// Micro-benchmarks of the kernels a run spends its time in:
+//   BM_Derivative          one derivative evaluation of the baseline model
+//                          (state copy, perturbed time, prescribe + realize to
+//                          Acceleration), what every integrator stage costs
+//   BM_SampleBody          the rack's output sample (sample_body) at one state
+//   BM_OutputWrite         one full output row (OutputWriter::write) into a
+//                          Recorder in /tmp (includes buffering / chunk writes)
+//   BM_RecorderChunk       1024 rows x 3 columns appended + flush (one HDF5 chunk)
+//   BM_Terms_*             the orbital-term pure functions (orbit/terms.hpp)
+//   BM_FrameState          ReferenceOrbit::at (Kepler solve)
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "arisim/io/recorder.hpp"
+#include "arisim/model/orbital_model.hpp"
+#include "arisim/orbit/terms.hpp"
+#include "arisim/scenario/loader.hpp"
+#include "arisim/sim/outputs.hpp"
+
+namespace {
+
+using namespace arisim;
+
+const std::string kBaseline = ARISIM_SOURCE_DIR "/scenarios/baseline_passive.yaml";
+
+// The model is expensive to build (equilibrium solve); build it once.
+const OrbitalModel& baseline_model() {
+  static const Scenario sc = load_scenario(kBaseline);
+  static const OrbitalModel m(sc);
+  return m;
+}
+
+std::string tmp_path(const char* tag) {
+  return "/tmp/arisim_bench_" + std::string(tag) + "_" + std::to_string(::getpid()) + ".h5";
+}
+
+void BM_Derivative(benchmark::State& state) {
+  const OrbitalModel& m = baseline_model();
+  SimTK::State s = m.initial_state();
+  double t = 0.0;
+  for (auto _ : state) {
+    t += 1e-3;
+    s.setTime(t);  // invalidates Time stage and above: full Acceleration realization
+    m.realize_acceleration(s);
+    benchmark::DoNotOptimize(s.getYDot()[0]);
+  }
+  state.counters["ny"] = s.getNY();
+}
+BENCHMARK(BM_Derivative);
+
+// The same with a fresh copy of the initial state each time (as the brief's
+// "copy the initial state, perturb time" literally reads): adds a State copy.
+void BM_DerivativeWithCopy(benchmark::State& state) {
+  const OrbitalModel& m = baseline_model();
+  double t = 0.0;
+  for (auto _ : state) {
+    SimTK::State s = m.initial_state();
+    t += 1e-3;
+    s.setTime(t);
+    m.realize_acceleration(s);
+    benchmark::DoNotOptimize(s.getYDot()[0]);
+  }
+}
+BENCHMARK(BM_DerivativeWithCopy);
+
+void BM_SampleBody(benchmark::State& state) {
+  const OrbitalModel& m = baseline_model();
+  SimTK::State s = m.initial_state();
+  s.setTime(0.37);
+  m.realize_acceleration(s);
+  const int rack = m.body_index("rack");
+  const FrameState fs = m.orbit().at(s.getTime());
+  const TermSwitches on = specific_force_terms(m.scenario());
+  for (auto _ : state) {
+    BodySample o = sample_body(m, rack, s, fs, on);
+    benchmark::DoNotOptimize(o.specific_force_cm.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_SampleBody);
+
+void BM_OutputWrite(benchmark::State& state) {
+  const OrbitalModel& m = baseline_model();
+  SimTK::State s = m.initial_state();
+  s.setTime(0.37);
+  m.realize_acceleration(s);
+  const std::string path = tmp_path("output");
+  {
+    Recorder rec(path, RecorderInfo{"bench", "bench", "", "{}", "full"}, m.scenario().output.chunk);
+    OutputWriter out(m, rec);
+    for (auto _ : state) out.write(s);
+    rec.finish(true, "bench");
+  }
+  std::remove(path.c_str());
+}
+BENCHMARK(BM_OutputWrite);
+
+void BM_RecorderChunk(benchmark::State& state) {
+  const int rows = 1024;
+  const std::string path = tmp_path("chunk");
+  {
+    Recorder rec(path, RecorderInfo{"bench", "bench", "", "{}", "full"}, rows);
+    const int id = rec.add_series("/bench/values", 3, "m", "LVLH");
+    double row[3] = {1.0, 2.0, 3.0};
+    for (auto _ : state) {
+      for (int i = 0; i < rows; ++i) {
+        row[0] += 1.0;
+        rec.append(id, row);
+      }
+      rec.flush();
+    }
+    rec.finish(true, "bench");
+  }
+  std::remove(path.c_str());
+  state.SetItemsProcessed(state.iterations() * rows);
+  state.SetBytesProcessed(state.iterations() * rows * 3 * static_cast<int64_t>(sizeof(double)));
+}
+BENCHMARK(BM_RecorderChunk)->Unit(benchmark::kMicrosecond);
+
+// --- orbital terms (pure functions) -----------------------------------------
+struct TermInputs {
+  FrameState fs;
+  Vec3 p{0.3, 2.9, 1.4}, v{1e-3, -2e-4, 5e-4}, w{1e-4, -2e-5, 3e-5};
+  Mat3 I;
+  TermInputs() {
+    fs = baseline_model().orbit().at(12.5);
+    I << 248.1, -0.01, 0.16, -0.01, 264.4, -9.69, 0.16, -9.69, 110.2;
+  }
+};
+const TermInputs& inputs() {
+  static const TermInputs in;
+  return in;
+}
+
+#define ARISIM_TERM_BENCH(NAME, EXPR)          \
+  void BM_Terms_##NAME(benchmark::State& st) { \
+    const TermInputs& in = inputs();           \
+    Vec3 p = in.p;                             \
+    for (auto _ : st) {                        \
+      benchmark::DoNotOptimize(p.data());      \
+      Vec3 r = EXPR;                           \
+      benchmark::DoNotOptimize(r.data());      \
+    }                                          \
+  }                                            \
+  BENCHMARK(BM_Terms_##NAME);
+
+ARISIM_TERM_BENCH(Tidal, tidal_force(250.0, p, in.fs))
+ARISIM_TERM_BENCH(Centripetal, centripetal_force(250.0, p, in.fs))
+ARISIM_TERM_BENCH(Coriolis, coriolis_force(250.0, in.v, in.fs))
+ARISIM_TERM_BENCH(Tangential, tangential_force(250.0, p, in.fs))
+ARISIM_TERM_BENCH(GravityGradientTorque, gravity_gradient_torque(in.I, p, in.fs))
+ARISIM_TERM_BENCH(GravityGradientForce, gravity_gradient_force(in.I, p, in.fs))
+ARISIM_TERM_BENCH(RotationalCoupling, rotational_coupling_torque(in.I, in.w, in.fs))
+ARISIM_TERM_BENCH(OrbitalAccelerationAll, orbital_acceleration(p, in.v, in.fs, TermSwitches{}))
+
+void BM_FrameState(benchmark::State& st) {
+  const ReferenceOrbit& orbit = baseline_model().orbit();
+  double t = 0.0;
+  for (auto _ : st) {
+    t += 1e-3;
+    FrameState fs = orbit.at(t);
+    benchmark::DoNotOptimize(fs.omega.data());
+  }
+}
+BENCHMARK(BM_FrameState);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,509 @@
+// Linearisation of the full Simbody model and sine dwell on it; see
+// include/arisim/linear/linearize_full.hpp and docs/linear-model.md.
+#include "arisim/linear/linearize_full.hpp"
+
+#include "arisim/elements/stiffness.hpp"
+#include "arisim/elements/umbilical.hpp"
+#include "arisim/error.hpp"
+#include "arisim/model/convert.hpp"
+#include "arisim/orbit/terms.hpp"
+#include "json_util.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+
+namespace arisim::linear {
+
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+constexpr double kFt = 0.3048;
+
+// Reordered DOF k (0-2 translation, 3-5 rotation) -> mobilizer q/u index of a
+// Free or Bushing mobilizer (q = [angles; translation], u likewise).
+int mob_index(int k) { return k < 3 ? 3 + k : k - 3; }
+
+const char* kDofSuffix[6] = {"x", "y", "z", "rx", "ry", "rz"};
+
+Vec3 default_force_point(const Scenario& sc, const std::string& rack) {
+  for (const auto& d : sc.disturbers)
+    if (d.body == rack) return d.position;
+  return Vec3(1.75, 1.59, 3.17) * kFt;  // thesis r_p, as build_thesis_model
+}
+
+Vec3 umbilical_centroid(const Scenario& sc, const std::string& rack) {
+  Vec3 c = Vec3::Zero();
+  int n = 0;
+  for (const auto& u : sc.umbilicals)
+    if (u.rack == rack) {
+      c += u.point;
+      ++n;
+    }
+  return n ? Vec3(c / n) : c;
+}
+
+TermSwitches output_terms(const Scenario& sc) {
+  // as sim/outputs.cpp specific_force_terms (this library sits below sim)
+  if (sc.output.specific_force == "kinematic") return TermSwitches{};
+  return sc.terms;
+}
+
+void normalise(const Eigen::VectorXd& v, Eigen::VectorXd& out) {
+  Eigen::Index imax = 0;
+  v.cwiseAbs().maxCoeff(&imax);
+  const double a = v(imax);
+  out = a != 0.0 ? Eigen::VectorXd(v / a) : v;  // unit max abs, largest component positive
+}
+
+}  // namespace
+
+Scenario linearization_scenario(const Scenario& sc, bool prescribe_free_station, std::vector<std::string>* notes) {
+  Scenario r = sc;
+  auto note = [&](const std::string& s) {
+    if (notes) notes->push_back(s);
+  };
+  const auto& sm = sc.station_motion;
+  if (!sm.sines.empty() || !sm.random.empty() || sm.csv)
+    note("station disturbances (sines/random/csv) removed: the linearisation is about the undriven equilibrium");
+  r.station_motion = StationMotionSpec{};
+  if (!sc.forces.empty()) note("point forces removed for the linearisation");
+  r.forces.clear();
+  bool imb = false;
+  for (auto& d : r.disturbers) {
+    if (d.imbalance_mass != 0.0) imb = true;
+    d.imbalance_mass = 0.0;
+  }
+  if (imb) note("disturber imbalance masses set to 0 (balanced rotors) so that the plant is time-invariant");
+  bool offs = false;
+  for (auto& rk : r.racks) {
+    offs = offs || !rk.initial_offset.isZero(0.0) || !rk.initial_rotation.isZero(0.0) ||
+           !rk.initial_velocity.isZero(0.0) || !rk.initial_angular_velocity.isZero(0.0);
+    rk.initial_offset.setZero();
+    rk.initial_rotation.setZero();
+    rk.initial_velocity.setZero();
+    rk.initial_angular_velocity.setZero();
+  }
+  if (offs) note("rack initial offsets/velocities ignored (linearised at the equilibrium)");
+  if (sc.station.mode == "free" && prescribe_free_station) {
+    r.station.mode = "prescribed";
+    note("the scenario's station is free; it is prescribed (held at its TEA, driven by the station inputs) for this analysis");
+  }
+  return r;
+}
+
+Eigen::VectorXd full_outputs(const OrbitalModel& m, int rack_body, const SimTK::State& s) {
+  const TermBody& b = m.bodies()[rack_body].term;
+  const FrameState fs = m.orbit().at(s.getTime());
+  const TermSwitches on = output_terms(m.scenario());
+  Eigen::VectorXd out(12);
+  // --- specific force and angular acceleration: the formula of sim/outputs.cpp sample_body
+  const SimTK::Transform& X_GB = b.mobod.getBodyTransform(s);
+  const Mat3 R_GB = to_eigen(X_GB.R().asMat33());
+  const SimTK::Vec3 com(to_simtk(b.com_B));
+  const Vec3 p = to_eigen(X_GB * com);
+  const Vec3 v = to_eigen(b.mobod.findStationVelocityInGround(s, com));
+  const Vec3 w_G = to_eigen(b.mobod.getBodyAngularVelocity(s));
+  const Vec3 a_rel = to_eigen(b.mobod.findStationAccelerationInGround(s, com));
+  Vec3 f = a_rel - orbital_acceleration(p, v, fs, on);
+  if (on.gravity_gradient_force) {
+    const Mat3 I = R_GB * b.inertia_B * R_GB.transpose();
+    f -= gravity_gradient_force(I, p, fs) / b.mass;
+  }
+  Vec3 alpha = to_eigen(b.mobod.getBodyAngularAcceleration(s));
+  if (on.rotational_coupling) alpha += fs.omega_dot + fs.omega.cross(w_G);
+  out.segment<3>(0) = R_GB.transpose() * f;
+  out.segment<3>(3) = R_GB.transpose() * alpha;
+  // --- motion relative to the station: the station-fixed frame that coincides
+  // with the rack's equilibrium frame (both mobilizers' inboard frames).
+  const SimTK::MobilizedBody& st = m.bodies()[0].term.mobod;
+  const SimTK::Transform X_S0R0 = ~st.getInboardFrame(s) * b.mobod.getInboardFrame(s);
+  const SimTK::Transform X_GRref = st.getBodyTransform(s) * X_S0R0;
+  const SimTK::Transform X_rel = ~X_GRref * X_GB;
+  out.segment<3>(6) = to_eigen(X_rel.p());
+  out.segment<3>(9) = rotation_vector(to_eigen(X_rel.R().asMat33()));
+  return out;
+}
+
+FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt) {
+  if (opt.rack_index < 0 || opt.rack_index >= static_cast<int>(sc.racks.size()))
+    throw InputError(sc.source_file, 0, "racks",
+                     "rack index " + std::to_string(opt.rack_index) + " out of range (" +
+                         std::to_string(sc.racks.size()) + " racks)");
+  FullLinearModel out;
+  out.station_was_free = sc.station.mode == "free";
+  out.scenario = linearization_scenario(sc, opt.prescribe_free_station, &out.notes);
+  out.station_prescribed_for_analysis = out.station_was_free && out.scenario.station.mode == "prescribed";
+  const RackSpec& rack = sc.racks[opt.rack_index];
+  out.rack = rack.name;
+  out.force_point = opt.force_point ? *opt.force_point : default_force_point(sc, rack.name);
+  out.angaccel_center = opt.angaccel_center ? *opt.angaccel_center : umbilical_centroid(sc, rack.name);
+
+  const OrbitalModel model(out.scenario);
+  const auto& bodies = model.bodies();
+  const auto& matter = model.matter();
+  const auto& system = model.system();
+  out.rack_body = model.body_index(rack.name);
+
+  // free bodies: the racks, then a free station
+  std::vector<int> fb;
+  for (size_t i = 1; i < bodies.size(); ++i)
+    if (bodies[i].kind == "rack") fb.push_back(static_cast<int>(i));
+  const bool station_prescribed = bodies[0].prescribed;
+  if (!station_prescribed) fb.push_back(0);
+  const int nb = static_cast<int>(fb.size());
+  const int n = 6 * nb;
+  out.n_mech = n;
+  out.station_states = station_prescribed;
+  const int ns = 2 * n + (station_prescribed ? 12 : 0);
+  const int nu_in = 9, ny = 12;
+  for (int i = 0; i < nb; ++i)
+    for (int k = 0; k < 6; ++k) out.dofs.push_back(bodies[fb[i]].name + "." + kDofSuffix[k]);
+
+  SimTK::State s0 = model.initial_state();
+  system.realize(s0, SimTK::Stage::Acceleration);
+
+  auto eval = [&](SimTK::State& s, Eigen::VectorXd& xd, Eigen::VectorXd& y) {
+    system.realize(s, SimTK::Stage::Acceleration);  // not realize_acceleration: no re-prescribing
+    xd.resize(2 * n);
+    for (int i = 0; i < nb; ++i) {
+      const auto& mb = bodies[fb[i]].term.mobod;
+      for (int k = 0; k < 6; ++k) {
+        xd[6 * i + k] = mb.getOneQDot(s, mob_index(k));
+        xd[n + 6 * i + k] = mb.getOneUDot(s, mob_index(k));
+      }
+    }
+    y = full_outputs(model, out.rack_body, s);
+  };
+  {
+    Eigen::VectorXd xd, y;
+    SimTK::State s = s0;
+    eval(s, xd, y);
+    out.equilibrium_residual = xd.cwiseAbs().maxCoeff();
+  }
+
+  StateSpace& ss = out.ss;
+  ss.A = Eigen::MatrixXd::Zero(ns, ns);
+  ss.B = Eigen::MatrixXd::Zero(ns, nu_in);
+  ss.C = Eigen::MatrixXd::Zero(ny, ns);
+  ss.D = Eigen::MatrixXd::Zero(ny, nu_in);
+
+  // --- A, C: central differences, one state at a time
+  struct Var {
+    const SimTK::MobilizedBody* mb;
+    bool is_u;
+    int index;   // mobilizer q or u index
+    double h;
+    int column;  // state index
+  };
+  std::vector<Var> vars;
+  const double sc_h = opt.step_scale;
+  for (int i = 0; i < nb; ++i) {
+    const auto* mb = &bodies[fb[i]].term.mobod;
+    for (int k = 0; k < 6; ++k) {
+      vars.push_back({mb, false, mob_index(k), sc_h * (k < 3 ? opt.length_step : opt.angle_step), 6 * i + k});
+      vars.push_back({mb, true, mob_index(k), sc_h * (k < 3 ? opt.velocity_step : opt.rate_step), n + 6 * i + k});
+    }
+  }
+  if (station_prescribed) {
+    const auto* mb = &bodies[0].term.mobod;
+    for (int k = 0; k < 6; ++k) {
+      vars.push_back({mb, false, mob_index(k), sc_h * (k < 3 ? opt.length_step : opt.angle_step), 2 * n + k});
+      // Bushing u = qdot
+      vars.push_back({mb, true, mob_index(k), sc_h * (k < 3 ? opt.velocity_step : opt.rate_step), 2 * n + 6 + k});
+    }
+  }
+  for (const Var& v : vars) {
+    Eigen::VectorXd xp, yp, xm, ym;
+    for (int sgn : {+1, -1}) {
+      SimTK::State s = s0;
+      if (v.is_u) v.mb->setOneU(s, v.index, v.mb->getOneU(s0, SimTK::MobilizerUIndex(v.index)) + sgn * v.h);
+      else v.mb->setOneQ(s, v.index, v.mb->getOneQ(s0, SimTK::MobilizerQIndex(v.index)) + sgn * v.h);
+      eval(s, sgn > 0 ? xp : xm, sgn > 0 ? yp : ym);
+    }
+    ss.A.block(0, v.column, 2 * n, 1) = (xp - xm) / (2.0 * v.h);
+    ss.C.col(v.column) = (yp - ym) / (2.0 * v.h);
+  }
+  if (station_prescribed)
+    for (int k = 0; k < 6; ++k) ss.A(2 * n + k, 2 * n + 6 + k) = 1.0;
+
+  // --- B, D
+  const Mat3 R_SR = body123(rack.attitude);
+  if (station_prescribed) {
+    // y'' = Ty u: station CM translation and rotation (station axes)
+    const Vec3 r_c = rack.position + R_SR * out.angaccel_center;  // centroid from the station CM
+    Eigen::Matrix<double, 6, 9> Ty = Eigen::Matrix<double, 6, 9>::Zero();
+    Ty.block<3, 3>(0, 0) = Mat3::Identity();
+    Ty.block<3, 3>(0, 3) = skew(r_c);  // alpha x (0 - r_c) = r_c x alpha
+    Ty.block<3, 3>(3, 3) = Mat3::Identity();
+    ss.B.block(2 * n + 6, 0, 6, nu_in) = Ty;
+  }
+  {
+    // accelerations are linear in applied forces: udot(F) - udot(0)
+    const int nu_sys = s0.getNU();
+    const int nbod = matter.getNumBodies();
+    const SimTK::Vector mob(nu_sys, 0.0);
+    const SimTK::Vector_<SimTK::SpatialVec> zero_bf(nbod, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+    SimTK::Vector udot0;
+    SimTK::Vector_<SimTK::SpatialVec> A0;
+    matter.calcAcceleration(s0, mob, zero_bf, udot0, A0);
+    const auto& rmb = bodies[out.rack_body].term.mobod;
+    const SimTK::Rotation& R_GR = rmb.getBodyRotation(s0);
+    const Mat3 R_GRe = to_eigen(R_GR.asMat33());
+    auto column = [&](int input, const SimTK::Vector_<SimTK::SpatialVec>& bf) {
+      SimTK::Vector udot;
+      SimTK::Vector_<SimTK::SpatialVec> Agb;
+      matter.calcAcceleration(s0, mob, bf, udot, Agb);
+      for (int i = 0; i < nb; ++i) {
+        const auto& mb = bodies[fb[i]].term.mobod;
+        const int u0 = mb.getFirstUIndex(s0);
+        for (int k = 0; k < 6; ++k) ss.B(n + 6 * i + k, input) = udot[u0 + mob_index(k)] - udot0[u0 + mob_index(k)];
+      }
+      const SimTK::MobilizedBodyIndex ix = rmb.getMobilizedBodyIndex();
+      const SimTK::SpatialVec dA = Agb[ix] - A0[ix];
+      ss.D.block<3, 1>(0, input) = R_GRe.transpose() * to_eigen(dA[1]);
+      ss.D.block<3, 1>(3, input) = R_GRe.transpose() * to_eigen(dA[0]);
+    };
+    for (int k = 0; k < 3; ++k) {
+      SimTK::Vector_<SimTK::SpatialVec> bf = zero_bf;
+      rmb.applyForceToBodyPoint(s0, to_simtk(out.force_point), R_GR * to_simtk(Vec3(Vec3::Unit(k))), bf);
+      column(6 + k, bf);
+    }
+    if (!station_prescribed) {
+      // free station: the interface motion is applied as m a and I alpha (the model's Control)
+      const BodyEntry& stb = bodies[0];
+      const SimTK::Rotation& R_GS = stb.term.mobod.getBodyRotation(s0);
+      for (int k = 0; k < 3; ++k) {
+        SimTK::Vector_<SimTK::SpatialVec> bf = zero_bf;
+        stb.term.mobod.applyForceToBodyPoint(s0, SimTK::Vec3(0), R_GS * to_simtk(Vec3(stb.term.mass * Vec3::Unit(k))),
+                                             bf);
+        column(k, bf);
+        bf = zero_bf;
+        stb.term.mobod.applyBodyTorque(s0, R_GS * to_simtk(Vec3(stb.term.inertia_B * Vec3::Unit(k))), bf);
+        column(3 + k, bf);
+      }
+    }
+  }
+
+  ss.inputs = input_names();
+  ss.outputs = output_names();
+  for (int i = 0; i < nb; ++i)
+    for (int k = 0; k < 6; ++k) ss.states.push_back("x." + out.dofs[6 * i + k]);
+  for (int i = 0; i < nb; ++i)
+    for (int k = 0; k < 6; ++k) ss.states.push_back("v." + out.dofs[6 * i + k]);
+  if (station_prescribed) {
+    for (int k = 0; k < 6; ++k) ss.states.push_back(std::string("y.station.") + kDofSuffix[k]);
+    for (int k = 0; k < 6; ++k) ss.states.push_back(std::string("ydot.station.") + kDofSuffix[k]);
+  }
+  return out;
+}
+
+FullModalResult full_modes(const FullLinearModel& m) {
+  const int n = m.n_mech;
+  FullModalResult r;
+  r.dofs = m.dofs;
+  const Eigen::MatrixXd& A = m.ss.A;
+  const Eigen::MatrixXd Kbar = -A.block(0, n, n, n) * A.block(n, 0, n, n);
+  Eigen::EigenSolver<Eigen::MatrixXd> es(Kbar);
+  std::vector<std::pair<double, Eigen::VectorXd>> und;
+  for (int j = 0; j < n; ++j) {
+    const double w2 = es.eigenvalues()(j).real();
+    Eigen::VectorXd sh;
+    normalise(es.eigenvectors().col(j).real(), sh);
+    und.emplace_back((w2 >= 0 ? std::sqrt(w2) : -std::sqrt(-w2)) / kTwoPi, sh);
+  }
+  std::sort(und.begin(), und.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& u : und) {
+    r.undamped_hz.push_back(u.first);
+    r.shapes.push_back(u.second);
+  }
+  Eigen::EigenSolver<Eigen::MatrixXd> ed(A.topLeftCorner(2 * n, 2 * n), false);
+  std::vector<std::pair<double, double>> damped;
+  std::vector<double> real_roots;
+  for (int j = 0; j < 2 * n; ++j) {
+    const std::complex<double> l = ed.eigenvalues()(j);
+    const double scale = std::max(std::abs(l), 1e-300);
+    if (std::abs(l.imag()) > 1e-12 * scale) {
+      if (l.imag() > 0) damped.emplace_back(l.imag() / kTwoPi, -l.real() / std::abs(l));
+    } else {
+      real_roots.push_back(l.real());
+    }
+  }
+  std::sort(real_roots.begin(), real_roots.end());
+  for (size_t i = 0; i + 1 < real_roots.size(); i += 2) {
+    const double l1 = real_roots[i], l2 = real_roots[i + 1];
+    const double w = std::sqrt(std::max(0.0, l1 * l2));
+    damped.emplace_back(0.0, w > 0 ? -(l1 + l2) / (2 * w) : 0.0);
+  }
+  std::sort(damped.begin(), damped.end());
+  for (auto& d : damped) {
+    r.damped_hz.push_back(d.first);
+    r.damping_ratio.push_back(d.second);
+  }
+  return r;
+}
+
+void write_full_modes_json(std::ostream& os, const FullModalResult& r) {
+  os << "{\"undamped_hz\": ";
+  json::write_array(os, r.undamped_hz);
+  os << ", \"damped_hz\": ";
+  json::write_array(os, r.damped_hz);
+  os << ", \"damping_ratio\": ";
+  json::write_array(os, r.damping_ratio);
+  os << ", \"shapes\": [";
+  for (size_t j = 0; j < r.shapes.size(); ++j) {
+    if (j) os << ", ";
+    json::write_array(os, std::vector<double>(r.shapes[j].data(), r.shapes[j].data() + r.shapes[j].size()));
+  }
+  os << "], \"dofs\": [";
+  for (size_t j = 0; j < r.dofs.size(); ++j) {
+    if (j) os << ", ";
+    json::write_string(os, r.dofs[j]);
+  }
+  os << "]}\n";
+}
+
+// ---------------------------------------------------------------------------
+
+SineFit fit_sine(const std::vector<double>& t, const std::vector<double>& y, double omega) {
+  const Eigen::Index N = static_cast<Eigen::Index>(t.size());
+  Eigen::MatrixXd X(N, 3);
+  Eigen::VectorXd Y(N);
+  for (Eigen::Index i = 0; i < N; ++i) {
+    X(i, 0) = 1.0;
+    X(i, 1) = std::sin(omega * t[i]);
+    X(i, 2) = std::cos(omega * t[i]);
+    Y(i) = y[i];
+  }
+  const Eigen::Vector3d c = X.colPivHouseholderQr().solve(Y);
+  SineFit f;
+  f.c0 = c(0);
+  f.a = c(1);
+  f.b = c(2);
+  f.rms = N > 0 ? std::sqrt((X * c - Y).squaredNorm() / N) : 0.0;
+  return f;
+}
+
+SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std::vector<double>& freqs,
+                           const FullLinearOptions& lo, const SineOptions& so, const SimRunner& run) {
+  if (input < 0 || input >= 9) throw InputError("", 0, "input", "input index out of range");
+  if (output < 0 || output >= 12) throw InputError("", 0, "output", "output index out of range");
+  SineDwellResult res;
+  const FullLinearModel lin = linearize_full(sc, lo);
+  res.notes = lin.notes;
+  const Scenario& base = lin.scenario;
+  const RackSpec& rack = base.racks[lo.rack_index];
+  const int n = lin.n_mech;
+  // the undriven model's equilibrium preloads (a driven model would solve its
+  // equilibrium with the station already moving at t = 0)
+  std::vector<std::pair<Vec6, Vec6>> preloads;
+  {
+    const OrbitalModel ref(base);
+    for (const auto& u : ref.umbilicals()) preloads.emplace_back(u.params->w0, u.params->x0);
+  }
+  const Mat3 R_SR = body123(rack.attitude);
+  const Vec3 r_c = rack.position + R_SR * lin.angaccel_center;
+  std::vector<std::complex<double>> hs;
+  for (double f : freqs) {
+    if (!(f > 0.0)) throw InputError("", 0, "frequency", "sine dwell frequencies must be > 0");
+    const double w = kTwoPi * f, T = 1.0 / f;
+    double amp = so.amplitude;
+    if (!(amp > 0.0)) {
+      if (input < 3) amp = w * w * 1e-4;
+      else if (input < 6) amp = w * w * 1e-5;
+      else amp = std::max(0.01, rack.mass * w * w * 1e-5);
+    }
+    Scenario rs = base;
+    const int axis = input % 3;
+    const Vec3 e = Vec3::Unit(axis);
+    if (input < 6) {
+      SineSpec s;
+      s.kind = input < 3 ? "translation" : "rotation";
+      s.axis = e;
+      s.amplitude = amp;
+      s.frequency = f;
+      rs.station_motion.sines.push_back(s);
+      if (input >= 3) {
+        const Vec3 d = r_c.cross(e);  // translation of the station CM per unit rotation about the centroid
+        if (d.norm() > 0.0) {
+          SineSpec t = s;
+          t.kind = "translation";
+          t.axis = d.normalized();
+          t.amplitude = amp * d.norm();
+          rs.station_motion.sines.push_back(t);
+        }
+      }
+    } else {
+      PointForceSpec pf;
+      pf.name = "sine_dwell";
+      pf.body = rack.name;
+      pf.point = lin.force_point;
+      pf.direction = e;
+      pf.shape = "sine";
+      pf.amplitude = amp;
+      pf.frequency = f;
+      rs.forces.push_back(pf);
+    }
+    if (so.steady_start) {
+      // u = amp sin(w t) = Im(amp e^{jwt}): state s(t) = Im(X amp e^{jwt}), s(0) = amp Im X
+      Eigen::MatrixXcd Mj = -lin.ss.A.cast<std::complex<double>>();
+      Mj.diagonal().array() += std::complex<double>(0.0, w);
+      const Eigen::VectorXcd X = Mj.partialPivLu().solve(lin.ss.B.col(input).cast<std::complex<double>>());
+      const Eigen::VectorXd s0 = amp * X.imag();
+      int i = 0;
+      for (auto& rk : rs.racks) {
+        rk.initial_offset = s0.segment<3>(6 * i);
+        rk.initial_rotation = s0.segment<3>(6 * i + 3);
+        rk.initial_velocity = s0.segment<3>(n + 6 * i);
+        rk.initial_angular_velocity = s0.segment<3>(n + 6 * i + 3);
+        ++i;
+      }
+    }
+    const int spp = std::max(8, so.samples_per_period);
+    const int n_settle = static_cast<int>(std::ceil(so.settle_time / T - 1e-9));
+    const int periods = so.fit_periods > 0 ? so.fit_periods
+                                           : std::max(2, static_cast<int>(std::ceil(so.min_fit_time / T - 1e-9)));
+    const double dt = T / spp;
+    const long k0 = static_cast<long>(n_settle) * spp, k1 = k0 + static_cast<long>(periods) * spp;  // [k0, k1)
+    const double t_end = (k1 - 1) * dt;
+    rs.duration = t_end + 1.0;
+    const OrbitalModel model(rs);
+    for (size_t k = 0; k < model.umbilicals().size() && k < preloads.size(); ++k) {
+      model.umbilicals()[k].params->w0 = preloads[k].first;
+      model.umbilicals()[k].params->x0 = preloads[k].second;
+    }
+    const int rb = model.body_index(rack.name);
+    std::vector<double> tt, yy;
+    tt.reserve(k1 - k0);
+    yy.reserve(k1 - k0);
+    long k = 0;
+    run(model, t_end + 0.5 * dt, dt, [&](const SimTK::State& s) {
+      if (k >= k0 && k < k1) {
+        tt.push_back(s.getTime());
+        yy.push_back(full_outputs(model, rb, s)[output]);
+      }
+      ++k;
+    });
+    if (static_cast<long>(tt.size()) != k1 - k0)
+      throw RunError("sine dwell at " + std::to_string(f) + " Hz: got " + std::to_string(tt.size()) +
+                     " samples, expected " + std::to_string(k1 - k0));
+    const SineFit fit = fit_sine(tt, yy, w);
+    SineDwellPoint p;
+    p.frequency_hz = f;
+    p.amplitude = amp;
+    p.h = std::complex<double>(fit.a, fit.b) / amp;
+    p.settle_s = n_settle * T;
+    p.fit_s = periods * T;
+    p.periods = periods;
+    p.residual_rel = fit.rms / std::max(std::hypot(fit.a, fit.b), 1e-300);
+    p.dc = fit.c0;
+    res.points.push_back(p);
+    hs.push_back(p.h);
+  }
+  res.resp = make_freqresp(input_names()[input], output_names()[output], freqs, hs);
+  return res;
+}
+
+}  // namespace arisim::linear

@@ -1,0 +1,92 @@
+// The command line as a user meets it: exit statuses, messages that name the
+// file, line, key and reason, output files that say whether they are complete,
+// and identical files from identical runs.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "arisim/io/recorder.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kBin = std::string(ARISIM_BINARY_DIR) + "/arisim";
+const std::string kSrc = ARISIM_SOURCE_DIR;
+
+struct Result {
+  int status;
+  std::string out;
+};
+
+Result run(const std::string& args) {
+  const std::string log = (fs::temp_directory_path() / ("arisim_cli_" + std::to_string(::getpid()) + ".log")).string();
+  const int rc = std::system((kBin + " " + args + " >" + log + " 2>&1").c_str());
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
+}
+
+std::string tmp(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("arisim_cli_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return (d / name).string();
+}
+}  // namespace
+
+TEST(Cli, VersionAndHelp) {
+  EXPECT_EQ(run("--version").status, 0);
+  const Result h = run("run --help");
+  EXPECT_EQ(h.status, 0);
+  EXPECT_NE(h.out.find("--set"), std::string::npos);
+  EXPECT_NE(h.out.find("--duration"), std::string::npos);
+}
+
+TEST(Cli, BadScenarioNamesFileLineKeyAndExits2) {
+  const std::string f = tmp("bad.yaml");
+  std::ofstream(f) << "orbit:\n  altitude: 400 km\nracks:\n  - name: rack\n    mas: 10 kg\n    inertia: [[1,0,0],[0,1,0],[0,0,1]]\n";
+  const std::string out = tmp("bad.h5");
+  const Result r = run("run " + f + " -o " + out + " --no-progress");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("bad.yaml:5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("mas"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("mass"), std::string::npos) << r.out;  // the suggestion
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(run("validate " + f).status, 2);
+}
+
+TEST(Cli, UnwritableOutputExits2) {
+  const Result r = run("run " + kSrc + "/scenarios/baseline_passive.yaml -o /nonexistent_dir/x.h5 --duration 1 --no-progress");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("/nonexistent_dir/x.h5"), std::string::npos) << r.out;
+}
+
+TEST(Cli, RunWritesCompleteFileWithUnitsAndIdenticalDatasetsTwice) {
+  const std::string a = tmp("a.h5"), b = tmp("b.h5");
+  const std::string cmd = "run " + kSrc + "/scenarios/baseline_passive.yaml --duration 5 --no-progress --set output.rate=20 -o ";
+  ASSERT_EQ(run(cmd + a).status, 0);
+  ASSERT_EQ(run(cmd + b).status, 0);
+  EXPECT_EQ(arisim::h5_read_number_attribute(a, "/", "complete").value_or(-1), 1.0);
+  EXPECT_EQ(arisim::h5_read_string_attribute(a, "/rack/specific_force_cm", "units"), "m/s^2");
+  EXPECT_EQ(arisim::h5_read_string_attribute(a, "/rack/specific_force_cm", "frame"), "body");
+  EXPECT_FALSE(arisim::h5_read_string_attribute(a, "/", "scenario_json").empty());
+  for (const char* ds : {"/time", "/rack/position", "/rack/attitude", "/rack/specific_force_cm",
+                         "/rack/angular_acceleration", "/points/experiment/specific_force",
+                         "/elements/umbilical/force_torque", "/station/position"}) {
+    const Eigen::MatrixXd x = arisim::h5_read_matrix(a, ds), y = arisim::h5_read_matrix(b, ds);
+    ASSERT_EQ(x.rows(), 101) << ds;
+    EXPECT_TRUE(x == y) << ds;
+  }
+}
+
+TEST(Cli, SetOverrideAndDefaultScenario) {
+  const std::string a = tmp("c.h5");
+  const Result r = run("run --duration 2 --no-progress --set terms.coriolis=false -o " + a);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(arisim::h5_read_string_attribute(a, "/", "scenario_json").find("\"coriolis\": false"), std::string::npos);
+}
