@@ -97,6 +97,8 @@ SignalAnalysis analyze_signal(const Eigen::VectorXd& t, const Eigen::MatrixXd& f
   } catch (const std::invalid_argument& e) {
     throw InputError(file, 0, "--requirement", e.what());
   }
+  if (!(opt.min_bins >= 0.0) || !std::isfinite(opt.min_bins))
+    throw InputError(file, 0, "--min-bins", "must be >= 0, got " + fmt("%g", opt.min_bins));
   if (!(opt.overlap >= 0.0 && opt.overlap < 1.0))
     throw InputError(file, 0, "--overlap", "overlap must be in [0, 1), got " + fmt("%g", opt.overlap));
 
@@ -121,7 +123,7 @@ SignalAnalysis analyze_signal(const Eigen::VectorXd& t, const Eigen::MatrixXd& f
   w.segment_samples = static_cast<int>(L);
   w.overlap = opt.overlap;
   s.psd = welch_psd(f, fs, w);
-  s.bands = third_octave_band_rms(s.psd);
+  s.bands = third_octave_band_rms(s.psd, opt.min_bins);
 
   const int nb = static_cast<int>(s.bands.bands.size());
   s.band_center_hz.resize(nb);
@@ -282,6 +284,11 @@ std::string report_table(const FileReport& r) {
     o << "  " << fmt("%.6g", s.duration_s) << " s at " << fmt("%.6g", s.psd.fs) << " Hz; Welch: "
       << s.psd.segments << " Hann segment(s) of " << fmt("%.6g", s.psd.segment_seconds()) << " s, overlap "
       << fmt("%.3g", s.psd.overlap) << ", df " << fmt("%.4g", s.psd.df) << " Hz\n";
+    {
+      const double f4 = lower_edge_bins_for_width(4.0) * s.psd.df * std::pow(10.0, 1.0 / 20.0);
+      o << "  bands with centres below " << fmt("%.3g", f4)
+        << " Hz are narrower than the Hann main lobe (4 bins): a tone there is partly counted in its neighbours\n";
+    }
     o << "  quasi-steady mean [ug]:";
     for (Eigen::Index c = 0; c < s.mean_ug.size(); ++c) o << " " << fmt("%.6g", s.mean_ug[c]);
     o << "   |mean| " << fmt("%.6g", s.mean_ug.norm()) << " ug (quasi-steady requirement 1 ug)\n";

@@ -51,7 +51,12 @@ Psd welch_psd(const Eigen::MatrixXd& x, double fs, const WelchOptions& opt) {
   for (Eigen::Index c = 0; c < x.cols(); ++c) {
     for (int s = 0; s < K; ++s) {
       const int start = s * step;
-      const double mean = x.col(c).segment(start, L).mean();
+      // x_0 + mean(x - x_0): exact for a constant segment, and no cancellation
+      // when a large quasi-steady offset carries a small vibration
+      const double x0 = x(start, c);
+      double acc = 0.0;
+      for (int i = 0; i < L; ++i) acc += x(start + i, c) - x0;
+      const double mean = x0 + acc / L;
       for (int i = 0; i < L; ++i) buf[i] = std::complex<double>((x(start + i, c) - mean) * w[i], 0.0);
       plan.forward(buf);
       for (int k = 0; k < nf; ++k) p.density(k, c) += std::norm(buf[k]);
@@ -94,16 +99,16 @@ std::vector<Band> requirement_bands() {
   return v;
 }
 
-bool band_resolved(const Band& b, double df, double nyquist) {
+bool band_resolved(const Band& b, double df, double nyquist, double min_bins) {
   // tiny relative slack so that a band edge equal to df or fs/2 up to rounding counts
   constexpr double eps = 1e-12;
-  return b.lower >= df * (1.0 - eps) && b.upper <= nyquist * (1.0 + eps);
+  return b.lower >= min_bins * df * (1.0 - eps) && b.upper <= nyquist * (1.0 + eps);
 }
 
-BandRms third_octave_band_rms(const Psd& p, const std::vector<Band>& candidates) {
+BandRms third_octave_band_rms(const Psd& p, const std::vector<Band>& candidates, double min_bins) {
   BandRms r;
   for (const Band& b : candidates)
-    if (band_resolved(b, p.df, p.nyquist())) r.bands.push_back(b);
+    if (band_resolved(b, p.df, p.nyquist(), min_bins)) r.bands.push_back(b);
   const int nb = static_cast<int>(r.bands.size());
   const int nc = static_cast<int>(p.density.cols());
   r.axes.resize(nb, nc);
@@ -120,7 +125,9 @@ BandRms third_octave_band_rms(const Psd& p, const std::vector<Band>& candidates)
   return r;
 }
 
-BandRms third_octave_band_rms(const Psd& p) { return third_octave_band_rms(p, requirement_bands()); }
+BandRms third_octave_band_rms(const Psd& p, double min_bins) {
+  return third_octave_band_rms(p, requirement_bands(), min_bins);
+}
 
 const std::vector<std::string>& requirement_names() {
   static const std::vector<std::string> names{"iss", "thesis"};

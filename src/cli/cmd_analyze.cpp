@@ -16,6 +16,7 @@ struct AnalyzeArgs {
   std::string requirement = "iss";
   double segment = 0.0;
   double overlap = 0.5;
+  double min_bins = 1.0;
   bool json = false;
   bool no_write = false;
 };
@@ -38,6 +39,9 @@ Registrar analyze_cmd("analyze", 30, [](CLI::App& app) -> std::function<int()> {
       ->check(CLI::PositiveNumber);
   app.add_option("--overlap", a->overlap, "fraction of a segment shared with the next, [0, 1) (default 0.5)")
       ->check(CLI::Range(0.0, 0.999999));
+  app.add_option("--min-bins", a->min_bins,
+                 "report bands whose lower edge is at least this many PSD bins (1/segment) above 0 Hz (default 1)")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--json", a->json, "print the results as JSON on stdout");
   app.add_flag("--no-write", a->no_write, "do not write /analysis into the file");
   return [a]() {
@@ -45,6 +49,7 @@ Registrar analyze_cmd("analyze", 30, [](CLI::App& app) -> std::function<int()> {
     opt.requirement = a->requirement;
     opt.segment_seconds = a->segment;
     opt.overlap = a->overlap;
+    opt.min_bins = a->min_bins;
     const analysis::FileReport r = analysis::analyze_file(a->file, a->signals, opt, !a->no_write);
     for (const auto& w : r.warnings) std::cerr << "arisim: warning: " << w << "\n";
     if (a->json)

@@ -156,6 +156,7 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
   const int nb = static_cast<int>(fb.size());
   const int n = 6 * nb;
   out.n_mech = n;
+  out.rigid_map = Eigen::MatrixXd::Zero(n, 6);
   out.station_states = station_prescribed;
   const int ns = 2 * n + (station_prescribed ? 12 : 0);
   const int nu_in = 9, ny = 12;
@@ -190,11 +191,30 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
   ss.C = Eigen::MatrixXd::Zero(ny, ns);
   ss.D = Eigen::MatrixXd::Zero(ny, nu_in);
 
+  // --- rigid map: station displacement [dp; th] (station CM translation and
+  // rotation, station axes) -> rack displacement [dr; dth] (rack equilibrium
+  // axes) that follows the station rigidly.  The rack states are relative,
+  // z = x - T y, so that a rigid station motion (y large at low frequency) is
+  // differenced as one perturbation and does not cancel numerically.
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(n, 6);
+  if (station_prescribed)
+    for (int i = 0; i < nb; ++i) {
+      const RackSpec& rk = out.scenario.racks[fb[i] - 1];
+      const Mat3 R_RS = body123(rk.attitude).transpose();
+      T.block<3, 3>(6 * i, 0) = R_RS;
+      T.block<3, 3>(6 * i, 3) = -R_RS * skew(rk.position);
+      T.block<3, 3>(6 * i + 3, 3) = R_RS;
+    }
+
   // --- A, C: central differences, one state at a time
-  struct Var {
+  struct Part {
     const SimTK::MobilizedBody* mb;
     bool is_u;
-    int index;   // mobilizer q or u index
+    int index;      // mobilizer q or u index
+    double weight;  // perturbation = weight * h
+  };
+  struct Var {
+    std::vector<Part> parts;
     double h;
     int column;  // state index
   };
@@ -203,31 +223,46 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
   for (int i = 0; i < nb; ++i) {
     const auto* mb = &bodies[fb[i]].term.mobod;
     for (int k = 0; k < 6; ++k) {
-      vars.push_back({mb, false, mob_index(k), sc_h * (k < 3 ? opt.length_step : opt.angle_step), 6 * i + k});
-      vars.push_back({mb, true, mob_index(k), sc_h * (k < 3 ? opt.velocity_step : opt.rate_step), n + 6 * i + k});
+      vars.push_back({{{mb, false, mob_index(k), 1.0}}, sc_h * (k < 3 ? opt.length_step : opt.angle_step), 6 * i + k});
+      vars.push_back({{{mb, true, mob_index(k), 1.0}}, sc_h * (k < 3 ? opt.velocity_step : opt.rate_step), n + 6 * i + k});
     }
   }
   if (station_prescribed) {
-    const auto* mb = &bodies[0].term.mobod;
+    const auto* smb = &bodies[0].term.mobod;
     for (int k = 0; k < 6; ++k) {
-      vars.push_back({mb, false, mob_index(k), sc_h * (k < 3 ? opt.length_step : opt.angle_step), 2 * n + k});
-      // Bushing u = qdot
-      vars.push_back({mb, true, mob_index(k), sc_h * (k < 3 ? opt.velocity_step : opt.rate_step), 2 * n + 6 + k});
+      for (bool is_u : {false, true}) {
+        Var v;
+        v.h = sc_h * (is_u ? (k < 3 ? opt.velocity_step : opt.rate_step) : (k < 3 ? opt.length_step : opt.angle_step));
+        v.column = 2 * n + (is_u ? 6 : 0) + k;
+        v.parts.push_back({smb, is_u, mob_index(k), 1.0});  // Bushing u = qdot
+        for (int i = 0; i < nb; ++i)
+          for (int j = 0; j < 6; ++j)
+            if (T(6 * i + j, k) != 0.0)
+              v.parts.push_back({&bodies[fb[i]].term.mobod, is_u, mob_index(j), T(6 * i + j, k)});
+        vars.push_back(v);
+      }
     }
   }
   for (const Var& v : vars) {
     Eigen::VectorXd xp, yp, xm, ym;
     for (int sgn : {+1, -1}) {
       SimTK::State s = s0;
-      if (v.is_u) v.mb->setOneU(s, v.index, v.mb->getOneU(s0, SimTK::MobilizerUIndex(v.index)) + sgn * v.h);
-      else v.mb->setOneQ(s, v.index, v.mb->getOneQ(s0, SimTK::MobilizerQIndex(v.index)) + sgn * v.h);
+      for (const Part& p : v.parts) {
+        const double d = sgn * p.weight * v.h;
+        if (p.is_u) p.mb->setOneU(s, p.index, p.mb->getOneU(s0, SimTK::MobilizerUIndex(p.index)) + d);
+        else p.mb->setOneQ(s, p.index, p.mb->getOneQ(s0, SimTK::MobilizerQIndex(p.index)) + d);
+      }
       eval(s, sgn > 0 ? xp : xm, sgn > 0 ? yp : ym);
     }
     ss.A.block(0, v.column, 2 * n, 1) = (xp - xm) / (2.0 * v.h);
     ss.C.col(v.column) = (yp - ym) / (2.0 * v.h);
   }
-  if (station_prescribed)
+  out.rigid_map = T;
+  if (station_prescribed) {
     for (int k = 0; k < 6; ++k) ss.A(2 * n + k, 2 * n + 6 + k) = 1.0;
+    // z' = x' - T y': the y'_k column moved x' by T e_k
+    ss.A.block(0, 2 * n + 6, n, 6) -= T;
+  }
 
   // --- B, D
   const Mat3 R_SR = body123(rack.attitude);
@@ -239,6 +274,7 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
     Ty.block<3, 3>(0, 3) = skew(r_c);  // alpha x (0 - r_c) = r_c x alpha
     Ty.block<3, 3>(3, 3) = Mat3::Identity();
     ss.B.block(2 * n + 6, 0, 6, nu_in) = Ty;
+    ss.B.block(n, 0, n, nu_in) -= T * Ty;  // z'' = x'' - T y''
   }
   {
     // accelerations are linear in applied forces: udot(F) - udot(0)
@@ -289,10 +325,11 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
 
   ss.inputs = input_names();
   ss.outputs = output_names();
+  const std::string zx = station_prescribed ? "z." : "x.", zv = station_prescribed ? "zdot." : "xdot.";
   for (int i = 0; i < nb; ++i)
-    for (int k = 0; k < 6; ++k) ss.states.push_back("x." + out.dofs[6 * i + k]);
+    for (int k = 0; k < 6; ++k) ss.states.push_back(zx + out.dofs[6 * i + k]);
   for (int i = 0; i < nb; ++i)
-    for (int k = 0; k < 6; ++k) ss.states.push_back("v." + out.dofs[6 * i + k]);
+    for (int k = 0; k < 6; ++k) ss.states.push_back(zv + out.dofs[6 * i + k]);
   if (station_prescribed) {
     for (int k = 0; k < 6; ++k) ss.states.push_back(std::string("y.station.") + kDofSuffix[k]);
     for (int k = 0; k < 6; ++k) ss.states.push_back(std::string("ydot.station.") + kDofSuffix[k]);
@@ -452,12 +489,18 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
       Mj.diagonal().array() += std::complex<double>(0.0, w);
       const Eigen::VectorXcd X = Mj.partialPivLu().solve(lin.ss.B.col(input).cast<std::complex<double>>());
       const Eigen::VectorXd s0 = amp * X.imag();
+      // absolute rack state x = z + T y (y: the station's [y; y'] states)
+      Eigen::VectorXd x = s0.head(n), xd = s0.segment(n, n);
+      if (lin.station_states) {
+        x += lin.rigid_map * s0.segment<6>(2 * n);
+        xd += lin.rigid_map * s0.segment<6>(2 * n + 6);
+      }
       int i = 0;
       for (auto& rk : rs.racks) {
-        rk.initial_offset = s0.segment<3>(6 * i);
-        rk.initial_rotation = s0.segment<3>(6 * i + 3);
-        rk.initial_velocity = s0.segment<3>(n + 6 * i);
-        rk.initial_angular_velocity = s0.segment<3>(n + 6 * i + 3);
+        rk.initial_offset = x.segment<3>(6 * i);
+        rk.initial_rotation = x.segment<3>(6 * i + 3);
+        rk.initial_velocity = xd.segment<3>(6 * i);
+        rk.initial_angular_velocity = xd.segment<3>(6 * i + 3);
         ++i;
       }
     }

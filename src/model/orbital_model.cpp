@@ -16,15 +16,18 @@ constexpr double kTwoPi = 6.283185307179586;
 // station interface motion (small angles: the angle rates are the angular velocity).
 class StationMotionImpl : public SimTK::Motion::Custom::Implementation {
  public:
-  explicit StationMotionImpl(const StationMotion* m) : m_(m) {}
+  StationMotionImpl(const StationMotion* m, const bool* quiet) : m_(m), quiet_(quiet) {}
   SimTK::Motion::Level getLevel(const SimTK::State&) const override { return SimTK::Motion::Position; }
   void calcPrescribedPosition(const SimTK::State& s, int nq, SimTK::Real* q) const override {
+    if (*quiet_) return fill(Vec3::Zero(), Vec3::Zero(), q);
     fill(m_->rotation(s.getTime()).x, m_->translation(s.getTime()).x, q);
   }
   void calcPrescribedPositionDot(const SimTK::State& s, int nq, SimTK::Real* qd) const override {
+    if (*quiet_) return fill(Vec3::Zero(), Vec3::Zero(), qd);
     fill(m_->rotation(s.getTime()).v, m_->translation(s.getTime()).v, qd);
   }
   void calcPrescribedPositionDotDot(const SimTK::State& s, int nq, SimTK::Real* qdd) const override {
+    if (*quiet_) return fill(Vec3::Zero(), Vec3::Zero(), qdd);
     fill(m_->rotation(s.getTime()).a, m_->translation(s.getTime()).a, qdd);
   }
 
@@ -36,6 +39,7 @@ class StationMotionImpl : public SimTK::Motion::Custom::Implementation {
     }
   }
   const StationMotion* m_;
+  const bool* quiet_;  // true while the equilibrium is solved: the station rests at its TEA
 };
 
 }  // namespace
@@ -50,7 +54,9 @@ struct OrbitalModel::Control : SimTK::Force::Custom::Implementation {
                  SimTK::Vector&) const override {
     const double t = s.getTime();
     const Scenario& sc = model->sc_;
+    const bool loads = !model->quiet_;  // no time-dependent loads while the equilibrium is solved
     for (const auto& f : sc.forces) {
+      if (!loads) break;
       const int bi = model->body_index(f.body);
       const auto& mb = model->bodies_[bi].term.mobod;
       double mag = 0.0;
@@ -61,7 +67,7 @@ struct OrbitalModel::Control : SimTK::Force::Custom::Implementation {
       mb.applyForceToBodyPoint(s, to_simtk(f.point), F_G, bf);
     }
     for (const auto& d : sc.disturbers) {
-      if (d.model != "force") continue;
+      if (d.model != "force" || !loads) continue;
       const int bi = model->body_index(d.body);
       const auto& mb = model->bodies_[bi].term.mobod;
       const Vec3 ax = d.axis.normalized();
@@ -75,7 +81,7 @@ struct OrbitalModel::Control : SimTK::Force::Custom::Implementation {
       const auto& mb = st.term.mobod;
       const SimTK::Rotation& R_GS = mb.getBodyRotation(s);
       // interface motion as force and torque (free station)
-      if (model->station_motion_ && !model->station_motion_->empty()) {
+      if (loads && model->station_motion_ && !model->station_motion_->empty()) {
         const Vec3 a = model->station_motion_->translation(t).a;
         const Vec3 al = model->station_motion_->rotation(t).a;
         mb.applyForceToBodyPoint(s, SimTK::Vec3(0), R_GS * to_simtk(Vec3(st.term.mass * a)), bf);
@@ -176,7 +182,7 @@ void OrbitalModel::build() {
     e.prescribed = sc_.station.mode == "prescribed";
     if (e.prescribed) {
       MobilizedBody::Bushing mb(matter_->updGround(), X_GF, body, Transform());
-      Motion::Custom(mb, new StationMotionImpl(station_motion_.get()));
+      Motion::Custom(mb, new StationMotionImpl(station_motion_.get(), &quiet_));
       e.term.mobod = mb;
     } else {
       MobilizedBody::Free mb(matter_->updGround(), X_GF, body, Transform());
@@ -315,6 +321,13 @@ void OrbitalModel::solve_equilibrium() {
     }
   const int n = static_cast<int>(unknown_owner.size());
   if (n == 0) return;
+  // the equilibrium is that of the quasi-steady loads alone: station at rest at
+  // its TEA, no point forces, no prescribed imbalance forces
+  struct Quiet {
+    bool& q;
+    explicit Quiet(bool& b) : q(b) { q = true; }
+    ~Quiet() { q = false; }
+  } quiet(quiet_);
 
   // equations: u-dots of the racks (6 each) and the station's rotation (3)
   std::vector<std::pair<int, int>> eqs;  // (body, u index)

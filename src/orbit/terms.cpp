@@ -65,13 +65,13 @@ Vec3 orbital_acceleration(const Vec3& p, const Vec3& v, const FrameState& fs, co
 
 const std::array<TermInfo, 8> kTermTable = {{
     {"tidal_gravity", &TermSwitches::tidal_gravity, "m [g(R0+p) - g(R0)]",
-     "7.1 (b) kept as a constant (DC) term; (p), (q) perturbed part dropped"},
+     "7.1 (p), (q): perturbed part dropped; the DC part kept as a constant (Eqs. 74-80)"},
     {"centripetal", &TermSwitches::centripetal, "-m w x (w x p)",
      "7.1 (b) separation part kept as DC; (c) perturbed part dropped"},
     {"coriolis", &TermSwitches::coriolis, "-2 m w x v", "7.1 (c) dropped from Eq. 73; tried in Sec. 8.4"},
     {"tangential", &TermSwitches::tangential, "-m w' x p", "7.1 (b) dropped (e ~ 0.001)"},
     {"gravity_gradient_torque", &TermSwitches::gravity_gradient_torque, "3 mu/R^5 (R x I R)",
-     "7.2 (e), (r), (s) dropped"},
+     "not in the thesis (point-mass gravity, Eq. 5)"},
     {"gravity_gradient_force", &TermSwitches::gravity_gradient_force,
      "-(3 mu/2R^5)[(tr I - 5 Rhat.I Rhat) R + 2 I R]", "not in the thesis (point-mass gravity)"},
     {"rotational_coupling", &TermSwitches::rotational_coupling,

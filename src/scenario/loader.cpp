@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "arisim/error.hpp"
+#include "arisim/orbit/terms.hpp"
 #include "loader_parts.hpp"
 
 namespace arisim {
@@ -84,15 +85,9 @@ void read_orbit(const Ctx& c, OrbitSpec& o) {
 }
 
 void read_terms(const Ctx& c, TermSwitches& t) {
-  const std::vector<std::pair<const char*, bool*>> table = {
-      {"tidal_gravity", &t.tidal_gravity},
-      {"centripetal", &t.centripetal},
-      {"coriolis", &t.coriolis},
-      {"tangential", &t.tangential},
-      {"gravity_gradient_torque", &t.gravity_gradient_torque},
-      {"gravity_gradient_force", &t.gravity_gradient_force},
-      {"rotational_coupling", &t.rotational_coupling},
-      {"external_forces", &t.external_forces}};
+  // the one table of switchable terms (orbit/terms.hpp)
+  std::vector<std::pair<const char*, bool*>> table;
+  for (const auto& info : kTermTable) table.push_back({info.name, &(t.*info.flag)});
   std::vector<std::string> keys;
   for (const auto& e : table) keys.push_back(e.first);
   MapView m(c, keys);
@@ -255,7 +250,7 @@ SineSpec read_sine(const Ctx& c) {
   if (auto v = m.get("axis")) s.axis = read_axis(*v);
   s.amplitude = read_scalar(m.require("amplitude"),
                             s.kind == "rotation" ? u::kAngularAcceleration : u::kAcceleration);
-  s.frequency = read_nonnegative(m.require("frequency"), u::kFrequency);
+  s.frequency = read_positive(m.require("frequency"), u::kFrequency);
   if (auto v = m.get("phase")) s.phase = read_scalar(*v, u::kAngle);
   return s;
 }

@@ -63,7 +63,7 @@ OutputWriter::OutputWriter(const OrbitalModel& model, Recorder& rec)
     ids.w = rec_.add_series(g + "/angular_velocity", 3, "rad/s", "body", "angular velocity relative to LVLH");
     ids.f = rec_.add_series(g + "/specific_force_cm", 3, "m/s^2", "body",
                             "specific force at the CM (what an accelerometer reads), mode " + fmode);
-    ids.alpha = rec_.add_series(g + "/angular_acceleration", 3, "rad/s^2", "body", "inertial angular acceleration");
+    ids.alpha = rec_.add_series(g + "/angular_acceleration", 3, "rad/s^2", "body", "angular acceleration, inertial (relative to LVLH when rotational_coupling is off in consistent mode)");
     bodies_.push_back(ids);
   }
   for (const auto& p : model.scenario().points) {

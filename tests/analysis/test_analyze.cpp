@@ -99,17 +99,24 @@ TEST(AnalyzeFile, EndToEndRecorderFileAnalysedAndWrittenBack) {
   EXPECT_NEAR(rack.ratio[b1], rack.band_rms_ug[b1] / 18.0, 1e-12);
   EXPECT_EQ(rack.worst, b1);  // 14.1 ug / 18 ug = 0.79 beats 7.07 / 35.9
   EXPECT_NEAR(rack.mean_ug[0], 5.0, 1e-9);
-  EXPECT_NEAR(rack.mean_ug[1], 0.0, 1e-9);
+  // y: 10 ug sine at 1.995 Hz over 200 s (not whole periods): |mean| <= A / (pi f T)
+  EXPECT_NEAR(rack.mean_ug[1], 0.0, 10.0 / (kPi * std::pow(10.0, 0.3) * 200.0));
   EXPECT_EQ(rack.mean_ug[2], 0.0);
   // station: a constant reports its mean and no vibration
   EXPECT_NEAR(r.signals[1].mean_ug[2], 1.0, 1e-12);
   EXPECT_LT(r.signals[1].band_rms_ug.maxCoeff(), 1e-9);
-  // point: 0.1 Hz, 30 ug: ratio 30/sqrt2 / 1.8 = 11.8 in the 0.1 Hz band, the worst
+  // point: 0.1 Hz, 30 ug, on a bin: the 0.1 Hz band is only 2.3 bins wide, so it holds
+  // the Hann fraction 2/3 + (o_lo + o_hi)/6 = 0.88461 of the power (test_spectrum
+  // NarrowBand...): ratio 30/sqrt2 * sqrt(0.88461) / 1.8 = 11.084, the worst band
   const SignalAnalysis& pt = r.signals[2];
   const int b01 = band_index(pt, 0.1);
   ASSERT_GE(b01, 0);
   EXPECT_EQ(pt.worst, b01);
-  EXPECT_NEAR(pt.ratio[b01], 30 / std::sqrt(2.0) / 1.8, 0.01 * 30 / std::sqrt(2.0) / 1.8);
+  const Band band = pims_band(-10);
+  const double frac = 2.0 / 3.0 + ((0.095 - band.lower) + (band.upper - 0.105)) / 0.01 / 6.0;
+  EXPECT_NEAR(pt.ratio[b01], 30 / std::sqrt(2.0) * std::sqrt(frac) / 1.8, 1e-6);
+  // all of the tone's power is in some band (the neighbours get the rest)
+  EXPECT_NEAR(pt.band_rms_ug.squaredNorm(), 30 * 30 / 2.0, 1e-6 * 450);
 
   // read back what was written
   const std::string g = "/analysis/rack_specific_force_cm";

@@ -174,6 +174,31 @@ TEST(Bands, OnlyResolvedBandsAreReported) {
   EXPECT_FALSE(band_resolved(pims_band(-20), 0.01, 50.0));
   EXPECT_TRUE(band_resolved(pims_band(-19), 0.01, 50.0));
   EXPECT_FALSE(band_resolved(pims_band(17), 0.01, 50.0));
+  // a stricter rule: bands at least 4 bins wide (lower edge >= 15.45 bins = 0.1545 Hz): from n = -7 (0.1995 Hz)
+  const BandRms b4 = third_octave_band_rms(p, lower_edge_bins_for_width(4.0));
+  EXPECT_EQ(b4.bands.front().index, -7);
+  EXPECT_NEAR((b4.bands.front().upper - b4.bands.front().lower) / p.df, 4.6, 0.05);
+}
+
+// A tone on bin k0 under the periodic Hann window puts exactly 2/3 of its power in
+// bin k0 and 1/6 in each of k0 +- 1.  In a band only 2.3 bins wide (0.1 Hz band,
+// df = 0.01 Hz) the partial-bin rule then captures 2/3 + (o_lo + o_hi)/6, with
+// o_lo, o_hi the fractions of bins k0 -+ 1 inside the band.
+TEST(BandRms, NarrowBandCapturesTheAnalyticHannFraction) {
+  const double fs = 20.0, amp = 1.0, df = 0.01;
+  const Psd p = welch_psd(sine(6000, fs, amp, 0.1), fs, {2000, 0.5});  // 100 s segments
+  const BandRms b = third_octave_band_rms(p);
+  const int i = band_of(b, -10);
+  ASSERT_GE(i, 0);
+  const Band band = pims_band(-10);
+  const double o_lo = (0.095 - band.lower) / df, o_hi = (band.upper - 0.105) / df;
+  const double frac = 2.0 / 3.0 + (o_lo + o_hi) / 6.0;  // 0.88461
+  std::printf("[ narrow ] 0.1 Hz band: captured power fraction %.6f, analytic %.6f\n",
+              b.magnitude[i] * b.magnitude[i] / 0.5, frac);
+  EXPECT_NEAR(b.magnitude[i] * b.magnitude[i] / 0.5, frac, 1e-9);
+  double total = 0;  // the rest is in the neighbouring bands, not lost
+  for (int j = 0; j < b.magnitude.size(); ++j) total += b.magnitude[j] * b.magnitude[j];
+  EXPECT_NEAR(total / 0.5, 1.0, 1e-9);
 }
 
 TEST(Requirement, CurvesAtKnownFrequencies) {
@@ -201,7 +226,7 @@ TEST(Mean, ConstantOffsetIsReportedExactly) {
   EXPECT_EQ(m[1], -0.1);
   // a constant has no vibratory content
   const BandRms b = third_octave_band_rms(welch_psd(x, 100.0, {0, 0.5}));
-  EXPECT_LT(b.magnitude.maxCoeff(), 1e-12 * c);
+  EXPECT_EQ(b.magnitude.maxCoeff(), 0.0);  // segment means are exact for constants
   // offset plus a sine over whole periods: the mean is the offset
   Eigen::MatrixXd y = sine(10000, 100.0, 5e-5, 1.0);
   y.array() += c;

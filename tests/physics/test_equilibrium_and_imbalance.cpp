@@ -70,3 +70,21 @@ TEST(Imbalance, FreeRackCmAccelerationIsMpEOmega2OverM) {
   EXPECT_NEAR(lo / expect, 1.0, 1e-6);
   EXPECT_NEAR(hi / expect, 1.0, 1e-6);
 }
+
+TEST(Equilibrium, PreloadIgnoresTheDisturbancesActingAtTimeZero) {
+  Scenario quiet = test::baseline();
+  Scenario driven = quiet;
+  SineSpec sine;
+  sine.axis = Vec3::UnitX();
+  sine.amplitude = 1e-6;
+  sine.frequency = 0.1;
+  sine.phase = M_PI / 2;  // the station starts displaced
+  driven.station_motion.sines.push_back(sine);
+  PointForceSpec f;
+  f.shape = "step";
+  f.amplitude = 0.02;
+  driven.forces.push_back(f);
+  const Vec6 a = OrbitalModel(quiet).equilibrium().preload[0];
+  const Vec6 b = OrbitalModel(driven).equilibrium().preload[0];
+  EXPECT_LT((a - b).norm(), 1e-12 * a.norm()) << a.transpose() << " vs " << b.transpose();
+}

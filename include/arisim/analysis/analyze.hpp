@@ -22,6 +22,7 @@ struct AnalysisOptions {
   std::string requirement = "iss";  // requirement_names()
   double segment_seconds = 0.0;     // <= 0: min(kDefaultSegmentSeconds, record duration)
   double overlap = 0.5;             // [0, 1)
+  double min_bins = 1.0;            // resolution rule: band lower edge >= min_bins / segment (band_resolved)
 };
 
 struct SignalAnalysis {

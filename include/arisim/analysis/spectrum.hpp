@@ -68,10 +68,15 @@ constexpr int kFirstRequirementBand = -20;
 constexpr int kLastRequirementBand = 24;
 std::vector<Band> requirement_bands();
 
-// Resolution rule: a band is reported when its lower edge is at least one bin
-// above DC (lower >= df = 1 / segment duration) and its upper edge is at most
-// the Nyquist frequency (upper <= fs / 2).
-bool band_resolved(const Band& b, double df, double nyquist);
+// Resolution rule: a band is reported when its lower edge is at least
+// `min_bins` bins above DC (lower >= min_bins * df, df = 1 / segment duration;
+// default 1) and its upper edge is at most the Nyquist frequency (upper <= fs/2).
+// A band is 0.23 * centre wide, i.e. 0.26 * lower / df bins: with the default a
+// band may be narrower than the Hann main lobe (4 bins), and a tone in it is
+// partly counted in its neighbours (docs/analysis.md "Resolution").
+bool band_resolved(const Band& b, double df, double nyquist, double min_bins = 1.0);
+// Lower edge (in bins) at which a band is `bins` bins wide: lower * (10^0.1 - 1) = bins * df.
+inline double lower_edge_bins_for_width(double bins) { return bins / 0.2589254117941673; }
 
 struct BandRms {
   std::vector<Band> bands;     // resolved bands only, ascending
@@ -79,9 +84,9 @@ struct BandRms {
   Eigen::VectorXd magnitude;   // sqrt(sum over columns of the band mean squares)
 };
 // Band RMS of every band in `candidates` (default: requirement_bands()) that
-// band_resolved() accepts for `p`.
-BandRms third_octave_band_rms(const Psd& p, const std::vector<Band>& candidates);
-BandRms third_octave_band_rms(const Psd& p);
+// band_resolved(b, p.df, p.nyquist(), min_bins) accepts.
+BandRms third_octave_band_rms(const Psd& p, const std::vector<Band>& candidates, double min_bins = 1.0);
+BandRms third_octave_band_rms(const Psd& p, double min_bins = 1.0);
 
 // ----------------------------------------------------------- requirement curves
 // Limit on the 1/3-octave band RMS [micro-g] at frequency f [Hz] (evaluated at

@@ -17,9 +17,12 @@
 // States (SI), in this order
 //   x  (n_mech = 6 per free body: every rack, then a free station)
 //      [dr (3, CM translation, equilibrium axes); dth (3, the Free mobilizer's
-//      1-2-3 angles = small rotation vector)] per body
+//      1-2-3 angles = small rotation vector)] per body; with a prescribed
+//      station these are z = x - T y, the motion relative to the station-fixed
+//      frame that coincides with the body's equilibrium frame (the thesis's
+//      z; T = rigid_map: [R_RS, -R_RS [p x]; 0, R_RS], p the rack position)
 //   x' (n_mech) [v (3); w (3)]: the Free mobilizer's u reordered translation
-//      first (u = [w; v] in the inboard = equilibrium axes)
+//      first (u = [w; v] in the inboard = equilibrium axes); z' = x' - T y'
 //   y, y' (6 + 6, prescribed station only): the station Bushing's q =
 //      [translation of the station CM (station axes); 1-2-3 angles] reordered
 //      translation first, and its qdot.  The station acceleration input is
@@ -27,7 +30,9 @@
 //   A column of A and C is a central difference of [qdot; udot] and of the
 //   outputs in one state (perturbing the State directly and realizing without
 //   re-prescribing the station), with steps length_step [m], angle_step [rad],
-//   velocity_step [m/s], rate_step [rad/s], each times step_scale.
+//   velocity_step [m/s], rate_step [rad/s], each times step_scale.  A y or y'
+//   column moves the station and every rack together (rigidly, by T), so the
+//   large low-frequency y never meets a numerically cancelling pair of columns.
 //
 // Inputs (input_names(), SI)
 //   station.accel.x|y|z     prescribed station: y''_tr += a (station axes), the
@@ -85,6 +90,7 @@ struct FullLinearModel {
   StateSpace ss;                     // A, B, C, D as described above
   int n_mech = 0;                    // 6 per free body; states [0, 2 n_mech) are [x; x']
   bool station_states = false;       // states [2 n_mech, 2 n_mech + 12) are [y; y']
+  Eigen::MatrixXd rigid_map;         // T (n_mech x 6): x = z + T y (zero without station states)
   std::vector<std::string> dofs;     // n_mech names, "rack.x" ... "rack.rx"
   std::string rack;                  // the rack of the rack.* signals
   int rack_body = -1;                // its index in OrbitalModel::bodies()

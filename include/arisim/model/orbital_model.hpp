@@ -86,6 +86,7 @@ class OrbitalModel {
   EquilibriumReport eq_;
   double total_mass_ = 0.0;
   Vec3 station_ff_torque_ = Vec3::Zero();  // read by the attitude controller
+  bool quiet_ = false;  // set during the equilibrium solve: time-dependent loads off
   struct Control;
   std::unique_ptr<Control> control_;
 };

@@ -111,8 +111,9 @@ struct UmbilicalSpec {
   Mat6 stiffness = Mat6::Zero();    // umbilicals[i].stiffness (6x6, or from k_translation/k_rotation diagonals) [N/m, N, N m/rad]
   Mat6 damping = Mat6::Zero();      // umbilicals[i].damping (6x6) [N s/m, N s, N m s/rad]
   std::optional<double> damping_ratio;  // umbilicals[i].damping_ratio: modal zeta (Appendix D) instead of a matrix
-  std::string preload = "station";  // umbilicals[i].preload: station | rack | none
-                                    //   station: constant wrench held in station axes (default)
+  std::string preload = "spring";   // umbilicals[i].preload: spring | station | rack | none
+                                    //   spring: the preload lives inside the spring (rest offset; default)
+                                    //   station: constant wrench held in station axes
                                     //   rack: constant wrench held in rack axes
                                     //   none: no preload (rack is not in equilibrium)
 };

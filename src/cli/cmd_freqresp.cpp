@@ -1,0 +1,278 @@
+// arisim freqresp: frequency response of one input/output pair, from the
+// thesis model, the linearised full model, or a sine dwell on the nonlinear
+// full model.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "arisim/error.hpp"
+#include "arisim/io/recorder.hpp"
+#include "arisim/linear/freqresp.hpp"
+#include "arisim/linear/linearize_full.hpp"
+#include "arisim/linear/thesis_model.hpp"
+#include "arisim/scenario/loader.hpp"
+#include "arisim/sim/simulation.hpp"
+#include "arisim/units/units.hpp"
+#include "arisim/version.hpp"
+#include "command.hpp"
+
+namespace arisim::cli {
+
+// cmd_modes.cpp
+linear::ThesisOptions thesis_options_for(const Scenario& sc, const std::string& terms);
+int cli_rack_index(const Scenario& sc, const std::string& name);
+
+namespace {
+
+struct FreqArgs {
+  std::string scenario;
+  std::vector<std::string> sets;
+  std::string input, output;
+  std::string model = "thesis";
+  std::string method = "linear";
+  double fmin = 1e-3, fmax = 10.0;
+  int points = -1;
+  std::string at;
+  std::string units = "si";
+  std::string amplitude;
+  std::string out_file;
+  std::string rack;
+  std::string thesis_terms = "off";
+  double settle = 0.0;
+  int periods = 0;
+  bool from_rest = false;
+  bool json = false;
+};
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t[]");
+  const auto e = s.find_last_not_of(" \t[]");
+  return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+// "1.75,1.59,3.17 ft" (or "[1.75, 1.59, 3.17] ft", or metres without a unit)
+Vec3 parse_point(const std::string& text) {
+  std::string t = trim(text);
+  const auto last_comma = t.rfind(',');
+  if (last_comma == std::string::npos)
+    throw InputError("", 0, "--at", "expected \"X,Y,Z [UNIT]\", got '" + text + "'");
+  std::string unit;
+  const auto sp = t.find_first_of(" \t]", t.find_first_not_of(" \t", last_comma + 1));
+  std::string nums = t;
+  if (sp != std::string::npos) {
+    unit = trim(t.substr(sp));
+    nums = t.substr(0, sp);
+  }
+  std::vector<std::string> parts;
+  size_t p0 = 0;
+  while (true) {
+    const auto c = nums.find(',', p0);
+    parts.push_back(trim(nums.substr(p0, c == std::string::npos ? std::string::npos : c - p0)));
+    if (c == std::string::npos) break;
+    p0 = c + 1;
+  }
+  if (parts.size() != 3) throw InputError("", 0, "--at", "expected 3 components, got '" + text + "'");
+  Vec3 v;
+  for (int i = 0; i < 3; ++i) {
+    try {
+      v[i] = units::to_si(unit.empty() ? parts[i] : parts[i] + " " + unit, units::kLength);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("", 0, "--at", e.what());
+    }
+  }
+  return v;
+}
+
+units::Dimension input_dimension(int input) {
+  if (input < 3) return units::kAcceleration;
+  if (input < 6) return units::kAngularAcceleration;
+  return units::kForce;
+}
+
+void write_csv(const std::string& path, const linear::FreqResp& r, const std::vector<std::string>& header) {
+  std::ofstream os(path);
+  if (!os) throw RunError("cannot write '" + path + "'");
+  for (const auto& h : header) os << "# " << h << "\n";
+  os << "frequency [Hz],magnitude [" << r.units << "],magnitude [dB],phase [deg]\n";
+  char buf[128];
+  for (size_t k = 0; k < r.frequency_hz.size(); ++k) {
+    std::snprintf(buf, sizeof buf, "%.10g,%.10g,%.10g,%.10g\n", r.frequency_hz[k], r.magnitude[k],
+                  r.magnitude_db[k], r.phase_deg[k]);
+    os << buf;
+  }
+  if (!os) throw RunError("cannot write '" + path + "'");
+}
+
+void write_h5(const std::string& path, const linear::FreqResp& r, const Scenario& sc, const std::string& model,
+              const std::string& method, const std::vector<std::string>& header) {
+  std::error_code ec;
+  std::filesystem::remove(path, ec);
+  {
+    RecorderInfo info;
+    info.program_version = kVersion;
+    info.git_commit = kGitCommit;
+    info.scenario_yaml = sc.source_text;
+    info.scenario_json = scenario_to_json(sc);
+    info.model = model == "full" ? "linearized" : model;
+    Recorder rec(path, info);
+    rec.set_attribute("/", "input", r.input);
+    rec.set_attribute("/", "output", r.output);
+    rec.set_attribute("/", "units", r.units);
+    rec.set_attribute("/", "method", method);
+    std::string notes;
+    for (const auto& h : header) notes += h + "\n";
+    rec.set_attribute("/", "notes", notes);
+    rec.finish(true, "complete: frequency response, " + std::to_string(r.frequency_hz.size()) + " frequencies");
+  }
+  auto col = [](const std::vector<double>& v) { return Eigen::MatrixXd(Eigen::Map<const Eigen::VectorXd>(v.data(), v.size())); };
+  h5_write_matrix(path, "/frequency_hz", col(r.frequency_hz), "Hz", "", "frequency");
+  h5_write_matrix(path, "/magnitude", col(r.magnitude), r.units, "", "|H| of " + r.input + " -> " + r.output);
+  h5_write_matrix(path, "/magnitude_db", col(r.magnitude_db), "dB", "", "20 log10 |H|");
+  h5_write_matrix(path, "/phase_deg", col(r.phase_deg), "deg", "", "arg H, unwrapped along frequency");
+}
+
+Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()> {
+  auto a = std::make_shared<FreqArgs>();
+  app.description(
+      "Frequency response of one input -> output pair: magnitude (linear, in the pair's units, and dB) and\n"
+      "phase (deg, unwrapped).  Inputs: station.accel.x|y|z [m/s^2, station axes], station.angaccel.x|y|z\n"
+      "[rad/s^2, about the rack's umbilical centroid], rack.force.x|y|z [N, rack axes, at --at].  Outputs:\n"
+      "rack.accel.x|y|z (specific force at the rack CM, rack axes), rack.angaccel.x|y|z, rack.pos.x|y|z,\n"
+      "rack.rot.x|y|z (relative to the station).\n"
+      "--model thesis (default): Eq. 73.  --model full: the Simbody model linearised about its equilibrium\n"
+      "(a free station is prescribed for the analysis).  --method sine: sine dwell on the nonlinear full\n"
+      "model (starts on the linearised steady state, fits whole periods; slow: few --points).");
+  app.add_option("scenario", a->scenario, "scenario YAML file")->required();
+  app.add_option("--set", a->sets, "override a scenario value: key.path=value")->take_all();
+  app.add_option("--input", a->input, "input name, e.g. station.accel.x")->required();
+  app.add_option("--output", a->output, "output name, e.g. rack.accel.x")->required();
+  app.add_option("--model", a->model, "thesis (default) | full")->check(CLI::IsMember({"thesis", "full"}));
+  app.add_option("--method", a->method, "linear (default) | sine (full nonlinear model, time domain)")
+      ->check(CLI::IsMember({"linear", "sine"}));
+  app.add_option("--fmin", a->fmin, "lowest frequency [Hz] (default 1e-3)");
+  app.add_option("--fmax", a->fmax, "highest frequency [Hz] (default 10)");
+  app.add_option("--points", a->points, "number of log-spaced frequencies (default 200; 8 with --method sine)");
+  app.add_option("--at", a->at, "rack.force point, rack axes from the CM: \"X,Y,Z UNIT\" (metres without a unit)");
+  app.add_option("--units", a->units, "si (default) | thesis (ft, lbf)")->check(CLI::IsMember({"si", "thesis"}));
+  app.add_option("--amplitude", a->amplitude,
+                 "sine amplitude, with or without a unit (\"1e-5 m/s^2\", \"1 ug\", \"0.01 N\"); default: automatic");
+  app.add_option("--settle", a->settle, "sine: seconds discarded before the fit (whole periods; default 0)");
+  app.add_option("--periods", a->periods, "sine: periods fitted (default: enough for 20 s, at least 2)");
+  app.add_flag("--from-rest", a->from_rest, "sine: start at the equilibrium at rest instead of the linear steady state");
+  app.add_option("--rack", a->rack, "rack name (default: the first rack)");
+  app.add_option("--thesis-terms", a->thesis_terms, "thesis model: off (default, Eq. 73) | scenario")
+      ->check(CLI::IsMember({"off", "scenario"}));
+  app.add_option("-o,--output-file", a->out_file, "write CSV (header with units), or HDF5 if FILE ends with .h5");
+  app.add_flag("--json", a->json,
+               "print {\"frequency_hz\", \"magnitude\", \"magnitude_db\", \"phase_deg\", \"units\", ...}");
+  return [a]() {
+    const int in = linear::parse_input_name(a->input, "--input");
+    const int out = linear::parse_output_name(a->output, "--output");
+    if (!(a->fmin > 0.0) || !(a->fmax >= a->fmin))
+      throw InputError("", 0, "--fmin/--fmax", "need 0 < fmin <= fmax");
+    const bool sine = a->method == "sine";
+    if (sine && a->model == "thesis") {
+      // the sine dwell is on the full nonlinear model by definition
+      std::cerr << "note: --method sine runs the full nonlinear model (--model thesis ignored)\n";
+    }
+    const int npts = a->points > 0 ? a->points : (sine ? 8 : 200);
+    const Scenario sc = load_scenario(a->scenario, a->sets);
+    const int ri = cli_rack_index(sc, a->rack);
+    std::optional<Vec3> at;
+    if (!a->at.empty()) at = parse_point(a->at);
+    const std::vector<double> f = linear::logspace_hz(a->fmin, a->fmax, npts);
+    std::vector<std::string> header;
+    header.push_back("scenario: " + a->scenario);
+    header.push_back("input: " + a->input + ", output: " + a->output);
+    linear::FreqResp r;
+    std::string model_name = sine ? "full" : a->model;
+    if (!sine && a->model == "thesis") {
+      linear::ThesisOptions o = thesis_options_for(sc, a->thesis_terms);
+      o.force_point = at;
+      const linear::ThesisModel m = linear::build_thesis_model(sc, ri, o);
+      header.push_back("model: thesis (Eq. 73" + std::string(a->thesis_terms == "scenario" ? " + scenario's orbital terms" : "") +
+                       "), method: linear");
+      r = linear::FreqRespSolver(m.ss).response(in, out, f);
+    } else {
+      linear::FullLinearOptions lo;
+      lo.rack_index = ri;
+      lo.force_point = at;
+      if (!sine) {
+        const linear::FullLinearModel m = linear::linearize_full(sc, lo);
+        for (const auto& n : m.notes) header.push_back("note: " + n);
+        header.push_back("model: full Simbody model linearised about its equilibrium (" +
+                         std::to_string(m.ss.A.rows()) + " states), method: linear");
+        r = linear::FreqRespSolver(m.ss).response(in, out, f);
+      } else {
+        linear::SineOptions so;
+        if (!a->amplitude.empty()) {
+          try {
+            so.amplitude = units::to_si(a->amplitude, input_dimension(in));
+          } catch (const std::invalid_argument& e) {
+            throw InputError("", 0, "--amplitude", e.what());
+          }
+        }
+        so.steady_start = !a->from_rest;
+        so.settle_time = a->settle;
+        so.fit_periods = a->periods;
+        install_stop_signal_handlers();
+        const auto runner = [](const OrbitalModel& m, double t_end, double dt,
+                               const std::function<void(const SimTK::State&)>& cb) {
+          Simulator sim(m);
+          sim.run(t_end, dt, cb);
+        };
+        const linear::SineDwellResult sr = linear::sine_dwell(sc, in, out, f, lo, so, runner);
+        for (const auto& n : sr.notes) header.push_back("note: " + n);
+        header.push_back(std::string("model: full nonlinear Simbody model, method: sine dwell; initial state: ") +
+                         (so.steady_start ? "steady-state response of the linearised full model at t = 0"
+                                          : "equilibrium at rest") +
+                         "; least-squares fit of c0 + a sin + b cos over whole periods");
+        double settle_total = 0.0, sim_total = 0.0;
+        for (const auto& p : sr.points) {
+          char buf[256];
+          std::snprintf(buf, sizeof buf,
+                        "sine %.6g Hz: amplitude %.4g %s, %.6g s discarded, %d periods fitted (%.6g s), "
+                        "fit residual %.2e of the amplitude",
+                        p.frequency_hz, p.amplitude, linear::si_unit(a->input).c_str(), p.settle_s, p.periods,
+                        p.fit_s, p.residual_rel);
+          header.push_back(buf);
+          settle_total += p.settle_s;
+          sim_total += p.settle_s + p.fit_s;
+        }
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "sine dwell: %.6g s discarded in total, %.6g s simulated", settle_total,
+                      sim_total);
+        header.push_back(buf);
+        r = sr.resp;
+      }
+    }
+    if (a->units == "thesis") {
+      r = linear::to_thesis_units(r);
+      header.push_back("units: thesis (ft, lbf, rad, s)");
+    }
+    header.push_back("units of magnitude: " + r.units);
+    for (const auto& h : header)
+      if (h.rfind("note:", 0) == 0 || h.rfind("sine", 0) == 0 || h.rfind("model:", 0) == 0) std::cerr << h << "\n";
+    if (!a->out_file.empty()) {
+      const std::string& p = a->out_file;
+      if (p.size() >= 3 && p.compare(p.size() - 3, 3, ".h5") == 0) write_h5(p, r, sc, model_name, a->method, header);
+      else write_csv(p, r, header);
+    }
+    if (a->json) {
+      linear::write_freqresp_json(std::cout, r);
+    } else {
+      for (const auto& h : header) std::printf("# %s\n", h.c_str());
+      std::printf("%14s %16s %12s %12s\n", "frequency_hz", "magnitude", "magnitude_db", "phase_deg");
+      for (size_t k = 0; k < r.frequency_hz.size(); ++k)
+        std::printf("%14.6g %16.8g %12.4f %12.3f\n", r.frequency_hz[k], r.magnitude[k], r.magnitude_db[k],
+                    r.phase_deg[k]);
+    }
+    return 0;
+  };
+});
+
+}  // namespace
+}  // namespace arisim::cli

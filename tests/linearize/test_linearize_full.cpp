@@ -1,0 +1,261 @@
+// Linearisation of the full Simbody model (linear/linearize_full.hpp) against
+// the thesis model, the sine dwell on the nonlinear model, and the effect of
+// the orbital terms.  GitHub issue 3 items 3-6.
+#include "arisim/linear/freqresp.hpp"
+#include "arisim/linear/linearize_full.hpp"
+#include "arisim/linear/modes.hpp"
+#include "arisim/linear/thesis_model.hpp"
+#include "arisim/model/orbital_model.hpp"
+#include "arisim/sim/outputs.hpp"
+#include "arisim/sim/simulation.hpp"
+#include "../physics/fixtures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+using namespace arisim;
+using namespace arisim::linear;
+
+namespace {
+
+Scenario terms_off(Scenario s) {
+  for (const auto& t : kTermTable) s.terms.*(t.flag) = false;
+  return s;
+}
+
+double wrap180(double d) { return d - 360.0 * std::round(d / 360.0); }
+
+struct PairDiff {
+  double db = 0.0, deg = 0.0;  // largest |difference|
+  double f_db = 0.0;           // where the dB difference is largest
+};
+
+PairDiff compare(const FreqResp& a, const FreqResp& b) {
+  PairDiff d;
+  for (size_t k = 0; k < a.frequency_hz.size(); ++k) {
+    const double ddb = std::abs(a.magnitude_db[k] - b.magnitude_db[k]);
+    if (ddb > d.db) {
+      d.db = ddb;
+      d.f_db = a.frequency_hz[k];
+    }
+    d.deg = std::max(d.deg, std::abs(wrap180(a.phase_deg[k] - b.phase_deg[k])));
+  }
+  return d;
+}
+
+SimRunner simulator_runner() {
+  return [](const OrbitalModel& m, double t_end, double dt, const std::function<void(const SimTK::State&)>& cb) {
+    Simulator sim(m);
+    sim.run(t_end, dt, cb);
+  };
+}
+
+}  // namespace
+
+// full_outputs() reproduces sim/outputs.hpp sample_body (this library cannot
+// call it: it sits below sim), at a perturbed, moving state with every term on.
+TEST(FullOutputs, MatchSampleBody) {
+  Scenario sc = test::baseline();
+  sc.racks[0].initial_offset = Vec3(1e-3, -2e-3, 5e-4);
+  sc.racks[0].initial_rotation = Vec3(2e-3, 1e-3, -3e-3);
+  sc.racks[0].initial_velocity = Vec3(1e-4, 2e-4, -1e-4);
+  sc.racks[0].initial_angular_velocity = Vec3(-1e-4, 3e-4, 2e-4);
+  for (const char* mode : {"consistent", "kinematic"}) {
+    sc.output.specific_force = mode;
+    OrbitalModel m(sc);
+    const SimTK::State& s = m.initial_state();
+    const int rb = m.body_index("rack");
+    const BodySample b = sample_body(m, rb, s, m.orbit().at(s.getTime()), specific_force_terms(sc));
+    const Eigen::VectorXd o = full_outputs(m, rb, s);
+    EXPECT_LT((o.segment<3>(0) - b.specific_force_cm).norm(), 1e-14 * (1.0 + b.specific_force_cm.norm())) << mode;
+    EXPECT_LT((o.segment<3>(3) - b.angular_acceleration).norm(), 1e-14 * (1.0 + b.angular_acceleration.norm())) << mode;
+    // relative motion: the station is at rest, so pos/rot are the offsets themselves
+    EXPECT_LT((o.segment<3>(6) - sc.racks[0].initial_offset).norm(), 1e-12);
+    EXPECT_LT((o.segment<3>(9) - sc.racks[0].initial_rotation).norm(), 1e-12);
+  }
+}
+
+// Central differences: halving every step changes A, B, C, D by < 1e-7 relative.
+TEST(Linearize, StepHalvingChangesLittle) {
+  for (bool off : {true, false}) {
+    const Scenario sc = off ? terms_off(test::baseline()) : test::baseline();
+    FullLinearOptions o;
+    const FullLinearModel a = linearize_full(sc, o);
+    o.step_scale = 0.5;
+    const FullLinearModel b = linearize_full(sc, o);
+    const double dA = (a.ss.A - b.ss.A).cwiseAbs().maxCoeff() / a.ss.A.cwiseAbs().maxCoeff();
+    const double dC = (a.ss.C - b.ss.C).cwiseAbs().maxCoeff() / a.ss.C.cwiseAbs().maxCoeff();
+    std::printf("terms %s: step halving changes A by %.2e, C by %.2e (relative to max entry); residual %.2e\n",
+                off ? "off" : "on ", dA, dC, a.equilibrium_residual);
+    EXPECT_LT(dA, 1e-7);
+    EXPECT_LT(dC, 1e-7);
+    EXPECT_EQ(a.ss.A.rows(), 24);
+    // the frequency response moves by much less than the test tolerance
+    const FreqRespSolver fa(a.ss), fb(b.ss);
+    const auto f = logspace_hz(1e-3, 10, 60);
+    double worst = 0.0;
+    for (int i = 0; i < 9; ++i)
+      for (int j = 0; j < 6; ++j) worst = std::max(worst, compare(fa.response(i, j, f), fb.response(i, j, f)).db);
+    std::printf("  worst dB change over 9x6 pairs: %.2e\n", worst);
+    EXPECT_LT(worst, 1e-4);
+  }
+}
+
+// (a) Every orbital term off, station prescribed: the linearised full model is
+// the thesis model.  Every input (9) x output (12) pair within 0.01 dB and
+// 0.1 deg from 1e-3 to 10 Hz.
+TEST(Linearize, TermsOffEqualsThesisModel) {
+  const Scenario sc = terms_off(test::baseline());
+  const FullLinearModel full = linearize_full(sc);
+  const ThesisModel th = build_thesis_model(sc);
+  ASSERT_LT((full.force_point - th.force_point).norm(), 1e-15);
+  ASSERT_LT((full.angaccel_center - th.angaccel_center).norm(), 1e-15);
+  const FreqRespSolver sf(full.ss), st(th.ss);
+  const auto f = logspace_hz(1e-3, 10, 200);
+  double worst_db = 0.0, worst_deg = 0.0;
+  std::string worst_pair;
+  for (int i = 0; i < 9; ++i)
+    for (int o = 0; o < 12; ++o) {
+      const FreqResp a = sf.response(i, o, f), b = st.response(i, o, f);
+      const PairDiff d = compare(a, b);
+      EXPECT_LT(d.db, 0.01) << input_names()[i] << " -> " << output_names()[o] << " at " << d.f_db << " Hz";
+      EXPECT_LT(d.deg, 0.1) << input_names()[i] << " -> " << output_names()[o];
+      if (d.db > worst_db) {
+        worst_db = d.db;
+        worst_pair = input_names()[i] + " -> " + output_names()[o];
+      }
+      worst_deg = std::max(worst_deg, d.deg);
+    }
+  std::printf("terms off, full vs thesis, 9x12 pairs, 200 freqs 1e-3..10 Hz: worst %.2e dB (%s), worst %.2e deg\n",
+              worst_db, worst_pair.c_str(), worst_deg);
+}
+
+// (c) Modes of the linearised full model with the terms off = the thesis's
+// undamped frequencies to 1e-6 relative (damped ones and zeta too).
+TEST(Linearize, TermsOffModesEqualThesis) {
+  const Scenario sc = terms_off(test::baseline());
+  const FullModalResult fm = full_modes(linearize_full(sc));
+  const ModalResult tm = modes(build_thesis_model(sc));
+  ASSERT_EQ(fm.undamped_hz.size(), 6u);
+  ASSERT_EQ(fm.damped_hz.size(), 6u);
+  for (int j = 0; j < 6; ++j) {
+    const double rel = std::abs(fm.undamped_hz[j] / tm.undamped_hz[j] - 1.0);
+    std::printf("  mode %d  full %.9f Hz  thesis %.9f Hz  rel %.1e  damped %.9f / %.9f  zeta %.6f / %.6f\n", j,
+                fm.undamped_hz[j], tm.undamped_hz[j], rel, fm.damped_hz[j], tm.damped_hz[j], fm.damping_ratio[j],
+                tm.damping_ratio[j]);
+    EXPECT_LT(rel, 1e-6);
+    EXPECT_LT(std::abs(fm.damped_hz[j] / tm.damped_hz[j] - 1.0), 1e-6);
+    EXPECT_NEAR(fm.damping_ratio[j], tm.damping_ratio[j], 1e-6);
+    EXPECT_LT((fm.shapes[j] - Eigen::VectorXd(tm.shapes[j])).cwiseAbs().maxCoeff(), 1e-5);
+  }
+}
+
+// (b) Sine dwell on the nonlinear model = the linearised full model to 0.05 dB
+// (and 0.5 deg) for station.accel.x -> rack.accel.x, at small amplitude.  Every
+// orbital term on.  One point is run from rest with a long discard instead of
+// the analytic steady start, so that the check does not rest on the linear
+// model's initial state.
+TEST(SineDwell, AgreesWithLinearisation) {
+  const Scenario sc = test::baseline();
+  const int in = parse_input_name("station.accel.x"), out = parse_output_name("rack.accel.x");
+  const FullLinearModel lin = linearize_full(sc);
+  const FreqRespSolver solver(lin.ss);
+  const std::vector<double> f = {0.0691, 0.2, 1.0};
+  const auto t0 = std::chrono::steady_clock::now();
+  SineOptions so;
+  so.min_fit_time = 15.0;
+  const SineDwellResult r = sine_dwell(sc, in, out, f, {}, so, simulator_runner());
+  const FreqResp l = solver.response(in, out, f);
+  for (size_t k = 0; k < f.size(); ++k) {
+    const auto& p = r.points[k];
+    std::printf("  sine %.4f Hz  A %.3e m/s^2  %d periods  sine %.4f dB %.3f deg  linear %.4f dB %.3f deg  "
+                "residual %.1e\n",
+                f[k], p.amplitude, p.periods, r.resp.magnitude_db[k], r.resp.phase_deg[k], l.magnitude_db[k],
+                l.phase_deg[k], p.residual_rel);
+    EXPECT_LT(std::abs(r.resp.magnitude_db[k] - l.magnitude_db[k]), 0.05) << f[k];
+    EXPECT_LT(std::abs(wrap180(r.resp.phase_deg[k] - l.phase_deg[k])), 0.5) << f[k];
+  }
+  // from rest: discard ~5 slowest time constants (211 s each, physics-notes 1)
+  SineOptions rest;
+  rest.steady_start = false;
+  rest.settle_time = 1000.0;
+  rest.fit_periods = 4;
+  const SineDwellResult r2 = sine_dwell(sc, in, out, {0.2}, {}, rest, simulator_runner());
+  const FreqResp l2 = solver.response(in, out, {0.2});
+  std::printf("  from rest, %.0f s discarded: sine %.4f dB %.3f deg  linear %.4f dB %.3f deg\n",
+              r2.points[0].settle_s, r2.resp.magnitude_db[0], r2.resp.phase_deg[0], l2.magnitude_db[0],
+              l2.phase_deg[0]);
+  EXPECT_LT(std::abs(r2.resp.magnitude_db[0] - l2.magnitude_db[0]), 0.05);
+  EXPECT_LT(std::abs(wrap180(r2.resp.phase_deg[0] - l2.phase_deg[0])), 0.5);
+  std::printf("  sine dwell wall time %.1f s\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+}
+
+// (d) Every orbital term on: how the responses change (printed; the table in
+// docs/linear-model.md).  Asserted only that the x->x resonance is unchanged
+// to 0.5 dB (the thesis's claim) and that something changes.
+TEST(Linearize, TermsOnReport) {
+  const Scenario on = test::baseline();
+  const Scenario off = terms_off(on);
+  const FreqRespSolver son(linearize_full(on).ss), soff(linearize_full(off).ss);
+  const auto f = logspace_hz(1e-3, 10, 300);
+  std::printf("all terms on vs off (full model, baseline fixture), 1e-3..10 Hz, 300 points:\n");
+  std::printf("  %-20s %-16s %10s %10s %10s %9s %12s\n", "input", "output", "max +dB", "max -dB", "at Hz",
+              "max deg", "peak off dB");
+  double xx = 0.0, any = 0.0;
+  for (int i = 0; i < 9; ++i)
+    for (int o = 0; o < 6; ++o) {
+      const FreqResp a = son.response(i, o, f), b = soff.response(i, o, f);
+      double up = 0.0, dn = 0.0, fat = 0.0, deg = 0.0, peak = -1e300;
+      for (size_t k = 0; k < f.size(); ++k) {
+        const double d = a.magnitude_db[k] - b.magnitude_db[k];
+        if (d > up) {
+          up = d;
+          fat = f[k];
+        }
+        if (d < dn) dn = d;
+        deg = std::max(deg, std::abs(wrap180(a.phase_deg[k] - b.phase_deg[k])));
+        peak = std::max(peak, b.magnitude_db[k]);
+      }
+      if (i == 0 && o == 0) xx = std::max(up, -dn);
+      any = std::max(any, std::max(up, -dn));
+      std::printf("  %-20s %-16s %+10.3f %+10.3f %10.4f %9.2f %12.2f\n", input_names()[i].c_str(),
+                  output_names()[o].c_str(), up, dn, fat, deg, peak);
+    }
+  EXPECT_LT(xx, 0.5);
+  EXPECT_GT(any, 0.01);
+}
+
+// A free station: freqresp's linearisation prescribes it and says so; modes
+// can keep it free (its 6 DOFs join the state).
+TEST(Linearize, FreeStation) {
+  Scenario sc = test::baseline();
+  sc.station.mode = "free";
+  sc.station.attitude_kp = Vec3(1e5, 1e5, 1e5);
+  sc.station.attitude_kd = Vec3(1e7, 1e7, 1e7);
+  const FullLinearModel p = linearize_full(sc);
+  EXPECT_TRUE(p.station_prescribed_for_analysis);
+  bool noted = false;
+  for (const auto& n : p.notes) noted = noted || n.find("prescribed") != std::string::npos;
+  EXPECT_TRUE(noted);
+  EXPECT_EQ(p.ss.A.rows(), 24);
+  FullLinearOptions o;
+  o.prescribe_free_station = false;
+  const FullLinearModel fr = linearize_full(sc, o);
+  EXPECT_FALSE(fr.station_prescribed_for_analysis);
+  EXPECT_EQ(fr.n_mech, 12);
+  EXPECT_EQ(fr.ss.A.rows(), 24);
+  const FullModalResult m = full_modes(fr);
+  EXPECT_EQ(m.undamped_hz.size(), 12u);
+  // the rack modes survive (station 500x heavier): one mode near each thesis mode
+  const ModalResult tm = modes(build_thesis_model(terms_off(sc)));
+  for (double ft : tm.undamped_hz) {
+    double best = 1e9;
+    for (double ff : m.undamped_hz) best = std::min(best, std::abs(ff / ft - 1.0));
+    EXPECT_LT(best, 0.01) << ft;
+  }
+}
