@@ -154,8 +154,10 @@ echo "  steps(200 s)/steps(100 s) = $(ratio "${STEPS[base200]:-}" "${STEPS[base1
 if [[ -n "${WALL[base100]:-}" ]]; then
   rtf=$(awk -v s="${SIM[base100]}" -v w="${WALL[base100]}" 'BEGIN {printf "%.0f", s / w}')
   rtfc=$(awk -v s="${SIM[base100]}" -v w="${CPU[base100]}" 'BEGIN {printf "%.0f", s / w}')
-  verdict=$(awk -v r="$rtf" 'BEGIN {print (r >= 200 ? "MET" : "NOT MET")}')
-  echo "  issue target, baseline_passive 100 s >= 200x real time: ${rtf}x wall (${rtfc}x cpu) -> $verdict"
+  vw=$(awk -v r="$rtf" 'BEGIN {print (r >= 200 ? "MET" : "NOT MET")}')
+  vc=$(awk -v r="$rtfc" 'BEGIN {print (r >= 200 ? "MET" : "NOT MET")}')
+  echo "  issue target, baseline_passive 100 s >= 200x real time: wall ${rtf}x -> $vw; cpu ${rtfc}x -> $vc"
+  echo "  (wall depends on the machine's load; cpu is what an idle machine would give, roughly)"
 fi
 echo
 
@@ -214,6 +216,7 @@ echo
 
 # ---------------------------------------------------------------- 3b. where the time goes
 echo "## Diagnostics on baseline_passive 100 s (what the run time is made of)"
+timed diag_default "$SC/baseline_passive.yaml"
 timed diag_rate10 "$SC/baseline_passive.yaml" --set output.rate=10
 terms_off=()
 for t in tidal_gravity centripetal coriolis tangential gravity_gradient_torque gravity_gradient_force \
@@ -221,7 +224,7 @@ for t in tidal_gravity centripetal coriolis tangential gravity_gradient_torque g
 timed diag_noterms "$SC/baseline_passive.yaml" "${terms_off[@]}"
 timed diag_maxstep1 "$SC/baseline_passive.yaml" --set integrator.max_step=1
 printf "$row_fmt" "variant" "sim [s]" "wall [s]" "RTF wall" "cpu [s]" "RTF cpu" "steps" "RSS [MB]"
-print_row base100 "default (100 Hz output, 0.1 s cap)"
+print_row diag_default "default (100 Hz output, 0.1 s cap)"
 print_row diag_rate10 "output.rate=10 Hz"
 print_row diag_noterms "all 8 orbital terms off"
 print_row diag_maxstep1 "integrator.max_step=1 s"

@@ -31,7 +31,7 @@ struct FreqArgs {
   std::string scenario;
   std::vector<std::string> sets;
   std::string input, output;
-  std::string model = "thesis";
+  std::string model;  // "" = thesis (default)
   std::string method = "linear";
   double fmin = 1e-3, fmax = 10.0;
   int points = -1;
@@ -174,7 +174,7 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
     if (!(a->fmin > 0.0) || !(a->fmax >= a->fmin))
       throw InputError("", 0, "--fmin/--fmax", "need 0 < fmin <= fmax");
     const bool sine = a->method == "sine";
-    if (sine && a->model == "thesis") {
+    if (sine && a->model == "thesis") {  // given explicitly
       // the sine dwell is on the full nonlinear model by definition
       std::cerr << "note: --method sine runs the full nonlinear model (--model thesis ignored)\n";
     }
@@ -188,8 +188,9 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
     header.push_back("scenario: " + a->scenario);
     header.push_back("input: " + a->input + ", output: " + a->output);
     linear::FreqResp r;
-    std::string model_name = sine ? "full" : a->model;
-    if (!sine && a->model == "thesis") {
+    const std::string model = a->model.empty() ? "thesis" : a->model;
+    std::string model_name = sine ? "full" : model;
+    if (!sine && model == "thesis") {
       linear::ThesisOptions o = thesis_options_for(sc, a->thesis_terms);
       o.force_point = at;
       const linear::ThesisModel m = linear::build_thesis_model(sc, ri, o);
@@ -254,8 +255,9 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
       header.push_back("units: thesis (ft, lbf, rad, s)");
     }
     header.push_back("units of magnitude: " + r.units);
-    for (const auto& h : header)
-      if (h.rfind("note:", 0) == 0 || h.rfind("sine", 0) == 0 || h.rfind("model:", 0) == 0) std::cerr << h << "\n";
+    if (a->json)  // the header lines go to stderr, so that stdout stays JSON
+      for (const auto& h : header)
+        if (h.rfind("note:", 0) == 0 || h.rfind("sine", 0) == 0 || h.rfind("model:", 0) == 0) std::cerr << h << "\n";
     if (!a->out_file.empty()) {
       const std::string& p = a->out_file;
       if (p.size() >= 3 && p.compare(p.size() - 3, 3, ".h5") == 0) write_h5(p, r, sc, model_name, a->method, header);

@@ -8,6 +8,7 @@
 #include "arisim/error.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/simulation.hpp"
+#include "arisim/sim/thesis_run.hpp"
 #include "command.hpp"
 
 namespace arisim::cli {
@@ -39,8 +40,9 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
   app.add_option("--set", a->sets, "override a scenario value: key.path=value (e.g. racks[0].mass=30 slug)")
       ->take_all();
   app.add_option("--duration", a->duration, "run length in seconds (overrides the scenario's duration)");
-  app.add_option("--model", a->model, "model to run: full (nonlinear orbital multibody)")
-      ->check(CLI::IsMember({"full"}));
+  app.add_option("--model", a->model,
+                 "model to run: full (nonlinear orbital multibody, default) or thesis (the thesis's linear Eq. 73)")
+      ->check(CLI::IsMember({"full", "thesis"}));
   app.add_flag("--no-progress", a->no_progress, "no progress bar on stderr");
   return [a]() {
     if (a->scenario.empty()) a->scenario = default_scenario();
@@ -51,7 +53,7 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
     opt.output_path = a->output.empty() ? (sc.name.empty() ? "arisim_out" : sc.name) + ".h5" : a->output;
     opt.progress = !a->no_progress && isatty(STDERR_FILENO);
     install_stop_signal_handlers();
-    const RunResult r = run_to_file(sc, opt);
+    const RunResult r = a->model == "thesis" ? run_thesis_to_file(sc, opt) : run_to_file(sc, opt);
     std::printf("wrote %s: %ld samples over %.3f s simulated, %ld steps, %.3f s wall (%.0fx real time)\n",
                 opt.output_path.c_str(), r.stats.samples, r.stats.t_end, r.stats.steps, r.wall_seconds,
                 r.stats.t_end / std::max(r.wall_seconds, 1e-9));

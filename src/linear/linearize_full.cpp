@@ -216,7 +216,8 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
   struct Var {
     std::vector<Part> parts;
     double h;
-    int column;  // state index
+    int column;          // state index
+    int rigid_q = -1;    // y column k: station q_k moved, every rack placed exactly rigidly with it
   };
   std::vector<Var> vars;
   const double sc_h = opt.step_scale;
@@ -230,17 +231,23 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
   if (station_prescribed) {
     const auto* smb = &bodies[0].term.mobod;
     for (int k = 0; k < 6; ++k) {
-      for (bool is_u : {false, true}) {
-        Var v;
-        v.h = sc_h * (is_u ? (k < 3 ? opt.velocity_step : opt.rate_step) : (k < 3 ? opt.length_step : opt.angle_step));
-        v.column = 2 * n + (is_u ? 6 : 0) + k;
-        v.parts.push_back({smb, is_u, mob_index(k), 1.0});  // Bushing u = qdot
-        for (int i = 0; i < nb; ++i)
-          for (int j = 0; j < 6; ++j)
-            if (T(6 * i + j, k) != 0.0)
-              v.parts.push_back({&bodies[fb[i]].term.mobod, is_u, mob_index(j), T(6 * i + j, k)});
-        vars.push_back(v);
-      }
+      // position: exact rigid placement (the umbilicals see no deformation at any
+      // step, so a larger step is free of truncation error from them)
+      Var vq;
+      vq.h = sc_h * opt.rigid_step;
+      vq.column = 2 * n + k;
+      vq.parts.push_back({smb, false, mob_index(k), 1.0});
+      vq.rigid_q = k;
+      vars.push_back(vq);
+      // velocity: u is linear at q = 0, so the T-weighted perturbation is exactly rigid
+      Var vu;
+      vu.h = sc_h * (k < 3 ? opt.velocity_step : opt.rate_step);
+      vu.column = 2 * n + 6 + k;
+      vu.parts.push_back({smb, true, mob_index(k), 1.0});  // Bushing u = qdot
+      for (int i = 0; i < nb; ++i)
+        for (int j = 0; j < 6; ++j)
+          if (T(6 * i + j, k) != 0.0) vu.parts.push_back({&bodies[fb[i]].term.mobod, true, mob_index(j), T(6 * i + j, k)});
+      vars.push_back(vu);
     }
   }
   for (const Var& v : vars) {
@@ -251,6 +258,16 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
         const double d = sgn * p.weight * v.h;
         if (p.is_u) p.mb->setOneU(s, p.index, p.mb->getOneU(s0, SimTK::MobilizerUIndex(p.index)) + d);
         else p.mb->setOneQ(s, p.index, p.mb->getOneQ(s0, SimTK::MobilizerQIndex(p.index)) + d);
+      }
+      if (v.rigid_q >= 0) {
+        system.realize(s, SimTK::Stage::Position);
+        const auto& smb = bodies[0].term.mobod;
+        const SimTK::Transform X_GS = smb.getBodyTransform(s);
+        for (int i = 0; i < nb; ++i) {
+          const auto& rmb = bodies[fb[i]].term.mobod;
+          const SimTK::Transform X_S0R0 = ~smb.getInboardFrame(s) * rmb.getInboardFrame(s);
+          rmb.setQToFitTransform(s, ~rmb.getInboardFrame(s) * (X_GS * X_S0R0));
+        }
       }
       eval(s, sgn > 0 ? xp : xm, sgn > 0 ? yp : ym);
     }

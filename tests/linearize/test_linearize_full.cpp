@@ -34,9 +34,32 @@ struct PairDiff {
   double f_db = 0.0;           // where the dB difference is largest
 };
 
-PairDiff compare(const FreqResp& a, const FreqResp& b) {
+// Cancellation factor of H = C X + D at f (X = (jw - A)^-1 B_i): the size of the
+// terms that cancel over |H|.  An acceleration output at low frequency is the
+// small difference of large terms (M^-1 F - M^-1 K z ~ w^2 z): its relative
+// accuracy is this factor times the relative accuracy of A, B, C, D (~1e-10 for
+// the finite differences).  Points with a factor above kMaxCancel are not
+// resolved to 0.01 dB by any finite-difference linearisation; they are
+// counted, and compared in absolute terms instead.
+constexpr double kMaxCancel = 1e6;
+double cancellation(const StateSpace& ss, int i, int o, double f, std::complex<double>* h = nullptr) {
+  Eigen::MatrixXcd M = -ss.A.cast<std::complex<double>>();
+  M.diagonal().array() += std::complex<double>(0.0, 2.0 * M_PI * f);
+  const Eigen::VectorXcd x = M.partialPivLu().solve(ss.B.col(i).cast<std::complex<double>>());
+  double terms = std::abs(ss.D(o, i));
+  std::complex<double> sum = ss.D(o, i);
+  for (Eigen::Index j = 0; j < x.size(); ++j) {
+    terms += std::abs(ss.C(o, j) * x(j));
+    sum += ss.C(o, j) * x(j);
+  }
+  if (h) *h = sum;
+  return terms / std::max(std::abs(sum), 1e-300);
+}
+
+PairDiff compare(const FreqResp& a, const FreqResp& b, const std::vector<bool>* use = nullptr) {
   PairDiff d;
   for (size_t k = 0; k < a.frequency_hz.size(); ++k) {
+    if (use && !(*use)[k]) continue;
     const double ddb = std::abs(a.magnitude_db[k] - b.magnitude_db[k]);
     if (ddb > d.db) {
       d.db = ddb;
@@ -79,7 +102,9 @@ TEST(FullOutputs, MatchSampleBody) {
   }
 }
 
-// Central differences: halving every step changes A, B, C, D by < 1e-7 relative.
+// Central differences: halving every step changes A and C by < 1e-9 relative
+// (B and D are exact: calcAcceleration and the integrator map), and the
+// frequency responses by < 1e-4 dB where they are resolved (see cancellation()).
 TEST(Linearize, StepHalvingChangesLittle) {
   for (bool off : {true, false}) {
     const Scenario sc = off ? terms_off(test::baseline()) : test::baseline();
@@ -91,16 +116,25 @@ TEST(Linearize, StepHalvingChangesLittle) {
     const double dC = (a.ss.C - b.ss.C).cwiseAbs().maxCoeff() / a.ss.C.cwiseAbs().maxCoeff();
     std::printf("terms %s: step halving changes A by %.2e, C by %.2e (relative to max entry); residual %.2e\n",
                 off ? "off" : "on ", dA, dC, a.equilibrium_residual);
-    EXPECT_LT(dA, 1e-7);
-    EXPECT_LT(dC, 1e-7);
+    EXPECT_LT(dA, 1e-9);
+    EXPECT_LT(dC, 1e-9);
     EXPECT_EQ(a.ss.A.rows(), 24);
     // the frequency response moves by much less than the test tolerance
     const FreqRespSolver fa(a.ss), fb(b.ss);
     const auto f = logspace_hz(1e-3, 10, 60);
     double worst = 0.0;
+    std::string where;
     for (int i = 0; i < 9; ++i)
-      for (int j = 0; j < 6; ++j) worst = std::max(worst, compare(fa.response(i, j, f), fb.response(i, j, f)).db);
-    std::printf("  worst dB change over 9x6 pairs: %.2e\n", worst);
+      for (int j = 0; j < 6; ++j) {
+        std::vector<bool> use(f.size());
+        for (size_t k = 0; k < f.size(); ++k) use[k] = cancellation(a.ss, i, j, f[k]) <= kMaxCancel;
+        const PairDiff d = compare(fa.response(i, j, f), fb.response(i, j, f), &use);
+        if (d.db > worst) {
+          worst = d.db;
+          where = input_names()[i] + " -> " + output_names()[j] + " at " + std::to_string(d.f_db) + " Hz";
+        }
+      }
+    std::printf("  worst dB change over 9x6 pairs: %.2e (%s)\n", worst, where.c_str());
     EXPECT_LT(worst, 1e-4);
   }
 }
@@ -116,12 +150,35 @@ TEST(Linearize, TermsOffEqualsThesisModel) {
   ASSERT_LT((full.angaccel_center - th.angaccel_center).norm(), 1e-15);
   const FreqRespSolver sf(full.ss), st(th.ss);
   const auto f = logspace_hz(1e-3, 10, 200);
-  double worst_db = 0.0, worst_deg = 0.0;
+  double worst_db = 0.0, worst_deg = 0.0, worst_abs = 0.0, worst_cancel = 0.0;
   std::string worst_pair;
+  int excluded = 0, excluded_pairs = 0;
   for (int i = 0; i < 9; ++i)
     for (int o = 0; o < 12; ++o) {
       const FreqResp a = sf.response(i, o, f), b = st.response(i, o, f);
-      const PairDiff d = compare(a, b);
+      std::vector<bool> use(f.size(), true);
+      bool any = false;
+      for (size_t k = 0; k < f.size(); ++k) {
+        std::complex<double> ht, hf;
+        const double c = cancellation(th.ss, i, o, f[k], &ht);
+        cancellation(full.ss, i, o, f[k], &hf);
+        if (c > kMaxCancel) {
+          use[k] = false;
+          any = true;
+          ++excluded;
+          // unresolved point: the difference is at the level of the cancelling terms x 1e-9
+          worst_abs = std::max(worst_abs, std::abs(hf - ht) / (c * std::abs(ht)));
+          EXPECT_LT(std::abs(hf - ht), 1e-9 * c * std::abs(ht)) << input_names()[i] << " -> " << output_names()[o];
+        } else {
+          worst_cancel = std::max(worst_cancel, c);
+        }
+      }
+      if (any) {
+        ++excluded_pairs;
+        std::printf("  %s -> %s: points with cancellation > %.0e excluded from the dB check\n",
+                    input_names()[i].c_str(), output_names()[o].c_str(), kMaxCancel);
+      }
+      const PairDiff d = compare(a, b, &use);
       EXPECT_LT(d.db, 0.01) << input_names()[i] << " -> " << output_names()[o] << " at " << d.f_db << " Hz";
       EXPECT_LT(d.deg, 0.1) << input_names()[i] << " -> " << output_names()[o];
       if (d.db > worst_db) {
@@ -130,8 +187,11 @@ TEST(Linearize, TermsOffEqualsThesisModel) {
       }
       worst_deg = std::max(worst_deg, d.deg);
     }
-  std::printf("terms off, full vs thesis, 9x12 pairs, 200 freqs 1e-3..10 Hz: worst %.2e dB (%s), worst %.2e deg\n",
-              worst_db, worst_pair.c_str(), worst_deg);
+  std::printf("terms off, full vs thesis, 9x12 pairs, 200 freqs 1e-3..10 Hz: worst %.2e dB (%s), worst %.2e deg\n"
+              "  (largest cancellation factor checked %.1e; %d of %d points in %d pairs above %.0e, there\n"
+              "  |H_full - H_thesis| <= %.1e x the cancelling terms)\n",
+              worst_db, worst_pair.c_str(), worst_deg, worst_cancel, excluded, 9 * 12 * 200, excluded_pairs,
+              kMaxCancel, worst_abs);
 }
 
 // (c) Modes of the linearised full model with the terms off = the thesis's

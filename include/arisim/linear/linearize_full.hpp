@@ -31,7 +31,8 @@
 //   outputs in one state (perturbing the State directly and realizing without
 //   re-prescribing the station), with steps length_step [m], angle_step [rad],
 //   velocity_step [m/s], rate_step [rad/s], each times step_scale.  A y or y'
-//   column moves the station and every rack together (rigidly, by T), so the
+//   column moves the station and every rack together rigidly (y: the racks
+//   placed exactly with setQToFitTransform, step rigid_step; y': by T), so the
 //   large low-frequency y never meets a numerically cancelling pair of columns.
 //
 // Inputs (input_names(), SI)
@@ -79,10 +80,14 @@ struct FullLinearOptions {
   std::optional<Vec3> force_point;       // rack.force point, rack axes [m]; unset: as the thesis model
   std::optional<Vec3> angaccel_center;   // station.angaccel centre, rack axes [m]; unset: umbilical centroid
   bool prescribe_free_station = true;    // linearise a free station as prescribed (freqresp)
-  double length_step = 1e-6;             // [m]
-  double angle_step = 1e-6;              // [rad]
-  double velocity_step = 1e-6;           // [m/s]
-  double rate_step = 1e-6;               // [rad/s]
+  // Steps: roundoff in the umbilical's relative pose (absolute positions of a
+  // few metres, 1e-16 relative) over the step vs the cubic truncation error
+  // (rotations); these give ~1e-11 relative error in A (docs/linear-model.md).
+  double length_step = 1e-4;             // [m]
+  double angle_step = 1e-5;              // [rad]
+  double velocity_step = 1e-4;           // [m/s]
+  double rate_step = 1e-5;               // [rad/s]
+  double rigid_step = 1e-3;              // [m, rad] station displacement columns (exact rigid placement)
   double step_scale = 1.0;               // multiplies every step (accuracy checks)
 };
 

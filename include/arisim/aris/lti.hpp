@@ -1,0 +1,106 @@
+// Small LTI toolkit for the ARIS controller: SISO transfer functions and MIMO
+// state-space blocks with series / parallel / feedback / append interconnection
+// and frequency response.  Continuous time, real coefficients.  docs/aris.md.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <complex>
+#include <string>
+#include <vector>
+
+namespace arisim::aris {
+
+using cplx = std::complex<double>;
+
+// MIMO state-space block  x' = A x + B u,  y = C x + D u.
+struct Lti {
+  Eigen::MatrixXd A, B, C, D;
+  int states() const { return static_cast<int>(A.rows()); }
+  int inputs() const { return static_cast<int>(D.cols()); }
+  int outputs() const { return static_cast<int>(D.rows()); }
+  // A static gain y = G u (no states).
+  static Lti gain(const Eigen::MatrixXd& G);
+  // H(s) = C (sI - A)^-1 B + D, outputs x inputs.
+  Eigen::MatrixXcd eval(cplx s) const;
+  Eigen::MatrixXcd freq_hz(double f_hz) const { return eval(cplx(0.0, 6.283185307179586 * f_hz)); }
+  Eigen::VectorXcd poles() const;  // eig(A)
+  // Throws std::invalid_argument when A, B, C, D have inconsistent sizes.
+  void check() const;
+};
+
+// Polynomials are coefficient vectors, highest power first (MATLAB order).
+using Poly = std::vector<double>;
+Poly poly_mul(const Poly& a, const Poly& b);
+Poly poly_add(const Poly& a, const Poly& b);
+Poly poly_from_roots(const std::vector<cplx>& roots);  // monic, real coefficients (conjugate roots)
+std::vector<cplx> poly_roots(const Poly& p);            // companion-matrix eigenvalues
+cplx poly_eval(const Poly& p, cplx s);
+
+// SISO transfer function num(s)/den(s).
+class TransferFunction {
+ public:
+  // Throws std::invalid_argument if den is zero, or deg(num) > deg(den)
+  // ("improper transfer function: deg(num) = 3 > deg(den) = 2 ...").
+  TransferFunction(Poly num, Poly den, std::string name = "");
+  static TransferFunction from_zpk(const std::vector<cplx>& zeros, const std::vector<cplx>& poles,
+                                   double k, std::string name = "");
+  static TransferFunction constant(double k) { return TransferFunction({k}, {1.0}); }
+
+  const Poly& num() const { return num_; }
+  const Poly& den() const { return den_; }
+  const std::string& name() const { return name_; }
+  int order() const { return static_cast<int>(den_.size()) - 1; }
+  cplx eval(cplx s) const;
+  cplx freq_hz(double f_hz) const { return eval(cplx(0.0, 6.283185307179586 * f_hz)); }
+  std::vector<cplx> zeros() const;
+  std::vector<cplx> poles() const;
+  // zpk gain: H = k prod(s - z) / prod(s - p), k = num lead / den lead.
+  double gain() const;
+  double dc_gain() const;  // H(0); +-inf for a pole at the origin
+  // Cancels pole-zero pairs closer than tol (relative to max(1, |p|)).
+  TransferFunction minreal(double tol = 1e-8) const;
+  // Controllable canonical realization (minimal when num and den are coprime:
+  // call minreal() first if they may share a root).
+  Lti realize() const;
+
+  TransferFunction operator*(const TransferFunction& o) const;
+  TransferFunction operator+(const TransferFunction& o) const;
+  // Closed loop G / (1 - sign G H) with u = r + sign H y (sign = -1: negative).
+  TransferFunction feedback(const TransferFunction& h, int sign = -1) const;
+
+ private:
+  Poly num_, den_;
+  std::string name_;
+};
+
+// y = G2 (G1 u): the signal goes through g1 first.
+Lti series(const Lti& g1, const Lti& g2);
+// y = G1 u + G2 u (same input, summed outputs).
+Lti parallel(const Lti& g1, const Lti& g2);
+// [y1; y2] = blkdiag(G1, G2) [u1; u2].
+Lti append(const Lti& g1, const Lti& g2);
+// n identical SISO (or MIMO) branches: blkdiag(G, ..., G).
+Lti replicate(const Lti& g, int n);
+Lti replicate(const TransferFunction& tf, int n);
+// y = G e, e = r + sign H y  (sign = -1: negative feedback).  Throws
+// std::invalid_argument on an algebraic loop that cannot be solved.
+Lti feedback(const Lti& g, const Lti& h, int sign = -1);
+
+// Close a loop: plant P, controller K.  Controller input i = P output y_idx[i];
+// P input u_idx[k] += K output k_idx[k].  External inputs are all P inputs;
+// outputs are [P outputs; K outputs].  States [P states; K states].  The
+// connection is additive (put any feedback sign inside K).
+Lti close_loop(const Lti& P, const Lti& K, const std::vector<int>& y_idx,
+               const std::vector<int>& u_idx, const std::vector<int>& k_idx);
+
+// Submatrix of a block: the given inputs and outputs (all states kept).
+Lti select(const Lti& g, const std::vector<int>& inputs, const std::vector<int>& outputs);
+
+// Elliptic (Cauer) low-pass of order n: passband edge fp_hz (|H| = 10^(-ripple/20)
+// at fp), equiripple passband ripple_db, stopband attenuation >= stop_db.  The DC
+// gain is 1 for odd n and 10^(-ripple/20) for even n (standard convention).  A
+// classical analog prototype (Orfanidis' Landen-sequence design).
+TransferFunction elliptic_lowpass(int n, double fp_hz, double ripple_db, double stop_db);
+
+}  // namespace arisim::aris
