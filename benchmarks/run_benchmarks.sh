@@ -37,12 +37,15 @@ for a in "$@"; do
   esac
 done
 SC="$ROOT/scenarios"
-UG=9.80665e-6
 
 # ---------------------------------------------------------------- build
 build_targets=()
 if [[ ! -x "$ARISIM_BIN" || "${REBUILD:-0}" == 1 ]]; then build_targets+=(arisim); fi
-if [[ $KERNELS == 1 ]]; then build_targets+=(bench_kernels); fi
+if [[ $KERNELS == 1 ]]; then
+  build_targets+=(bench_kernels)
+  # keep the binary in step with the libraries bench_kernels rebuilds
+  [[ "$ARISIM_BIN" == "$BUILD_DIR/arisim" && ! " ${build_targets[*]} " =~ " arisim " ]] && build_targets+=(arisim)
+fi
 if ((${#build_targets[@]})); then
   if [[ ! -f "$BUILD_DIR/CMakeCache.txt" ]]; then
     cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release || { echo "configure failed" >&2; exit 1; }

@@ -11,8 +11,6 @@ orbit:
   altitude: 400 km          # circular, n ~ 1.1e-3 rad/s (Sec. 4.1)
   eccentricity: 0
 
-integrator:
-  max_step: 0.01 s          # 10 steps per rotor revolution at 10 Hz
 
 output:
   rate: 100 Hz              # 10 samples per revolution at 10 Hz

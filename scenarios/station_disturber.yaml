@@ -12,8 +12,6 @@ orbit:
   altitude: 400 km          # Sec. 4.1
   eccentricity: 0
 
-integrator:
-  max_step: 0.02 s          # ~17 steps per revolution at 3 Hz
 
 output:
   rate: 100 Hz

@@ -13,7 +13,7 @@ target_link_libraries(arisim_base INTERFACE
 
 # One static library per module folder under src/ (files globbed, so adding one
 # needs no edit here), in dependency order: a module links those before it.
-set(ARISIM_MODULES units elements orbit scenario io disturbance model integrate linear sim analysis)
+set(ARISIM_MODULES units elements aris orbit scenario io disturbance model integrate linear sim analysis)
 set(ARISIM_MODULE_LIBS "")
 foreach(mod ${ARISIM_MODULES})
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/*.cpp)

@@ -58,9 +58,39 @@ MatrixXcd Lti::eval(cplx s) const {
   return h;
 }
 
+// Parlett-Reinsch balancing (diagonal similarity by powers of 2): the
+// interconnected controller has entries from 1e-3 to 1e9, and the unbalanced
+// eigenvalue problem returns spurious unstable roots.
+MatrixXd balance(MatrixXd a) {
+  const int n = static_cast<int>(a.rows());
+  bool done = false;
+  for (int it = 0; it < 200 && !done; ++it) {
+    done = true;
+    for (int i = 0; i < n; ++i) {
+      double c = 0.0, r = 0.0;
+      for (int j = 0; j < n; ++j)
+        if (j != i) {
+          c += std::abs(a(j, i));
+          r += std::abs(a(i, j));
+        }
+      if (c == 0.0 || r == 0.0) continue;
+      const double s = c + r;
+      double f = 1.0;
+      while (c < r / 2.0) f *= 2.0, c *= 4.0;
+      while (c > r * 2.0) f /= 2.0, c /= 4.0;
+      if ((c + r) / f < 0.95 * s) {
+        done = false;
+        a.row(i) /= f;
+        a.col(i) *= f;
+      }
+    }
+  }
+  return a;
+}
+
 Eigen::VectorXcd Lti::poles() const {
   if (states() == 0) return Eigen::VectorXcd(0);
-  Eigen::EigenSolver<MatrixXd> es(A, false);
+  Eigen::EigenSolver<MatrixXd> es(balance(A), false);
   return es.eigenvalues();
 }
 
@@ -134,17 +164,30 @@ TransferFunction TransferFunction::from_zpk(const std::vector<cplx>& z, const st
                                             double k, std::string name) {
   Poly num = poly_from_roots(z);
   for (double& c : num) c *= k;
-  return TransferFunction(num, poly_from_roots(p), std::move(name));
+  TransferFunction t(num, poly_from_roots(p), std::move(name));
+  if (k != 0.0) {
+    t.zpk_ = true;
+    t.z_ = z;
+    t.p_ = p;
+    t.k_ = k;
+  }
+  return t;
 }
 
-cplx TransferFunction::eval(cplx s) const { return poly_eval(num_, s) / poly_eval(den_, s); }
-std::vector<cplx> TransferFunction::zeros() const { return poly_roots(num_); }
-std::vector<cplx> TransferFunction::poles() const { return poly_roots(den_); }
-double TransferFunction::gain() const { return num_.front() / den_.front(); }
+cplx TransferFunction::eval(cplx s) const {
+  if (!zpk_) return poly_eval(num_, s) / poly_eval(den_, s);
+  cplx v = k_;
+  for (const cplx& z : z_) v *= s - z;
+  for (const cplx& p : p_) v /= s - p;
+  return v;
+}
+std::vector<cplx> TransferFunction::zeros() const { return zpk_ ? z_ : poly_roots(num_); }
+std::vector<cplx> TransferFunction::poles() const { return zpk_ ? p_ : poly_roots(den_); }
+double TransferFunction::gain() const { return zpk_ ? k_ : num_.front() / den_.front(); }
 double TransferFunction::dc_gain() const {
   const double d = den_.back(), n = num_.back();
   if (d == 0.0) return n == 0.0 ? std::nan("") : std::copysign(INFINITY, n);
-  return n / d;
+  return zpk_ ? eval(0.0).real() : n / d;
 }
 
 TransferFunction TransferFunction::minreal(double tol) const {
@@ -167,7 +210,7 @@ TransferFunction TransferFunction::minreal(double tol) const {
   return from_zpk(zk, pk, gain(), name_);
 }
 
-Lti TransferFunction::realize() const {
+Lti TransferFunction::realize_canonical() const {
   const int n = order();
   const double a0 = den_.front();
   std::vector<double> a(n + 1), b(n + 1, 0.0);  // normalised, highest first
@@ -186,6 +229,97 @@ Lti TransferFunction::realize() const {
   }
   for (int i = 1; i < n; ++i) g.A(i, i - 1) = 1.0;
   if (n > 0) g.B(0, 0) = 1.0;
+  return g;
+}
+
+namespace {
+// One section: poles (1 real or a conjugate pair), zeros (at most as many).
+struct Section {
+  std::vector<cplx> poles, zeros;
+};
+
+Lti realize_section(const Section& sec) {
+  const Poly den = poly_from_roots(sec.poles);
+  Poly num = poly_from_roots(sec.zeros);
+  const double d0 = den.back(), n0 = num.back();
+  if (d0 != 0.0 && n0 != 0.0)
+    for (double& c : num) c *= d0 / n0;  // unit DC gain
+  Lti g;
+  if (sec.poles.size() == 1) {
+    const TransferFunction t(num, den);
+    return t.realize_canonical();
+  }
+  // den = s^2 + a1 s + a0, poles sigma +- j w
+  const double sigma = sec.poles[0].real(), w = std::abs(sec.poles[0].imag());
+  Poly n3(3, 0.0);
+  for (size_t i = 0; i < num.size(); ++i) n3[3 - num.size() + i] = num[i];
+  const double dd = n3[0];
+  const double r1 = n3[1] - dd * den[1], r0 = n3[2] - dd * den[2];
+  const double beta = std::sqrt(std::max(std::abs(sec.poles[0]), 1e-300));
+  g.A = MatrixXd(2, 2);
+  g.A << sigma, w, -w, sigma;
+  g.B = MatrixXd(2, 1);
+  g.B << 0.0, beta;
+  g.C = MatrixXd(1, 2);
+  g.C << (r0 + r1 * sigma) / w / beta, r1 / beta;
+  g.D = MatrixXd::Constant(1, 1, dd);
+  return g;
+}
+}  // namespace
+
+Lti TransferFunction::realize() const {
+  if (order() <= 2) return realize_canonical();
+  std::vector<cplx> p = poles(), z = zeros();
+  // Group poles: conjugate pairs (imag > 0 representative) and reals.
+  std::vector<Section> secs;
+  const double tol = 1e-9;
+  for (const cplx& pi : p) {
+    if (std::abs(pi.imag()) <= tol * std::max(1.0, std::abs(pi))) secs.push_back({{cplx(pi.real(), 0.0)}, {}});
+    else if (pi.imag() > 0) secs.push_back({{pi, std::conj(pi)}, {}});
+  }
+  size_t np = 0;
+  for (const auto& s : secs) np += s.poles.size();
+  if (np != p.size()) return realize_canonical();  // unpaired complex roots: give up on sections
+  // Zeros: conjugate pairs to second-order sections (nearest pole first), reals anywhere.
+  std::vector<cplx> zr;
+  for (const cplx& zi : z) {
+    if (std::abs(zi.imag()) <= tol * std::max(1.0, std::abs(zi))) {
+      zr.push_back(cplx(zi.real(), 0.0));
+    } else if (zi.imag() > 0) {
+      int best = -1;
+      double bd = INFINITY;
+      for (size_t k = 0; k < secs.size(); ++k)
+        if (secs[k].poles.size() == 2 && secs[k].zeros.empty() && std::abs(secs[k].poles[0] - zi) < bd)
+          bd = std::abs(secs[k].poles[0] - zi), best = static_cast<int>(k);
+      if (best < 0) return realize_canonical();
+      secs[best].zeros = {zi, std::conj(zi)};
+    }
+  }
+  for (const cplx& zi : zr) {
+    bool placed = false;
+    for (auto& s : secs)
+      if (s.zeros.size() < s.poles.size()) {
+        s.zeros.push_back(zi);
+        placed = true;
+        break;
+      }
+    if (!placed) return realize_canonical();
+  }
+  Lti g = realize_section(secs[0]);
+  for (size_t k = 1; k < secs.size(); ++k) g = series(g, realize_section(secs[k]));
+  // Overall gain: match H at DC when it is finite and nonzero, else far above
+  // every pole and zero (never near a lightly damped pole, where the roots'
+  // rounding would leak into the gain).
+  double rmax = 1.0;
+  for (const cplx& c : p) rmax = std::max(rmax, std::abs(c));
+  for (const cplx& c : z) rmax = std::max(rmax, std::abs(c));
+  const cplx h_dc = den_.back() != 0.0 ? eval(0.0) : cplx(0.0);
+  const bool dc_ok = std::abs(h_dc) > 0.0 && std::isfinite(std::abs(h_dc));
+  const cplx s0 = dc_ok ? cplx(0.0, 0.0) : cplx(0.0, 10.0 * rmax);
+  const cplx want = eval(s0), have = g.eval(s0)(0, 0);
+  const double scale = (want / have).real();
+  g.C *= scale;
+  g.D *= scale;
   return g;
 }
 
@@ -388,11 +522,9 @@ TransferFunction elliptic_lowpass(int n, double fp_hz, double ripple_db, double 
   }
   if (r) poles.push_back(cplx((wp * cplx(0, 1) * sne(cplx(0, v0), k)).real(), 0.0));
   const double h0 = r ? 1.0 : 1.0 / std::sqrt(1.0 + ep * ep);
-  TransferFunction t = TransferFunction::from_zpk(zeros, poles, 1.0, "elliptic");
-  const double g = h0 / t.dc_gain();
-  Poly num = t.num();
-  for (double& c : num) c *= g;
-  return TransferFunction(num, t.den(), "elliptic_n" + std::to_string(n));
+  const TransferFunction t = TransferFunction::from_zpk(zeros, poles, 1.0, "elliptic");
+  const double g = h0 / t.eval(0.0).real();
+  return TransferFunction::from_zpk(zeros, poles, g, "elliptic_n" + std::to_string(n));
 }
 
 }  // namespace arisim::aris

@@ -262,14 +262,21 @@ TEST(Linearize, TermsOnReport) {
   const Scenario on = test::baseline();
   const Scenario off = terms_off(on);
   const FreqRespSolver son(linearize_full(on).ss), soff(linearize_full(off).ss);
+  // the thesis model with its linearised orbital terms (physical Coriolis)
+  ThesisOptions to;
+  to.terms.coriolis = to.terms.centripetal_perturbed = to.terms.gravity_gradient = true;
+  to.terms.gravity_gradient_torque = to.terms.rotational_coupling = true;
+  const FreqRespSolver sth(build_thesis_model(on, 0, to).ss);
   const auto f = logspace_hz(1e-3, 10, 300);
-  std::printf("all terms on vs off (full model, baseline fixture), 1e-3..10 Hz, 300 points:\n");
-  std::printf("  %-20s %-16s %10s %10s %10s %9s %12s\n", "input", "output", "max +dB", "max -dB", "at Hz",
-              "max deg", "peak off dB");
+  std::printf("all terms on vs off (full model, baseline fixture), 1e-3..10 Hz, 300 points;\n"
+              "last columns: full (terms on) vs the thesis model with its 5 linearised terms on:\n");
+  std::printf("  %-20s %-16s %10s %10s %10s %9s %12s %12s %9s %9s\n", "input", "output", "max +dB", "max -dB", "at Hz",
+              "max deg", "peak off dB", "|dB| vs th+", "at Hz", "deg");
   double xx = 0.0, any = 0.0;
   for (int i = 0; i < 9; ++i)
     for (int o = 0; o < 6; ++o) {
-      const FreqResp a = son.response(i, o, f), b = soff.response(i, o, f);
+      const FreqResp a = son.response(i, o, f), b = soff.response(i, o, f), c = sth.response(i, o, f);
+      const PairDiff dt = compare(a, c);
       double up = 0.0, dn = 0.0, fat = 0.0, deg = 0.0, peak = -1e300;
       for (size_t k = 0; k < f.size(); ++k) {
         const double d = a.magnitude_db[k] - b.magnitude_db[k];
@@ -283,8 +290,8 @@ TEST(Linearize, TermsOnReport) {
       }
       if (i == 0 && o == 0) xx = std::max(up, -dn);
       any = std::max(any, std::max(up, -dn));
-      std::printf("  %-20s %-16s %+10.3f %+10.3f %10.4f %9.2f %12.2f\n", input_names()[i].c_str(),
-                  output_names()[o].c_str(), up, dn, fat, deg, peak);
+      std::printf("  %-20s %-16s %+10.3f %+10.3f %10.4f %9.2f %12.2f %12.3f %9.4f %9.2f\n", input_names()[i].c_str(),
+                  output_names()[o].c_str(), up, dn, fat, deg, peak, dt.db, dt.f_db, dt.deg);
     }
   EXPECT_LT(xx, 0.5);
   EXPECT_GT(any, 0.01);

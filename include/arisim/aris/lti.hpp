@@ -24,7 +24,8 @@ struct Lti {
   // H(s) = C (sI - A)^-1 B + D, outputs x inputs.
   Eigen::MatrixXcd eval(cplx s) const;
   Eigen::MatrixXcd freq_hz(double f_hz) const { return eval(cplx(0.0, 6.283185307179586 * f_hz)); }
-  Eigen::VectorXcd poles() const;  // eig(A)
+  Eigen::VectorXcd poles() const;  // eig(A), after Parlett-Reinsch balancing
+  // (which the interconnected controller needs: entries span 1e-3..1e9)
   // Throws std::invalid_argument when A, B, C, D have inconsistent sizes.
   void check() const;
 };
@@ -37,7 +38,10 @@ Poly poly_from_roots(const std::vector<cplx>& roots);  // monic, real coefficien
 std::vector<cplx> poly_roots(const Poly& p);            // companion-matrix eigenvalues
 cplx poly_eval(const Poly& p, cplx s);
 
-// SISO transfer function num(s)/den(s).
+// SISO transfer function num(s)/den(s).  One made by from_zpk() also keeps its
+// roots and gain, and then evaluates, reports and realizes from them: the
+// polynomial form of an 8th-order filter at 250 Hz spans 25 decades and loses
+// ~1e-4 near its poles.  Arithmetic (*, +, feedback) returns polynomial form.
 class TransferFunction {
  public:
   // Throws std::invalid_argument if den is zero, or deg(num) > deg(den)
@@ -60,9 +64,15 @@ class TransferFunction {
   double dc_gain() const;  // H(0); +-inf for a pole at the origin
   // Cancels pole-zero pairs closer than tol (relative to max(1, |p|)).
   TransferFunction minreal(double tol = 1e-8) const;
-  // Controllable canonical realization (minimal when num and den are coprime:
-  // call minreal() first if they may share a root).
+  // Minimal realization (when num and den are coprime: call minreal() first if
+  // they may share a root).  Order <= 2: controllable canonical form.  Higher
+  // orders: a cascade of first/second-order sections in real modal form
+  // ([sigma, w; -w, sigma] blocks), each with unit DC gain where defined; this
+  // stays well conditioned where the companion form of an 8th-order filter at
+  // 25 Hz (coefficients ~ 1e17) does not.
   Lti realize() const;
+  // Controllable canonical form at any order (ill-conditioned at high order).
+  Lti realize_canonical() const;
 
   TransferFunction operator*(const TransferFunction& o) const;
   TransferFunction operator+(const TransferFunction& o) const;
@@ -72,6 +82,9 @@ class TransferFunction {
  private:
   Poly num_, den_;
   std::string name_;
+  bool zpk_ = false;  // z_, p_, k_ valid
+  std::vector<cplx> z_, p_;
+  double k_ = 0.0;
 };
 
 // y = G2 (G1 u): the signal goes through g1 first.
@@ -93,6 +106,9 @@ Lti feedback(const Lti& g, const Lti& h, int sign = -1);
 // connection is additive (put any feedback sign inside K).
 Lti close_loop(const Lti& P, const Lti& K, const std::vector<int>& y_idx,
                const std::vector<int>& u_idx, const std::vector<int>& k_idx);
+
+// Diagonal similarity D^-1 A D (powers of 2) equalising row and column norms.
+Eigen::MatrixXd balance(Eigen::MatrixXd a);
 
 // Submatrix of a block: the given inputs and outputs (all states kept).
 Lti select(const Lti& g, const std::vector<int>& inputs, const std::vector<int>& outputs);

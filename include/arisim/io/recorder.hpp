@@ -64,6 +64,11 @@ class Recorder {
 void h5_write_matrix(const std::string& file, const std::string& path, const Eigen::MatrixXd& m,
                      const std::string& units, const std::string& frame, const std::string& description = "");
 
+// Writes a string attribute on a group or dataset of a file (the group is
+// created when missing; the file too).
+void h5_write_string_attribute(const std::string& file, const std::string& object_path, const std::string& name,
+                               const std::string& value);
+
 // Reads a dataset as a matrix (a 1-D dataset gives one column).  Throws
 // InputError naming the file and dataset when missing.
 Eigen::MatrixXd h5_read_matrix(const std::string& file, const std::string& path);

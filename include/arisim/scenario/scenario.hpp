@@ -62,7 +62,7 @@ struct IntegratorSpec {
   double length_scale = 1e-3;     // integrator.length_scale   absolute position scale [m]; atol_q = accuracy*length_scale
   double angle_scale = 1e-3;      // integrator.angle_scale    [rad]
   double time_scale = 1.0;        // integrator.time_scale     [s]; atol_u = atol_q / time_scale
-  double max_step = 0.1;          // integrator.max_step   [s]
+  double max_step = 0.5;          // integrator.max_step   [s] (accuracy, not this bound, should set the step)
 };
 
 // YAML: output:

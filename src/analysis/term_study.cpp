@@ -1,0 +1,235 @@
+#include "arisim/analysis/term_study.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "arisim/analysis/spectrum.hpp"
+#include "arisim/error.hpp"
+#include "arisim/io/recorder.hpp"
+#include "arisim/orbit/terms.hpp"
+#include "arisim/sim/simulation.hpp"
+#include "arisim/sim/thesis_run.hpp"
+
+namespace arisim::analysis {
+namespace {
+
+struct Estimate {
+  const char* text;
+  double ug;  // -1: no number
+};
+
+// The thesis's own estimate of each dropped term (Sec. 7.1-7.2; digest Sec. 3).
+Estimate thesis_estimate(const std::string& name) {
+  if (name == "tangential") return {"7.1(b): ~1e-9 g0 at 40 ft for e ~ 0.001 (1e-3 ug)", 1e-3};
+  if (name == "centripetal") return {"7.1(c): perturbed part <= 3-4e-9 g0 (4e-3 ug) [OCR read]", 4e-3};
+  if (name == "coriolis") return {"7.1(c): dropped; coefficients exceed the off-diagonal damping; negligible at the ug level", -1};
+  if (name == "tidal_gravity") return {"7.1(p),(q): perturbed part dropped; DC kept, 1.2e-7 g0 per m", -1};
+  if (name == "gravity_gradient_torque") return {"not in the thesis (point-mass gravity)", -1};
+  if (name == "rotational_coupling") return {"7.2(a): ~10x below the smallest damping eigenvalue; dropped", -1};
+  if (name == "disturber_coupling") return {"7.1(d)-(h): disturber mass ~0.5% of the rotor; dropped", -1};
+  if (name == "thesis_linear") return {"Sec. 10: coupling terms negligible at the micro-g level", -1};
+  return {"", -1};
+}
+
+// Verdict: the thesis calls every dropped term negligible at the micro-g
+// level (it keeps the quasi-steady parts as constants, Eqs. 74-80).  Confirmed
+// when the vibratory difference stays below 1% of the requirement in every
+// band and, where the thesis gives a number (for the perturbed part), the
+// vibratory peak is within 10x of it or below; otherwise the factor.
+std::string verdict(const TermRow& r) {
+  std::ostringstream o;
+  if (r.thesis_estimate_ug > 0 && r.vibratory_peak_ug > 10.0 * r.thesis_estimate_ug) {
+    o.precision(3);
+    o << "off by a factor " << r.vibratory_peak_ug / r.thesis_estimate_ug
+      << " (measured vibratory peak vs the thesis's estimate)";
+    return o.str();
+  }
+  if (r.worst_band_ratio >= 0.01) {
+    o.precision(3);
+    o << "not negligible: " << 100.0 * r.worst_band_ratio << "% of the requirement at " << r.worst_band_hz << " Hz";
+    return o.str();
+  }
+  return "confirmed (below 1% of the requirement in every band)";
+}
+
+Scenario case_scenario(const Scenario& base, const std::string& name) {
+  Scenario s = base;
+  if (name == "disturber_coupling") {
+    for (auto& d : s.disturbers) d.model = d.model == "body" ? "force" : "body";
+    return s;
+  }
+  for (const auto& t : kTermTable)
+    if (name == t.name) s.terms.*(t.flag) = false;
+  return s;
+}
+
+std::vector<std::string> signals_of(const Scenario& s) {
+  std::vector<std::string> sig;
+  for (const auto& r : s.racks) sig.push_back("/" + r.name + "/specific_force_cm");
+  for (const auto& p : s.points)
+    if (p.body != "station") sig.push_back("/points/" + p.name + "/specific_force");
+  return sig;
+}
+
+TermRow compare(const std::string& name, const std::string& signal, const Eigen::MatrixXd& ref,
+                const Eigen::MatrixXd& other, double fs, long first, const std::string& requirement) {
+  TermRow r;
+  r.name = name;
+  r.signal = signal;
+  const long n = ref.rows() - first;
+  const Eigen::MatrixXd d = (other.bottomRows(n) - ref.bottomRows(n)) / kMicroG;
+  const Eigen::RowVector3d mean = d.colwise().mean();
+  const Eigen::MatrixXd v = d.rowwise() - mean;
+  r.peak_ug = d.rowwise().norm().maxCoeff();
+  r.rms_ug = std::sqrt(d.rowwise().squaredNorm().mean());
+  r.quasi_steady_ug = mean.norm();
+  r.vibratory_peak_ug = v.rowwise().norm().maxCoeff();
+  r.vibratory_rms_ug = std::sqrt(v.rowwise().squaredNorm().mean());
+  const Psd p = welch_psd(v, fs, WelchOptions{static_cast<int>(n), 0.0});
+  const BandRms b = third_octave_band_rms(p);
+  for (size_t k = 0; k < b.bands.size(); ++k) {
+    const double lim = requirement_ug(requirement, b.bands[k].center);
+    const double ratio = b.magnitude[k] / lim;
+    r.band_center_hz.push_back(b.bands[k].center);
+    r.band_ratio.push_back(ratio);
+    if (ratio > r.worst_band_ratio) {
+      r.worst_band_ratio = ratio;
+      r.worst_band_hz = b.bands[k].center;
+    }
+  }
+  const Estimate e = thesis_estimate(name);
+  r.thesis_estimate = e.text;
+  r.thesis_estimate_ug = e.ug;
+  r.verdict = verdict(r);
+  return r;
+}
+
+std::string esc(const std::string& s) {
+  std::string o;
+  for (char c : s) o += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  return o;
+}
+
+}  // namespace
+
+const std::vector<std::string>& term_case_names() {
+  static const std::vector<std::string> names = {"tidal_gravity", "centripetal", "coriolis", "tangential",
+                                                 "gravity_gradient_torque", "rotational_coupling",
+                                                 "disturber_coupling", "thesis_linear"};
+  return names;
+}
+
+TermStudy run_term_study(const Scenario& base, const TermStudyOptions& opt) {
+  namespace fs = std::filesystem;
+  if (opt.discard < 0 || opt.discard >= base.duration)
+    throw InputError("", 0, "--discard", "must lie in [0, duration = " + std::to_string(base.duration) + " s)");
+  const bool own_dir = opt.work_dir.empty();
+  const fs::path dir = own_dir ? fs::temp_directory_path() / ("arisim_terms_" + std::to_string(::getpid()))
+                               : fs::path(opt.work_dir);
+  fs::create_directories(dir);
+  std::vector<std::string> names = {"all_terms"};
+  for (const auto& n : term_case_names()) names.push_back(n);
+  std::vector<std::string> errors(names.size());
+  std::vector<std::string> files(names.size());
+  for (size_t i = 0; i < names.size(); ++i) files[i] = (dir / (names[i] + ".h5")).string();
+  // each case is an independent run; a thread takes the next case until none is left
+  std::mutex mu;
+  size_t next = 0;
+  auto worker = [&]() {
+    for (;;) {
+      size_t i;
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        if (next >= names.size()) return;
+        i = next++;
+      }
+      try {
+        RunOptions ro;
+        ro.output_path = files[i];
+        if (names[i] == "thesis_linear") run_thesis_to_file(base, ro);
+        else run_to_file(case_scenario(base, names[i]), ro);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::max(1, opt.jobs); ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  for (size_t i = 0; i < names.size(); ++i)
+    if (!errors[i].empty()) throw RunError("term study case '" + names[i] + "' failed: " + errors[i]);
+
+  TermStudy st;
+  st.cases = names;
+  st.discard = opt.discard;
+  st.requirement = opt.requirement;
+  const double fs_hz = base.output.rate;
+  const long first = static_cast<long>(std::ceil(opt.discard * fs_hz - 1e-9));
+  for (const auto& sig : signals_of(base)) {
+    const Eigen::MatrixXd ref = h5_read_matrix(files[0], sig);
+    for (size_t i = 1; i < names.size(); ++i)
+      st.rows.push_back(compare(names[i], sig, ref, h5_read_matrix(files[i], sig), fs_hz, first, opt.requirement));
+  }
+  if (own_dir) fs::remove_all(dir);
+  return st;
+}
+
+std::string term_study_json(const TermStudy& st) {
+  std::ostringstream o;
+  o.precision(9);
+  o << "{\"discard_s\": " << st.discard << ", \"requirement\": \"" << st.requirement << "\", \"terms\": [";
+  for (size_t i = 0; i < st.rows.size(); ++i) {
+    const auto& r = st.rows[i];
+    o << (i ? ",\n  " : "\n  ") << "{\"name\": \"" << r.name << "\", \"signal\": \"" << r.signal
+      << "\", \"peak_ug\": " << r.peak_ug << ", \"rms_ug\": " << r.rms_ug
+      << ", \"quasi_steady_ug\": " << r.quasi_steady_ug << ", \"vibratory_peak_ug\": " << r.vibratory_peak_ug
+      << ", \"vibratory_rms_ug\": " << r.vibratory_rms_ug << ", \"worst_band_hz\": " << r.worst_band_hz
+      << ", \"worst_band_ratio\": " << r.worst_band_ratio << ", \"thesis_estimate\": \"" << esc(r.thesis_estimate)
+      << "\", \"verdict\": \"" << esc(r.verdict) << "\"}";
+  }
+  o << "\n]}";
+  return o.str();
+}
+
+std::string term_study_table(const TermStudy& st) {
+  std::ostringstream o;
+  char line[512];
+  std::snprintf(line, sizeof line, "term study: difference from the all-terms run, micro-g (1 ug = 9.80665e-6 m/s^2); "
+                                   "first %.1f s discarded; requirement %s\n", st.discard, st.requirement.c_str());
+  o << line;
+  std::snprintf(line, sizeof line, "%-24s %-34s %11s %11s %11s %11s %9s %10s  %s\n", "term", "signal", "peak", "rms",
+                "quasi-st.", "vib. rms", "band Hz", "ratio", "verdict");
+  o << line;
+  for (const auto& r : st.rows) {
+    std::snprintf(line, sizeof line, "%-24s %-34s %11.4e %11.4e %11.4e %11.4e %9.4g %10.3e  %s\n", r.name.c_str(),
+                  r.signal.c_str(), r.peak_ug, r.rms_ug, r.quasi_steady_ug, r.vibratory_rms_ug, r.worst_band_hz,
+                  r.worst_band_ratio, r.verdict.c_str());
+    o << line;
+  }
+  return o.str();
+}
+
+void write_term_study(const std::string& file, const TermStudy& st) {
+  const long n = static_cast<long>(st.rows.size());
+  Eigen::MatrixXd m(n, 7);
+  for (long i = 0; i < n; ++i) {
+    const auto& r = st.rows[i];
+    m.row(i) << r.peak_ug, r.rms_ug, r.quasi_steady_ug, r.vibratory_peak_ug, r.vibratory_rms_ug, r.worst_band_hz,
+        r.worst_band_ratio;
+  }
+  h5_write_matrix(file, "/terms/table", m, "ug,ug,ug,ug,ug,Hz,1", "",
+                  "rows: see /terms attribute rows; columns: peak, rms, quasi_steady, vibratory_peak, vibratory_rms "
+                  "(micro-g), worst_band_hz, worst_band_ratio");
+  std::string rows;
+  for (const auto& r : st.rows) rows += r.name + " " + r.signal + "\n";
+  h5_write_string_attribute(file, "/terms", "rows", rows);
+  h5_write_string_attribute(file, "/terms", "json", term_study_json(st));
+}
+
+}  // namespace arisim::analysis

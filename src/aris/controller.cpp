@@ -1,0 +1,124 @@
+// ARIS controller and closed loop: see include/arisim/aris/controller.hpp.
+#include "arisim/aris/controller.hpp"
+
+#include "arisim/elements/stiffness.hpp"
+#include "arisim/error.hpp"
+
+namespace arisim::aris {
+
+using Eigen::MatrixXd;
+
+TransferFunction tf_zpk_real(const std::vector<double>& zn, const std::vector<double>& pn, double k,
+                             const std::string& name) {
+  std::vector<cplx> z, p;
+  for (double a : zn) z.emplace_back(-a, 0.0);
+  for (double a : pn) p.emplace_back(-a, 0.0);
+  return TransferFunction::from_zpk(z, p, k, name);
+}
+
+TransferFunction pid_tf(double kp, double ki, double kd, double wd) {
+  if (!(wd > 0.0)) throw InputError("", 0, "aris.controller.pid.derivative_pole", "must be > 0");
+  const TransferFunction p = TransferFunction::constant(kp);
+  const TransferFunction i({ki}, {1.0, 0.0});
+  const TransferFunction d({kd, 0.0}, {1.0 / wd, 1.0});
+  return p + i + d;
+}
+
+ArisController build_controller(const ArisGeometry& g, const ArisControllerSpec& s, const Mat6& M,
+                                const Mat6& K) {
+  ArisController c;
+  c.spec = s;
+  // ctm: acceleration at the rack-centre origin -> CM (a_cm = a_o + alpha x cg);
+  // ctmi = ctm^T: wrench at the CM -> wrench about the rack-centre origin.
+  c.ctm = point_transfer(s.cg);
+  c.ctmi = c.ctm.transpose();
+  // Stiffness compensation.
+  if (s.pk_mass == "full") {
+    c.pk = s.pk_omega * s.pk_omega * M - K;
+  } else if (s.pk_mass == "diagonal") {
+    c.pk = -K;
+    for (int i = 0; i < 6; ++i) c.pk(i, i) = s.pk_omega * s.pk_omega * M(i, i) - K(i, i);
+  } else {
+    throw InputError("", 0, "aris.controller.pk_mass", "unknown value '" + s.pk_mass + "'; valid: diagonal, full");
+  }
+  for (const auto& e : s.pk_zero) {
+    if (e.first < 0 || e.first > 5 || e.second < 0 || e.second > 5)
+      throw InputError("", 0, "aris.controller.pk_zero", "index out of 0..5");
+    c.pk(e.first, e.second) = 0.0;
+  }
+  if (!s.stiffness_compensation) c.pk.setZero();
+
+  const MatrixXd Twtom = g.Twtom, Txtow = g.Txtow, Tmtox = g.Tmtox, Txtop = g.Txtop, Tptox = g.Tptox;
+  // Acceleration path: a6 -> accel command (6).
+  Lti acc = series(Lti::gain(Twtom * Txtow), replicate(s.elliptic, 8));
+  acc = series(acc, replicate(s.accel_filter, 8));
+  acc = series(acc, Lti::gain(s.loop_gain * c.ctm * Tmtox));
+  acc = series(acc, replicate(s.accel_comp, 6));
+  if (!s.accel_loop) acc = Lti::gain(MatrixXd::Zero(6, 6));
+  // Position path: z6 -> position command (6).
+  Lti pos = series(Lti::gain(Txtop), replicate(s.pos_analog, 8));
+  pos = series(pos, Lti::gain(Tptox));
+  pos = series(pos, replicate(s.pos_filter, 6));
+  pos = series(pos, replicate(pid_tf(s.kp, s.ki, s.kd, s.deriv_pole), 6));
+  if (!s.position_loop) pos = Lti::gain(MatrixXd::Zero(6, 6));
+  // Sum3 -> x M -> ctmi, plus pk z; force/torque command F (6) from [a6; z6].
+  MatrixXd sum(6, 12);
+  sum << c.ctmi * M, c.ctmi * M;
+  Lti F = series(append(acc, pos), Lti::gain(sum));
+  MatrixXd pkz = MatrixXd::Zero(6, 12);
+  pkz.rightCols(6) = c.pk;
+  F = parallel(F, Lti::gain(pkz));
+  // Negative feedback -> actuator commands -> actuator dynamics -> [u; w].
+  Lti u = series(F, Lti::gain(-MatrixXd(g.Tdelxtou)));
+  u = series(u, replicate(s.actuator, 8));
+  MatrixXd out(14, 8);
+  out << MatrixXd::Identity(8, 8), MatrixXd(g.Tutox);
+  c.ss = series(u, Lti::gain(out));
+  return c;
+}
+
+Lti rack_plant(const Mat6& M, const Mat6& K, const Mat6& C, const Vec3& rp) {
+  const Mat6 Mi = M.inverse();
+  Eigen::Matrix<double, 6, 3> Tf = Eigen::Matrix<double, 6, 3>::Zero();
+  Tf.topRows<3>() = Mat3::Identity();
+  Tf.bottomRows<3>() = skew(rp);
+  Lti p;
+  p.A = MatrixXd::Zero(12, 12);
+  p.A.block(0, 6, 6, 6) = Mat6::Identity();
+  p.A.block(6, 0, 6, 6) = -Mi * K;
+  p.A.block(6, 6, 6, 6) = -Mi * C;
+  p.B = MatrixXd::Zero(12, 15);
+  p.B.block(6, 0, 6, 6) = -Mat6::Identity();
+  p.B.block(6, 6, 6, 3) = Mi * Tf;
+  p.B.block(6, 9, 6, 6) = Mi;
+  p.C = MatrixXd::Zero(12, 12);
+  p.C.block(0, 0, 6, 6) = -Mi * K;
+  p.C.block(0, 6, 6, 6) = -Mi * C;
+  p.C.block(6, 0, 6, 6) = Mat6::Identity();
+  p.D = MatrixXd::Zero(12, 15);
+  p.D.block(0, 6, 6, 3) = Mi * Tf;
+  p.D.block(0, 9, 6, 6) = Mi;
+  return p;
+}
+
+ArisClosedLoop build_closed_loop(const Mat6& M, const Mat6& K_umb, double zeta, const Vec3& rp,
+                                 const ArisGeometrySpec& gspec, const ArisControllerSpec& cspec) {
+  ArisClosedLoop cl;
+  cl.M = M;
+  cl.K_umb = K_umb;
+  cl.geometry = build_geometry(gspec);
+  cl.K = K_umb + cl.geometry.K_act;
+  cl.C = modal_damping(M, cl.K, zeta);
+  cl.controller = build_controller(cl.geometry, cspec, M, cl.K);
+  cl.plant = rack_plant(M, cl.K, cl.C, rp);
+  std::vector<int> y_idx(12), u_idx(6), k_idx(6);
+  for (int i = 0; i < 12; ++i) y_idx[i] = i;
+  for (int i = 0; i < 6; ++i) {
+    u_idx[i] = 9 + i;
+    k_idx[i] = 8 + i;
+  }
+  cl.loop = close_loop(cl.plant, cl.controller.ss, y_idx, u_idx, k_idx);
+  return cl;
+}
+
+}  // namespace arisim::aris

@@ -1,0 +1,56 @@
+// arisim terms: the term-significance study.
+#include <iostream>
+#include <thread>
+
+#include "arisim/analysis/term_study.hpp"
+#include "arisim/scenario/loader.hpp"
+#include "command.hpp"
+
+namespace arisim::cli {
+namespace {
+
+struct TermsArgs {
+  std::string scenario, output;
+  std::vector<std::string> sets;
+  bool json = false;
+  int jobs = 0;
+  double discard = 0.0, duration = -1.0;
+  std::string requirement = "iss";
+};
+
+Registrar terms_cmd("terms", 40, [](CLI::App& app) -> std::function<int()> {
+  auto a = std::make_shared<TermsArgs>();
+  app.description(
+      "Measure how much each orbital term matters: runs the scenario with every term on, then with each off in turn\n"
+      "(tidal_gravity, centripetal, coriolis, tangential, gravity_gradient_torque, rotational_coupling),\n"
+      "disturber_coupling (rotor bodies vs prescribed imbalance force) and thesis_linear (Eq. 73); reports the\n"
+      "difference in rack and science-point specific force (micro-g): quasi-steady and vibratory, peak, RMS and\n"
+      "1/3-octave bands against the requirement, beside the thesis's own estimate.");
+  app.add_option("scenario", a->scenario, "scenario YAML file")->required();
+  app.add_option("-o,--output", a->output, "HDF5 file for the table (/terms/table, attribute json)");
+  app.add_option("--set", a->sets, "override a scenario value: key.path=value")->take_all();
+  app.add_option("--duration", a->duration, "run length in seconds (overrides the scenario)");
+  app.add_option("--discard", a->discard,
+                 "seconds dropped from the start of every statistic (transients; default 0, stated in the output)");
+  app.add_option("--requirement", a->requirement, "requirement curve for the band ratios: iss | thesis")
+      ->check(CLI::IsMember({"iss", "thesis"}));
+  app.add_option("--jobs", a->jobs, "parallel runs (default: the machine's cores)");
+  app.add_flag("--json", a->json, "print the table as JSON on stdout");
+  return [a]() {
+    std::vector<std::string> sets = a->sets;
+    if (a->duration >= 0) sets.push_back("duration=" + std::to_string(a->duration));
+    const Scenario sc = load_scenario(a->scenario, sets);
+    analysis::TermStudyOptions opt;
+    opt.jobs = a->jobs > 0 ? a->jobs : std::max(1u, std::thread::hardware_concurrency());
+    opt.discard = a->discard;
+    opt.requirement = a->requirement;
+    const analysis::TermStudy st = analysis::run_term_study(sc, opt);
+    if (!a->output.empty()) analysis::write_term_study(a->output, st);
+    if (a->json) std::cout << analysis::term_study_json(st) << "\n";
+    else std::cout << analysis::term_study_table(st);
+    return 0;
+  };
+});
+
+}  // namespace
+}  // namespace arisim::cli
