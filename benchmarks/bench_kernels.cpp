@@ -16,6 +16,8 @@
 #include <string>
 
 #include "arisim/io/recorder.hpp"
+#include "arisim/linear/freqresp.hpp"
+#include "arisim/linear/linearize_full.hpp"
 #include "arisim/model/orbital_model.hpp"
 #include "arisim/orbit/terms.hpp"
 #include "arisim/scenario/loader.hpp"
@@ -171,3 +173,18 @@ BENCHMARK(BM_FrameState);
 }  // namespace
 
 BENCHMARK_MAIN();
+
+// Issue 3 target: the full 6-input x 6-output frequency response at 300
+// frequencies, the linearisation of the full Simbody model included, <= 0.2 s.
+void BM_FullFreqResp6x6At300(benchmark::State& state) {
+  const arisim::Scenario sc =
+      arisim::load_scenario(kBaseline);
+  const std::vector<double> f = arisim::linear::logspace_hz(1e-3, 10.0, 300);
+  for (auto _ : state) {
+    const arisim::linear::FullLinearModel lm = arisim::linear::linearize_full(sc);
+    const arisim::linear::FreqRespSolver solver(lm.ss);
+    auto all = solver.all(f);
+    benchmark::DoNotOptimize(all);
+  }
+}
+BENCHMARK(BM_FullFreqResp6x6At300)->Unit(benchmark::kMillisecond);
