@@ -1,5 +1,6 @@
 #include "arisim/model/orbital_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -52,7 +53,7 @@ struct OrbitalModel::Control : SimTK::Force::Custom::Implementation {
   int station = -1;
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bf, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector&) const override {
-    const double t = s.getTime();
+    const double t = model->load_time(s.getTime());
     const Scenario& sc = model->sc_;
     const bool loads = !model->quiet_;  // no time-dependent loads while the equilibrium is solved
     for (const auto& f : sc.forces) {
@@ -290,6 +291,23 @@ void OrbitalModel::build() {
     bodies_[bi].term.mobod.setOneQ(state0_, 0, d.phase);
   }
   realize_acceleration(state0_);
+}
+
+std::vector<double> OrbitalModel::load_breakpoints(double t_end) const {
+  std::vector<double> bp;
+  for (const auto& f : sc_.forces) {
+    if (f.shape == "step" || f.shape == "impulse") bp.push_back(f.start);
+    if (f.shape == "impulse") bp.push_back(f.start + f.duration);
+  }
+  std::sort(bp.begin(), bp.end());
+  bp.erase(std::unique(bp.begin(), bp.end()), bp.end());
+  bp.erase(std::remove_if(bp.begin(), bp.end(), [&](double t) { return t <= 0.0 || t >= t_end; }), bp.end());
+  return bp;
+}
+
+double OrbitalModel::load_time(double t) const {
+  const double eps = 1e-9 * std::max(1.0, std::abs(t));
+  return std::min(std::max(t, window_lo_ + eps), window_hi_ - eps);
 }
 
 void OrbitalModel::realize_acceleration(SimTK::State& s) const {

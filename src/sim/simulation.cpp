@@ -87,29 +87,39 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
   };
   const long n_out = static_cast<long>(std::floor(t_end / dt_out + 1e-9));
   emit(0.0, y);
+  // loads that jump (steps, impulses) split the run: the integrators stop at
+  // each jump and restart after it, so that no step straddles one
+  std::vector<double> stops = m_.load_breakpoints(t_end);
+  stops.push_back(t_end);
   if (spec.method == "dopri5") {
     Dopri5 ode([&](double t, const std::vector<double>& yy, std::vector<double>& dy) {
       dy.resize(ny);
       rhs(t, yy.data(), dy.data());
     }, atol_, spec.accuracy, spec.max_step);
-    ode.reset(0.0, y);
-    ode.set_limit(t_end);
     long k = 1;
-    while (k <= n_out) {
-      check_signal(ode.t());
-      try {
-        ode.step();
-      } catch (const RunError&) {
-        check_finite(s);
-        throw;
+    double lo = 0.0;
+    for (double hi : stops) {
+      m_.set_load_window(lo, hi);
+      ode.reset(lo, lo == 0.0 ? y : ode.y());
+      ode.set_limit(hi);
+      while (ode.t() < hi) {
+        check_signal(ode.t());
+        try {
+          ode.step();
+        } catch (const RunError&) {
+          check_finite(s);
+          throw;
+        }
+        while (k <= n_out && k * dt_out <= ode.t() + 1e-12) {
+          ode.interpolate(k * dt_out, yi);
+          emit(k * dt_out, yi);
+          ++k;
+        }
+        if (on_progress) on_progress(ode.t());
       }
-      while (k <= n_out && k * dt_out <= ode.t() + 1e-12) {
-        ode.interpolate(k * dt_out, yi);
-        emit(k * dt_out, yi);
-        ++k;
-      }
-      if (on_progress) on_progress(ode.t());
+      lo = hi;
     }
+    m_.set_load_window(-1e300, 1e300);
     st.steps = ode.steps();
     st.rejected = ode.rejected();
     st.evaluations = ode.evaluations();
@@ -161,16 +171,27 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
     throw InputError(m_.scenario().source_file, 0, "integrator.method", e.what());
   }
   OdeSolver ode(method, prob, 0.0, y.data());
-  for (long k = 1; k <= n_out; ++k) {
-    check_signal(ode.time());
+  long k = 1;
+  double lo = 0.0;
+  std::vector<double> ycur = y;
+  for (double hi : stops) {
+    m_.set_load_window(lo, hi);
+    if (lo > 0.0) ode.reinit(lo, ycur.data());
     try {
-      ode.advance(k * dt_out, yi.data());
+      for (; k <= n_out && k * dt_out <= hi + 1e-12; ++k) {
+        check_signal(ode.time());
+        ode.advance(k * dt_out, yi.data());
+        emit(k * dt_out, yi);
+        if (on_progress) on_progress(ode.time());
+      }
+      if (ode.time() < hi - 1e-12) ode.advance(hi, ycur.data());
+      else ycur = yi;
     } catch (const std::runtime_error& e) {
       throw RunError(std::string("integrator failed: ") + e.what());
     }
-    emit(k * dt_out, yi);
-    if (on_progress) on_progress(ode.time());
+    lo = hi;
   }
+  m_.set_load_window(-1e300, 1e300);
   st.steps = ode.steps();
   st.evaluations = ode.rhs_evals();
   st.t_end = ode.time();

@@ -90,3 +90,15 @@ TEST(Cli, SetOverrideAndDefaultScenario) {
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(arisim::h5_read_string_attribute(a, "/", "scenario_json").find("\"coriolis\": false"), std::string::npos);
 }
+
+TEST(Cli, IntegratorFailureExits2AndLeavesAnIncompleteFile) {
+  const std::string a = tmp("fail.h5");
+  const Result r = run("run " + kSrc + "/scenarios/baseline_passive.yaml --duration 5 --no-progress "
+                       "--set integrator.accuracy=1e-30 -o " + a);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("integrator"), std::string::npos) << r.out;
+  ASSERT_TRUE(fs::exists(a));
+  EXPECT_EQ(arisim::h5_read_number_attribute(a, "/", "complete").value_or(-1), 0.0);
+  EXPECT_NE(arisim::h5_read_string_attribute(a, "/", "status").find("incomplete"), std::string::npos);
+  EXPECT_GE(arisim::h5_read_matrix(a, "/time").rows(), 1);  // the samples up to the failure are there
+}

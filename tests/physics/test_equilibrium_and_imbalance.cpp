@@ -88,3 +88,32 @@ TEST(Equilibrium, PreloadIgnoresTheDisturbancesActingAtTimeZero) {
   const Vec6 b = OrbitalModel(driven).equilibrium().preload[0];
   EXPECT_LT((a - b).norm(), 1e-12 * a.norm()) << a.transpose() << " vs " << b.transpose();
 }
+
+// A short impulse on a free rack (terms off): the momentum it gives is exactly
+// its area, however long the integrator's steps are elsewhere.
+TEST(Loads, ImpulseGivesItsMomentumExactly) {
+  for (const char* method : {"dopri5", "cvode_adams"}) {
+    Scenario s = test::baseline();
+    s.umbilicals.clear();
+    s.terms = TermSwitches{false, false, false, false, false, false, false, false};
+    s.integrator.method = method;
+    s.integrator.max_step = 2.0;
+    PointForceSpec f;
+    f.body = "rack";
+    f.shape = "impulse";
+    f.amplitude = 0.5;  // N s
+    f.start = 3.3;
+    f.duration = 1e-3;
+    f.direction = Vec3::UnitY();
+    s.forces.push_back(f);
+    s.duration = 10.0;
+    OrbitalModel m(s);
+    Simulator sim(m);
+    const auto& mb = m.bodies()[m.body_index("rack")].term.mobod;
+    double v_end = 0.0;
+    sim.run(s.duration, 1.0, [&](const SimTK::State& st) { v_end = mb.getBodyOriginVelocity(st)[1]; });
+    const double expect = f.amplitude / s.racks[0].mass;  // the rack's y axis is LVLH y rotated by the TEA
+    const SimTK::Vec3 v = mb.getBodyRotation(m.initial_state()) * SimTK::Vec3(0, expect, 0);
+    EXPECT_NEAR(v_end, v[1], 1e-9 * expect) << method;
+  }
+}

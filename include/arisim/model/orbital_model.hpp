@@ -68,6 +68,17 @@ class OrbitalModel {
   // realizes through Acceleration.
   void realize_acceleration(SimTK::State& s) const;
 
+  // Times at which a load jumps (steps, impulse edges), in (0, t_end), sorted.
+  // The integrators stop and restart there.
+  std::vector<double> load_breakpoints(double t_end) const;
+  // The integrator works on [lo, hi] between two breakpoints: loads are
+  // evaluated inside it (the one-sided limit at its ends), so a jump at an
+  // end belongs to the interval on its far side.
+  void set_load_window(double lo, double hi) const {
+    window_lo_ = lo;
+    window_hi_ = hi;
+  }
+
  private:
   void build();
   void solve_equilibrium();
@@ -87,6 +98,8 @@ class OrbitalModel {
   double total_mass_ = 0.0;
   Vec3 station_ff_torque_ = Vec3::Zero();  // read by the attitude controller
   bool quiet_ = false;  // set during the equilibrium solve: time-dependent loads off
+  mutable double window_lo_ = -1e300, window_hi_ = 1e300;
+  double load_time(double t) const;
   struct Control;
   std::unique_ptr<Control> control_;
 };
