@@ -191,7 +191,11 @@ std::string term_study_json(const TermStudy& st) {
       << ", \"quasi_steady_ug\": " << r.quasi_steady_ug << ", \"vibratory_peak_ug\": " << r.vibratory_peak_ug
       << ", \"vibratory_rms_ug\": " << r.vibratory_rms_ug << ", \"worst_band_hz\": " << r.worst_band_hz
       << ", \"worst_band_ratio\": " << r.worst_band_ratio << ", \"thesis_estimate\": \"" << esc(r.thesis_estimate)
-      << "\", \"verdict\": \"" << esc(r.verdict) << "\"}";
+      << "\", \"verdict\": \"" << esc(r.verdict) << "\", \"band_center_hz\": [";
+    for (size_t k = 0; k < r.band_center_hz.size(); ++k) o << (k ? ", " : "") << r.band_center_hz[k];
+    o << "], \"band_ratio\": [";
+    for (size_t k = 0; k < r.band_ratio.size(); ++k) o << (k ? ", " : "") << r.band_ratio[k];
+    o << "]}";
   }
   o << "\n]}";
   return o.str();

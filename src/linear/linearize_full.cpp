@@ -1,6 +1,7 @@
 // Linearisation of the full Simbody model and sine dwell on it; see
 // include/arisim/linear/linearize_full.hpp and docs/linear-model.md.
 #include "arisim/linear/linearize_full.hpp"
+#include "arisim/linear/modes.hpp"
 
 #include "arisim/elements/stiffness.hpp"
 #include "arisim/elements/umbilical.hpp"
@@ -374,28 +375,8 @@ FullModalResult full_modes(const FullLinearModel& m) {
     r.shapes.push_back(u.second);
   }
   Eigen::EigenSolver<Eigen::MatrixXd> ed(A.topLeftCorner(2 * n, 2 * n), false);
-  std::vector<std::pair<double, double>> damped;
-  std::vector<double> real_roots;
-  for (int j = 0; j < 2 * n; ++j) {
-    const std::complex<double> l = ed.eigenvalues()(j);
-    const double scale = std::max(std::abs(l), 1e-300);
-    if (std::abs(l.imag()) > 1e-12 * scale) {
-      if (l.imag() > 0) damped.emplace_back(l.imag() / kTwoPi, -l.real() / std::abs(l));
-    } else {
-      real_roots.push_back(l.real());
-    }
-  }
-  std::sort(real_roots.begin(), real_roots.end());
-  for (size_t i = 0; i + 1 < real_roots.size(); i += 2) {
-    const double l1 = real_roots[i], l2 = real_roots[i + 1];
-    const double w = std::sqrt(std::max(0.0, l1 * l2));
-    damped.emplace_back(0.0, w > 0 ? -(l1 + l2) / (2 * w) : 0.0);
-  }
-  std::sort(damped.begin(), damped.end());
-  for (auto& d : damped) {
-    r.damped_hz.push_back(d.first);
-    r.damping_ratio.push_back(d.second);
-  }
+  const std::vector<std::complex<double>> lam(ed.eigenvalues().data(), ed.eigenvalues().data() + 2 * n);
+  damped_modes(lam, r.damped_hz, r.damping_ratio);
   return r;
 }
 

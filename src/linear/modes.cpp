@@ -24,6 +24,36 @@ Vec6 normalise_shape(const Vec6& v) {
 
 }  // namespace
 
+// Damped frequencies and ratios from the eigenvalues of a second-order
+// system's first-order form, sorted by frequency.  Complex pairs give
+// (|Im|/2pi, -Re/|lambda|); real roots (overdamped or rigid modes) pair up as
+// lambda^2 + 2 zeta w lambda + w^2 and give (0, zeta).
+void damped_modes(const std::vector<std::complex<double>>& lam, std::vector<double>& hz, std::vector<double>& zeta) {
+  std::vector<std::pair<double, double>> damped;  // (Hz, zeta)
+  std::vector<double> real_roots;
+  for (const auto& l : lam) {
+    const double scale = std::max(std::abs(l), 1e-300);
+    if (std::abs(l.imag()) > 1e-12 * scale) {
+      if (l.imag() > 0) damped.emplace_back(l.imag() / kTwoPi, -l.real() / std::abs(l));
+    } else {
+      real_roots.push_back(l.real());
+    }
+  }
+  std::sort(real_roots.begin(), real_roots.end());
+  for (size_t i = 0; i + 1 < real_roots.size(); i += 2) {
+    const double l1 = real_roots[i], l2 = real_roots[i + 1];
+    const double w = std::sqrt(std::max(0.0, l1 * l2));
+    damped.emplace_back(0.0, w > 0 ? -(l1 + l2) / (2 * w) : 0.0);
+  }
+  std::sort(damped.begin(), damped.end());
+  hz.clear();
+  zeta.clear();
+  for (auto& d : damped) {
+    hz.push_back(d.first);
+    zeta.push_back(d.second);
+  }
+}
+
 ModalResult modes(const ThesisModel& m) {
   ModalResult r;
   const Mat6 K = m.K();
@@ -57,28 +87,7 @@ ModalResult modes(const ThesisModel& m) {
   A.block<6, 6>(6, 6) = -Minv * m.C();
   Eigen::EigenSolver<Eigen::Matrix<double, 12, 12>> es(A, false);
   std::vector<std::complex<double>> lam(es.eigenvalues().data(), es.eigenvalues().data() + 12);
-  std::vector<std::pair<double, double>> damped;  // (Hz, zeta)
-  std::vector<double> real_roots;
-  for (const auto& l : lam) {
-    const double scale = std::max(std::abs(l), 1e-300);
-    if (std::abs(l.imag()) > 1e-12 * scale) {
-      if (l.imag() > 0) damped.emplace_back(l.imag() / kTwoPi, -l.real() / std::abs(l));
-    } else {
-      real_roots.push_back(l.real());
-    }
-  }
-  // Real roots (overdamped or rigid modes) pair up: lambda^2 + 2 zeta w lambda + w^2.
-  std::sort(real_roots.begin(), real_roots.end());
-  for (size_t i = 0; i + 1 < real_roots.size(); i += 2) {
-    const double l1 = real_roots[i], l2 = real_roots[i + 1];
-    const double w = std::sqrt(std::max(0.0, l1 * l2));
-    damped.emplace_back(0.0, w > 0 ? -(l1 + l2) / (2 * w) : 0.0);
-  }
-  std::sort(damped.begin(), damped.end());
-  for (auto& d : damped) {
-    r.damped_hz.push_back(d.first);
-    r.damping_ratio.push_back(d.second);
-  }
+  damped_modes(lam, r.damped_hz, r.damping_ratio);
   return r;
 }
 

@@ -64,6 +64,8 @@ struct OrbitalModel::Control : SimTK::Force::Custom::Implementation {
       if (f.shape == "sine") mag = f.amplitude * std::sin(kTwoPi * f.frequency * t + f.phase);
       else if (f.shape == "step") mag = t >= f.start ? f.amplitude : 0.0;
       else if (f.shape == "impulse") mag = (t >= f.start && t < f.start + f.duration) ? f.amplitude / f.duration : 0.0;
+      if (!std::isfinite(mag))
+        throw RunError("NaN or Inf in load '" + f.name + "' on body '" + f.body + "' at t = " + std::to_string(t) + " s");
       const SimTK::Vec3 F_G = mb.getBodyRotation(s) * to_simtk(Vec3(mag * f.direction.normalized()));
       mb.applyForceToBodyPoint(s, to_simtk(f.point), F_G, bf);
     }
@@ -104,6 +106,7 @@ struct OrbitalModel::Control : SimTK::Force::Custom::Implementation {
 OrbitalModel::OrbitalModel(const Scenario& sc) : sc_(sc) {
   build();
   solve_equilibrium();
+  if (aris_) capture_aris_bias();
   set_initial_offsets();
 }
 
@@ -273,6 +276,8 @@ void OrbitalModel::build() {
     umbilicals_.push_back(ue);
     umbilical_params_.push_back(std::move(params));
   }
+
+  if (sc_.aris && sc_.aris->enabled) add_aris();  // the ARIS controller (model/aris_force.cpp)
 
   // --- orbital terms, loads and station control
   Force::Custom(*forces_, new OrbitalForceImpl(orbit_.get(), &sc_.terms, term_bodies));

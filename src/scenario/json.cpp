@@ -301,6 +301,19 @@ void points(Json& j, const std::vector<PointSpec>& v) {
   j.close(']');
 }
 
+void aris(Json& j, const ArisSpec& a) {
+  j.open("aris", '{');
+  j.boolean("enabled", a.enabled);
+  j.string("rack", a.rack);
+  j.num("loop_gain", a.loop_gain);
+  j.num("target_frequency", a.target_frequency);
+  j.open("failed_actuators", '[');
+  for (int k : a.failed_actuators) j.integer(nullptr, k);
+  j.close(']');
+  j.boolean("passive_stiffness", a.passive_stiffness);
+  j.close('}');
+}
+
 }  // namespace
 
 std::string scenario_to_json(const Scenario& s) {
@@ -324,6 +337,7 @@ std::string scenario_to_json(const Scenario& s) {
   forces(j, s.forces);
   j.close('}');
   points(j, s.points);
+  if (s.aris) aris(j, *s.aris);  // only when given (older outputs stay unchanged)
   j.string("source_text", s.source_text);
   j.close('}');
   return j.str();

@@ -352,6 +352,33 @@ PointSpec read_point(const Ctx& c, const Bodies& bodies, std::set<std::string>& 
   return p;
 }
 
+ArisSpec read_aris(const Ctx& c, const Bodies& bodies) {
+  MapView m(c, {"enabled", "rack", "loop_gain", "target_frequency", "failed_actuators", "passive_stiffness"});
+  ArisSpec a;
+  if (auto v = m.get("enabled")) a.enabled = read_bool(*v);
+  const auto rc = m.get("rack");
+  if (rc) a.rack = read_string(*rc);
+  if (std::find(bodies.racks.begin(), bodies.racks.end(), a.rack) == bodies.racks.end()) {
+    std::string have;
+    for (const auto& r : bodies.racks) have += (have.empty() ? "" : ", ") + r;
+    const std::string reason = "no rack named '" + a.rack + "' (racks: " + have + ")";
+    if (rc) rc->fail(reason);
+    c.fail_key("rack", reason);
+  }
+  if (auto v = m.get("loop_gain")) a.loop_gain = read_positive(*v, u::kDimensionless);
+  if (auto v = m.get("target_frequency")) a.target_frequency = read_positive(*v, u::kAngularRate);
+  if (auto v = m.get("failed_actuators")) {
+    std::set<long> seen;
+    for (const auto& e : read_seq(*v)) {
+      const long k = read_int(e, 1, 8);
+      if (!seen.insert(k).second) e.fail("actuator " + std::to_string(k) + " is listed twice");
+      a.failed_actuators.push_back(static_cast<int>(k));
+    }
+  }
+  if (auto v = m.get("passive_stiffness")) a.passive_stiffness = read_bool(*v);
+  return a;
+}
+
 std::string stem(const std::string& path) {
   const size_t slash = path.find_last_of('/');
   std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
@@ -363,7 +390,7 @@ std::string stem(const std::string& path) {
 
 Scenario build_scenario(const Ctx& root) {
   MapView m(root, {"name", "description", "duration", "orbit", "terms", "integrator", "output", "station", "racks",
-                   "umbilicals", "disturbers", "disturbances", "points"});
+                   "umbilicals", "disturbers", "disturbances", "points", "aris"});
   Scenario s;
   s.name = stem(root.source().file);
   if (auto v = m.get("name")) s.name = read_string(*v);
@@ -392,6 +419,7 @@ Scenario build_scenario(const Ctx& root) {
   names.clear();
   if (auto v = m.get("points"))
     for (const auto& e : read_seq(*v)) s.points.push_back(read_point(e, bodies, names));
+  if (auto v = m.get("aris")) s.aris = read_aris(*v, bodies);
   return s;
 }
 

@@ -9,6 +9,7 @@
 #include "arisim/error.hpp"
 #include "arisim/integrate/dopri5.hpp"
 #include "arisim/integrate/ode_solver.hpp"
+#include "arisim/model/aris_force.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/outputs.hpp"
 #include "arisim/version.hpp"
@@ -42,16 +43,28 @@ Simulator::Simulator(const OrbitalModel& model) : m_(model) {
     for (int j = 0; j < nub; ++j)
       atol_[nq + u0 + j] = spec.accuracy * (j < nrot ? spec.angle_scale : spec.length_scale) / spec.time_scale;
   }
+  // auxiliary states z (the ARIS controller's): their own scales, see ArisForceImpl::state_atol
+  atol_.resize(st.getNY(), spec.accuracy);
+  if (const ArisForceImpl* a = model.aris()) {
+    const std::vector<double> za = a->state_atol(spec.accuracy);
+    const int y0 = a->y_start(st);
+    for (size_t i = 0; i < za.size(); ++i) atol_[y0 + i] = za[i];
+  }
 }
 
 void Simulator::check_finite(const SimTK::State& s) const {
+  const bool have_udot = s.getSystemStage() >= SimTK::Stage::Acceleration;
   for (const auto& b : m_.bodies()) {
     const auto& mb = b.term.mobod;
     bool ok = true;
     for (int j = 0; j < mb.getNumQ(s); ++j) ok = ok && std::isfinite(mb.getOneQ(s, j));
-    for (int j = 0; j < mb.getNumU(s); ++j) ok = ok && std::isfinite(mb.getOneU(s, SimTK::MobilizerUIndex(j)));
+    for (int j = 0; j < mb.getNumU(s); ++j) {
+      ok = ok && std::isfinite(mb.getOneU(s, SimTK::MobilizerUIndex(j)));
+      if (have_udot) ok = ok && std::isfinite(mb.getOneUDot(s, SimTK::MobilizerUIndex(j)));
+    }
     if (!ok)
-      throw RunError("NaN or Inf in the state of body '" + b.name + "' at t = " + std::to_string(s.getTime()) + " s");
+      throw RunError("NaN or Inf in the state or acceleration of body '" + b.name + "' at t = " +
+                     std::to_string(s.getTime()) + " s");
   }
 }
 
@@ -64,7 +77,14 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
     SimTK::Vector& Y = s.updY();
     for (int i = 0; i < ny; ++i) Y[i] = y[i];
     s.setTime(t);
-    m_.realize_acceleration(s);
+    try {
+      m_.realize_acceleration(s);
+    } catch (const RunError&) {
+      throw;
+    } catch (const std::exception& e) {  // Simbody's own checks (a NaN inertia, a singular mass matrix)
+      check_finite(s);
+      throw RunError("the dynamics failed at t = " + std::to_string(t) + " s: " + e.what());
+    }
   };
   auto rhs = [&](double t, const double* y, double* dy) {
     load(t, y);
@@ -198,16 +218,20 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
   return st;
 }
 
-RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
-  const auto t0 = std::chrono::steady_clock::now();
-  OrbitalModel model(sc);
+RecorderInfo recorder_info(const Scenario& sc, const std::string& model) {
   RecorderInfo info;
   info.program_version = kVersion;
   info.git_commit = kGitCommit;
   info.scenario_yaml = sc.source_text;
   info.scenario_json = scenario_to_json(sc);
-  info.model = "full";
-  Recorder rec(opt.output_path, info, sc.output.chunk);
+  info.model = model;
+  return info;
+}
+
+RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  OrbitalModel model(sc);
+  Recorder rec(opt.output_path, recorder_info(sc, "full"), sc.output.chunk);
   rec.set_attribute("/", "specific_force_mode", sc.output.specific_force);
   rec.set_attribute("/", "equilibrium_residual", model.equilibrium().residual);
   OutputWriter out(model, rec);

@@ -129,13 +129,7 @@ RunResult run_thesis_to_file(const Scenario& sc, const RunOptions& opt) {
   for (int i = 0; i < n; ++i)
     if (ss.states[i].find("vel") != std::string::npos) atol[i] /= is.time_scale;
 
-  RecorderInfo info;
-  info.program_version = kVersion;
-  info.git_commit = kGitCommit;
-  info.scenario_yaml = sc.source_text;
-  info.scenario_json = scenario_to_json(sc);
-  info.model = "thesis";
-  Recorder rec(opt.output_path, info, sc.output.chunk);
+  Recorder rec(opt.output_path, recorder_info(sc, "thesis"), sc.output.chunk);
   rec.set_attribute("/", "specific_force_mode", sc.output.specific_force);
   const std::string g = "/" + sc.racks[0].name;
   const int id_t = rec.add_series("/time", 1, "s", "", "simulation time since the start of the run");

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "arisim/error.hpp"
 #include "arisim/model/orbital_model.hpp"
 #include "arisim/sim/outputs.hpp"
 #include "arisim/sim/simulation.hpp"
@@ -115,5 +116,27 @@ TEST(Loads, ImpulseGivesItsMomentumExactly) {
     const double expect = f.amplitude / s.racks[0].mass;  // the rack's y axis is LVLH y rotated by the TEA
     const SimTK::Vec3 v = mb.getBodyRotation(m.initial_state()) * SimTK::Vec3(0, expect, 0);
     EXPECT_NEAR(v_end, v[1], 1e-9 * expect) << method;
+  }
+}
+
+// A NaN reaching the dynamics stops the run with the time and the body named.
+TEST(Faults, NaNInTheDynamicsNamesTheBodyAndTime) {
+  Scenario s = test::baseline();
+  PointForceSpec f;
+  f.body = "rack";
+  f.shape = "step";
+  f.start = 2.0;
+  f.amplitude = std::nan("");  // the loader rejects this; built in code to reach the run
+  s.forces.push_back(f);
+  s.duration = 5.0;
+  OrbitalModel m(s);
+  Simulator sim(m);
+  try {
+    sim.run(s.duration, 0.1, [](const SimTK::State&) {});
+    FAIL() << "the run should have stopped";
+  } catch (const RunError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("'rack'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("t = 2.0"), std::string::npos) << msg;
   }
 }

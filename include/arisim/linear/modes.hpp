@@ -11,6 +11,8 @@
 // Each list is sorted by its own frequency.
 #pragma once
 
+#include <complex>
+
 #include "arisim/linear/thesis_model.hpp"
 
 #include <ostream>
@@ -29,5 +31,10 @@ ModalResult modes(const ThesisModel& m);
 
 // {"undamped_hz": [...], "damped_hz": [...], "damping_ratio": [...], "shapes": [[...], ...]}
 void write_modes_json(std::ostream& os, const ModalResult& r);
+
+// Damped frequencies [Hz] and damping ratios from the eigenvalues of a
+// second-order system's first-order form, sorted by frequency.
+void damped_modes(const std::vector<std::complex<double>>& eigenvalues, std::vector<double>& damped_hz,
+                  std::vector<double>& damping_ratio);
 
 }  // namespace arisim::linear

@@ -24,6 +24,8 @@
 
 namespace arisim {
 
+class ArisForceImpl;  // model/aris_force.hpp
+
 struct BodyEntry {
   std::string name;       // HDF5 group: "station", rack names, "rotor_NAME"
   std::string kind;       // station | rack | rotor
@@ -63,6 +65,8 @@ class OrbitalModel {
   const EquilibriumReport& equilibrium() const { return eq_; }
   int body_index(const std::string& name) const;  // -1 when absent
   double total_mass() const { return total_mass_; }
+  // The ARIS controller element (aris: enabled), else nullptr.
+  const ArisForceImpl* aris() const { return aris_; }
 
   // Prepares s for evaluation at its (t, q, u): sets prescribed q and u,
   // realizes through Acceleration.
@@ -83,6 +87,8 @@ class OrbitalModel {
   void build();
   void solve_equilibrium();
   void set_initial_offsets();
+  void add_aris();          // model/aris_force.cpp
+  void capture_aris_bias();
 
   Scenario sc_;
   std::unique_ptr<ReferenceOrbit> orbit_;
@@ -102,6 +108,7 @@ class OrbitalModel {
   double load_time(double t) const;
   struct Control;
   std::unique_ptr<Control> control_;
+  ArisForceImpl* aris_ = nullptr;  // owned by its Force::Custom
 };
 
 }  // namespace arisim

@@ -195,6 +195,22 @@ struct PointSpec {
   Vec3 position = Vec3::Zero();   // body axes from body CM [m]
 };
 
+// YAML: aris:  The ARIS active isolation controller on one rack (docs/aris.md
+// Sec. 5): the 74-state controller of aris::build_controller as a Simbody
+// force element with its own continuous states (model/aris_force.hpp).
+struct ArisSpec {
+  bool enabled = false;                  // aris.enabled
+  std::string rack = "rack";             // aris.rack: the isolated rack
+  double loop_gain = 1.0;                // aris.loop_gain [-] (1 production/robust)
+  double target_frequency = 1.4;         // aris.target_frequency [rad/s]: stiffness-compensation target (pk_omega)
+  std::vector<int> failed_actuators;     // aris.failed_actuators: 1-based actuator numbers (1..8)
+  bool passive_stiffness = true;         // aris.passive_stiffness: the actuators' flex-joint stiffness K_act at the CM
+  // Not a YAML key: the controller's states at t = 0, set by programs (a
+  // steady-state start of a sine dwell); empty = zeros.  Applied after the
+  // equilibrium solve (which always sees zero controller states).
+  std::vector<double> initial_states;
+};
+
 struct Scenario {
   std::string name;          // name
   std::string description;   // description
@@ -213,6 +229,7 @@ struct Scenario {
   StationMotionSpec station_motion;
   std::vector<PointForceSpec> forces;
   std::vector<PointSpec> points;
+  std::optional<ArisSpec> aris;  // aris: (absent: no controller)
 };
 
 }  // namespace arisim

@@ -9,6 +9,7 @@
 #include <functional>
 #include <string>
 
+#include "arisim/io/recorder.hpp"
 #include "arisim/model/orbital_model.hpp"
 
 namespace arisim {
@@ -49,6 +50,10 @@ struct RunResult {
   bool complete = false;
   std::string status;
 };
+
+// What the HDF5 root says about a run: version, commit, the scenario as given
+// and resolved, and the model ("full" | "thesis").
+RecorderInfo recorder_info(const Scenario& sc, const std::string& model);
 
 // The whole job of `arisim run`: build the model, integrate, record to HDF5.
 // On failure the file keeps every sample written so far, flagged incomplete,
