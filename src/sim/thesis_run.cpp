@@ -2,13 +2,16 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <map>
 
+#include "arisim/aris/controller.hpp"
 #include "arisim/disturbance/station_motion.hpp"
 #include "arisim/error.hpp"
 #include "arisim/integrate/dopri5.hpp"
 #include "arisim/io/recorder.hpp"
 #include "arisim/linear/thesis_model.hpp"
+#include "arisim/model/aris_force.hpp"
 #include "arisim/model/convert.hpp"
 #include "arisim/model/orbital_model.hpp"
 #include "arisim/orbit/terms.hpp"
@@ -81,53 +84,117 @@ RunResult run_thesis_to_file(const Scenario& sc, const RunOptions& opt) {
   const std::vector<OnboardForce> forces = rack_forces(sc);
   lo.force_point = forces.empty() ? Vec3::Zero() : forces[0].point;
   const linear::ThesisModel tm = linear::build_thesis_model(sc, 0, lo);
-  const linear::StateSpace& ss = tm.ss;
-  // one set of force columns per force point (the model's input is a force at one point)
-  std::vector<Eigen::MatrixXd> Bf, Df;
-  const int i_sa = linear::parse_input_name("station.accel.x"), i_sw = linear::parse_input_name("station.angaccel.x");
-  const int i_f = linear::parse_input_name("rack.force.x");
-  for (const auto& f : forces) {
-    linear::ThesisOptions lf = lo;
-    lf.force_point = f.point;
-    const linear::ThesisModel m = linear::build_thesis_model(sc, 0, lf);
-    Bf.push_back(m.ss.B.middleCols(i_f, 3));
-    Df.push_back(m.ss.D.middleCols(i_f, 3));
-  }
-  const int o_a = linear::parse_output_name("rack.accel.x"), o_w = linear::parse_output_name("rack.angaccel.x");
-  const int o_p = linear::parse_output_name("rack.pos.x"), o_r = linear::parse_output_name("rack.rot.x");
-
   const StationMotion motion(sc.station_motion);
-  const int n = static_cast<int>(ss.A.rows());
-  auto inputs = [&](double t, Eigen::VectorXd& u, std::vector<Vec3>& fv) {
-    u = Eigen::VectorXd::Zero(ss.B.cols());
-    u.segment<3>(i_sa) = motion.translation(t).a;
-    u.segment<3>(i_sw) = motion.rotation(t).a;
-    fv.resize(forces.size());
-    for (size_t k = 0; k < forces.size(); ++k) fv[k] = forces[k].force(t);
+  const Vec3 arm = -*lo.angaccel_center;  // rack CM from the station CM, rack axes
+
+  // The linear system x' = A x + B u, y = C x + D u, whatever its origin: the
+  // passive thesis model, or with ARIS on the thesis plant closed by the
+  // linear ARIS controller (aris/controller.hpp).  Outputs o_a.. index
+  // [accel(3), angaccel(3), relative position(3), relative rotation(3)].
+  Eigen::MatrixXd A, B, C, D;
+  std::function<Eigen::VectorXd(double)> input;
+  int o_a, o_w, o_p, o_r;
+  std::vector<double> x;
+  // station interface motion at t, in rack axes at the rack CM
+  auto interface = [&](double t, Vec3& pos, Vec3& rot, Vec3& vel, Vec3& w, Vec3& acc, Vec3& alpha) {
+    const Kinematics3 tr = motion.translation(t), ro = motion.rotation(t);
+    rot = R_SR.transpose() * ro.x;
+    w = R_SR.transpose() * ro.v;
+    alpha = R_SR.transpose() * ro.a;
+    pos = R_SR.transpose() * tr.x + rot.cross(arm);
+    vel = R_SR.transpose() * tr.v + w.cross(arm);
+    acc = R_SR.transpose() * tr.a + alpha.cross(arm);
   };
-  Eigen::VectorXd u;
-  std::vector<Vec3> fv;
-  auto rhs = [&](double t, const std::vector<double>& x, std::vector<double>& dx) {
-    inputs(t, u, fv);
-    Eigen::Map<const Eigen::VectorXd> xv(x.data(), n);
-    Eigen::VectorXd d = ss.A * xv;
-    for (int j = 0; j < 6; ++j) d += ss.B.col(j) * u[j];
-    for (size_t k = 0; k < forces.size(); ++k) d += Bf[k] * fv[k];
+  Vec3 y_pos, y_rot, y_vel, y_w, y_acc, y_alpha;
+  interface(0.0, y_pos, y_rot, y_vel, y_w, y_acc, y_alpha);
+  if (sc.aris && sc.aris->enabled) {
+    const ArisSetup setup = build_aris_setup(sc);
+    const double zeta = sc.umbilicals.empty() || !sc.umbilicals[0].damping_ratio ? 0.015 : *sc.umbilicals[0].damping_ratio;
+    const aris::ArisClosedLoop cl = aris::build_closed_loop(setup.M, setup.K_umb, zeta, Vec3::Zero(),
+                                                            setup.geometry.spec, setup.controller.spec);
+    // loop inputs: 0-5 y'' at the rack CM (rack axes), 6-8 a force at the CM, 9-14 a CM wrench;
+    // outputs: 0-5 x'' (= contact force / m), 6-11 z; states [z; z'; controller]
+    A = cl.loop.A;
+    B = cl.loop.B;
+    C = cl.loop.C.topRows(12);
+    D = cl.loop.D.topRows(12);
+    o_a = 0, o_w = 3, o_p = 6, o_r = 9;
+    input = [&, forces](double t) {
+      Vec3 p, r, v, w, acc, alpha;
+      interface(t, p, r, v, w, acc, alpha);
+      Eigen::VectorXd u = Eigen::VectorXd::Zero(15);
+      u.segment<3>(0) = acc;
+      u.segment<3>(3) = alpha;
+      for (const auto& f : forces) {
+        const Vec3 F = f.force(t);
+        u.segment<3>(9) += F;
+        u.segment<3>(12) += f.point.cross(F);
+      }
+      return u;
+    };
+    x.assign(A.rows(), 0.0);
+    for (int j = 0; j < 3; ++j) {
+      x[j] = -y_pos[j];
+      x[3 + j] = -y_rot[j];
+      x[6 + j] = -y_vel[j];
+      x[9 + j] = -y_w[j];
+    }
+  } else {
+    // the model's input is a force at one point: one set of force columns per force point
+    const int i_sa = linear::parse_input_name("station.accel.x"), i_sw = linear::parse_input_name("station.angaccel.x");
+    const int i_f = linear::parse_input_name("rack.force.x");
+    const int nf = static_cast<int>(forces.size()), n = static_cast<int>(tm.ss.A.rows());
+    A = tm.ss.A;
+    B.resize(n, 6 + 3 * nf);
+    D.resize(tm.ss.D.rows(), 6 + 3 * nf);
+    B.leftCols(3) = tm.ss.B.middleCols(i_sa, 3);
+    B.middleCols(3, 3) = tm.ss.B.middleCols(i_sw, 3);
+    D.leftCols(3) = tm.ss.D.middleCols(i_sa, 3);
+    D.middleCols(3, 3) = tm.ss.D.middleCols(i_sw, 3);
+    for (int k = 0; k < nf; ++k) {
+      linear::ThesisOptions lf = lo;
+      lf.force_point = forces[k].point;
+      const linear::ThesisModel m = linear::build_thesis_model(sc, 0, lf);
+      B.middleCols(6 + 3 * k, 3) = m.ss.B.middleCols(i_f, 3);
+      D.middleCols(6 + 3 * k, 3) = m.ss.D.middleCols(i_f, 3);
+    }
+    C = tm.ss.C;
+    o_a = linear::parse_output_name("rack.accel.x"), o_w = linear::parse_output_name("rack.angaccel.x");
+    o_p = linear::parse_output_name("rack.pos.x"), o_r = linear::parse_output_name("rack.rot.x");
+    input = [&, forces, nf](double t) {
+      Eigen::VectorXd u(6 + 3 * nf);
+      u.segment<3>(0) = motion.translation(t).a;
+      u.segment<3>(3) = motion.rotation(t).a;
+      for (int k = 0; k < nf; ++k) u.segment<3>(6 + 3 * k) = forces[k].force(t);
+      return u;
+    };
+    // initial state: the rack at rest in LVLH at equilibrium, as the full model
+    // starts it, while the station may already move (z = x - y, so z(0) = -y(0))
+    x.assign(n, 0.0);
+    const std::map<std::string, Vec3> init = {{"y.pos", y_pos}, {"y.rot", y_rot}, {"y.vel", y_vel}, {"y.angvel", y_w},
+                                              {"z.pos", -y_pos}, {"z.rot", -y_rot}, {"z.vel", -y_vel},
+                                              {"z.angvel", -y_w}};
+    for (int i = 0; i < n; ++i) {
+      const std::string& name = tm.ss.states[i];
+      const auto it = init.find(name.substr(0, name.rfind('.')));
+      if (it != init.end()) x[i] = it->second[name.back() - 'x'];
+    }
+  }
+  const int n = static_cast<int>(A.rows());
+  auto rhs = [&](double t, const std::vector<double>& xs, std::vector<double>& dx) {
+    Eigen::Map<const Eigen::VectorXd> xv(xs.data(), n);
+    const Eigen::VectorXd d = A * xv + B * input(t);
     dx.assign(d.data(), d.data() + n);
   };
-  auto outputs = [&](double t, const std::vector<double>& x) {
-    inputs(t, u, fv);
-    Eigen::Map<const Eigen::VectorXd> xv(x.data(), n);
-    Eigen::VectorXd y = ss.C * xv;
-    for (int j = 0; j < 6; ++j) y += ss.D.col(j) * u[j];
-    for (size_t k = 0; k < forces.size(); ++k) y += Df[k] * fv[k];
-    return y;
+  auto outputs = [&](double t, const std::vector<double>& xs) {
+    Eigen::Map<const Eigen::VectorXd> xv(xs.data(), n);
+    return Eigen::VectorXd(C * xv + D * input(t));
   };
   // tolerances: positions on length_scale, velocities on length_scale / time_scale
+  // (the controller's states, with ARIS, on the position scale)
   const auto& is = sc.integrator;
   std::vector<double> atol(n, is.accuracy * is.length_scale);
-  for (int i = 0; i < n; ++i)
-    if (ss.states[i].find("vel") != std::string::npos) atol[i] /= is.time_scale;
+  for (int i = 6; i < std::min(n, 12); ++i) atol[i] /= is.time_scale;
 
   Recorder rec(opt.output_path, recorder_info(sc, "thesis"), sc.output.chunk);
   rec.set_attribute("/", "specific_force_mode", sc.output.specific_force);
@@ -163,24 +230,7 @@ RunResult run_thesis_to_file(const Scenario& sc, const RunOptions& opt) {
     }
   };
   Dopri5 ode(rhs, atol, is.accuracy, is.max_step);
-  // initial state: the rack at rest in LVLH at equilibrium, as the full model
-  // starts it, while the station may already move (z = x - y, so z(0) = -y(0))
-  std::vector<double> x(n, 0.0), xi;
-  {
-    const Kinematics3 tr = motion.translation(0.0), rot = motion.rotation(0.0);
-    const Vec3 w_R = R_SR.transpose() * rot.v, th_R = R_SR.transpose() * rot.x;
-    const Vec3 arm = -*lo.angaccel_center;  // rack CM from the rotation centre, rack axes
-    const Vec3 y_pos = R_SR.transpose() * tr.x + th_R.cross(arm), y_vel = R_SR.transpose() * tr.v + w_R.cross(arm);
-    const std::map<std::string, Vec3> init = {{"y.pos", y_pos}, {"y.rot", th_R}, {"y.vel", y_vel}, {"y.angvel", w_R},
-                                              {"z.pos", -y_pos}, {"z.rot", -th_R}, {"z.vel", -y_vel},
-                                              {"z.angvel", -w_R}};
-    for (int i = 0; i < n; ++i) {
-      const std::string& name = ss.states[i];
-      const auto dot = name.rfind('.');
-      const auto it = init.find(name.substr(0, dot));
-      if (it != init.end()) x[i] = it->second["xyz"[0] == name.back() ? 0 : (name.back() == 'y' ? 1 : 2)];
-    }
-  }
+  std::vector<double> xi;
   ode.reset(0.0, x);
   ode.set_limit(sc.duration);
   const double dt = 1.0 / sc.output.rate;
