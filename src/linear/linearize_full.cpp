@@ -381,18 +381,9 @@ FullModalResult full_modes(const FullLinearModel& m) {
 }
 
 void write_full_modes_json(std::ostream& os, const FullModalResult& r) {
-  os << "{\"undamped_hz\": ";
-  json::write_array(os, r.undamped_hz);
-  os << ", \"damped_hz\": ";
-  json::write_array(os, r.damped_hz);
-  os << ", \"damping_ratio\": ";
-  json::write_array(os, r.damping_ratio);
-  os << ", \"shapes\": [";
-  for (size_t j = 0; j < r.shapes.size(); ++j) {
-    if (j) os << ", ";
-    json::write_array(os, std::vector<double>(r.shapes[j].data(), r.shapes[j].data() + r.shapes[j].size()));
-  }
-  os << "], \"dofs\": [";
+  os << "{";
+  write_modal_json_fields(os, r.undamped_hz, r.damped_hz, r.damping_ratio, r.shapes);
+  os << ", \"dofs\": [";
   for (size_t j = 0; j < r.dofs.size(); ++j) {
     if (j) os << ", ";
     json::write_string(os, r.dofs[j]);

@@ -91,19 +91,29 @@ ModalResult modes(const ThesisModel& m) {
   return r;
 }
 
-void write_modes_json(std::ostream& os, const ModalResult& r) {
-  os << "{\"undamped_hz\": ";
-  json::write_array(os, r.undamped_hz);
+void write_modal_json_fields(std::ostream& os, const std::vector<double>& undamped_hz,
+                             const std::vector<double>& damped_hz, const std::vector<double>& damping_ratio,
+                             const std::vector<Eigen::VectorXd>& shapes) {
+  os << "\"undamped_hz\": ";
+  json::write_array(os, undamped_hz);
   os << ", \"damped_hz\": ";
-  json::write_array(os, r.damped_hz);
+  json::write_array(os, damped_hz);
   os << ", \"damping_ratio\": ";
-  json::write_array(os, r.damping_ratio);
+  json::write_array(os, damping_ratio);
   os << ", \"shapes\": [";
-  for (size_t j = 0; j < r.shapes.size(); ++j) {
+  for (size_t j = 0; j < shapes.size(); ++j) {
     if (j) os << ", ";
-    json::write_array(os, std::vector<double>(r.shapes[j].data(), r.shapes[j].data() + 6));
+    json::write_array(os, std::vector<double>(shapes[j].data(), shapes[j].data() + shapes[j].size()));
   }
-  os << "]}\n";
+  os << "]";
+}
+
+void write_modes_json(std::ostream& os, const ModalResult& r) {
+  std::vector<Eigen::VectorXd> shapes;
+  for (const auto& sh : r.shapes) shapes.push_back(Eigen::VectorXd(sh));
+  os << "{";
+  write_modal_json_fields(os, r.undamped_hz, r.damped_hz, r.damping_ratio, shapes);
+  os << "}\n";
 }
 
 }  // namespace arisim::linear

@@ -37,4 +37,10 @@ void write_modes_json(std::ostream& os, const ModalResult& r);
 void damped_modes(const std::vector<std::complex<double>>& eigenvalues, std::vector<double>& damped_hz,
                   std::vector<double>& damping_ratio);
 
+// The four keys both modal JSON outputs share: "undamped_hz", "damped_hz",
+// "damping_ratio", "shapes" (no braces, so that a caller can add keys).
+void write_modal_json_fields(std::ostream& os, const std::vector<double>& undamped_hz,
+                             const std::vector<double>& damped_hz, const std::vector<double>& damping_ratio,
+                             const std::vector<Eigen::VectorXd>& shapes);
+
 }  // namespace arisim::linear
