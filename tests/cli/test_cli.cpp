@@ -102,3 +102,25 @@ TEST(Cli, IntegratorFailureExits2AndLeavesAnIncompleteFile) {
   EXPECT_NE(arisim::h5_read_string_attribute(a, "/", "status").find("incomplete"), std::string::npos);
   EXPECT_GE(arisim::h5_read_matrix(a, "/time").rows(), 1);  // the samples up to the failure are there
 }
+
+// Every broken scenario of the corpus, through the binary as a user runs it:
+// validate and run both exit 2 with FILE...: KEY: REASON, and run leaves no
+// file that claims to be complete.
+TEST(Cli, BadInputCorpusThroughTheBinary) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(kSrc + "/tests/bad_inputs")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++n;
+    const std::string f = e.path().string(), name = e.path().filename().string();
+    const Result v = run("validate " + f);
+    EXPECT_EQ(v.status, 2) << name << ": " << v.out;
+    // the message names the file at fault: the scenario, or the CSV data file it points to
+    const bool names_file = v.out.find(name) != std::string::npos || v.out.find(".csv") != std::string::npos;
+    EXPECT_TRUE(names_file) << name << ": " << v.out;
+    const std::string out = tmp("bad_" + name + ".h5");
+    const Result r = run("run " + f + " --no-progress -o " + out);
+    EXPECT_EQ(r.status, 2) << name << ": " << r.out;
+    if (fs::exists(out)) EXPECT_NE(arisim::h5_read_number_attribute(out, "/", "complete").value_or(0), 1.0) << name;
+  }
+  EXPECT_GE(n, 40);
+}
