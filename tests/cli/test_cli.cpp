@@ -124,3 +124,19 @@ TEST(Cli, BadInputCorpusThroughTheBinary) {
   }
   EXPECT_GE(n, 40);
 }
+
+// SIGINT and SIGTERM stop a run cleanly: status 2, and the file keeps every
+// sample written so far, flagged incomplete.
+TEST(Cli, SignalStopsTheRunAndKeepsTheSamples) {
+  for (const char* sig : {"INT", "TERM"}) {
+    const std::string out = tmp(std::string("sig_") + sig + ".h5");
+    const int rc = std::system(("timeout --preserve-status -s " + std::string(sig) + " 1.5 " + kBin + " run " + kSrc +
+                                "/scenarios/free_drift.yaml --duration 1e6 --no-progress -o " + out + " >/dev/null 2>&1")
+                                   .c_str());
+    EXPECT_EQ(WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, 2) << sig;
+    ASSERT_TRUE(fs::exists(out)) << sig;
+    EXPECT_EQ(arisim::h5_read_number_attribute(out, "/", "complete").value_or(-1), 0.0) << sig;
+    EXPECT_NE(arisim::h5_read_string_attribute(out, "/", "status").find("signal"), std::string::npos) << sig;
+    EXPECT_GT(arisim::h5_read_matrix(out, "/time").rows(), 100) << sig;
+  }
+}
