@@ -46,12 +46,6 @@ Vec3 umbilical_centroid(const Scenario& sc, const std::string& rack) {
   return n ? Vec3(c / n) : c;
 }
 
-TermSwitches output_terms(const Scenario& sc) {
-  // as sim/outputs.cpp specific_force_terms (this library sits below sim)
-  if (sc.output.specific_force == "kinematic") return TermSwitches{};
-  return sc.terms;
-}
-
 void normalise(const Eigen::VectorXd& v, Eigen::VectorXd& out) {
   Eigen::Index imax = 0;
   v.cwiseAbs().maxCoeff(&imax);
@@ -98,25 +92,12 @@ Scenario linearization_scenario(const Scenario& sc, bool prescribe_free_station,
 Eigen::VectorXd full_outputs(const OrbitalModel& m, int rack_body, const SimTK::State& s) {
   const TermBody& b = m.bodies()[rack_body].term;
   const FrameState fs = m.orbit().at(s.getTime());
-  const TermSwitches on = output_terms(m.scenario());
   Eigen::VectorXd out(12);
-  // --- specific force and angular acceleration: the formula of sim/outputs.cpp sample_body
+  // --- specific force and angular acceleration, as every recorded run has them
   const SimTK::Transform& X_GB = b.mobod.getBodyTransform(s);
-  const Mat3 R_GB = to_eigen(X_GB.R().asMat33());
-  const SimTK::Vec3 com(to_simtk(b.com_B));
-  const Vec3 p = to_eigen(X_GB * com);
-  const Vec3 v = to_eigen(b.mobod.findStationVelocityInGround(s, com));
-  const Vec3 w_G = to_eigen(b.mobod.getBodyAngularVelocity(s));
-  const Vec3 a_rel = to_eigen(b.mobod.findStationAccelerationInGround(s, com));
-  Vec3 f = a_rel - orbital_acceleration(p, v, fs, on);
-  if (on.gravity_gradient_force) {
-    const Mat3 I = R_GB * b.inertia_B * R_GB.transpose();
-    f -= gravity_gradient_force(I, p, fs) / b.mass;
-  }
-  Vec3 alpha = to_eigen(b.mobod.getBodyAngularAcceleration(s));
-  if (on.rotational_coupling) alpha += fs.omega_dot + fs.omega.cross(w_G);
-  out.segment<3>(0) = R_GB.transpose() * f;
-  out.segment<3>(3) = R_GB.transpose() * alpha;
+  const CmAcceleration acc = cm_acceleration(b, s, fs, specific_force_terms(m.scenario()));
+  out.segment<3>(0) = acc.specific_force_B;
+  out.segment<3>(3) = acc.angular_acceleration_B;
   // --- motion relative to the station: the station-fixed frame that coincides
   // with the rack's equilibrium frame (both mobilizers' inboard frames).
   const SimTK::MobilizedBody& st = m.bodies()[0].term.mobod;
@@ -422,13 +403,6 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
   const Scenario& base = lin.scenario;
   const RackSpec& rack = base.racks[lo.rack_index];
   const int n = lin.n_mech;
-  // the undriven model's equilibrium preloads (a driven model would solve its
-  // equilibrium with the station already moving at t = 0)
-  std::vector<std::pair<Vec6, Vec6>> preloads;
-  {
-    const OrbitalModel ref(base);
-    for (const auto& u : ref.umbilicals()) preloads.emplace_back(u.params->w0, u.params->x0);
-  }
   const Mat3 R_SR = body123(rack.attitude);
   const Vec3 r_c = rack.position + R_SR * lin.angaccel_center;
   std::vector<std::complex<double>> hs;
@@ -501,11 +475,7 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
     const long k0 = static_cast<long>(n_settle) * spp, k1 = k0 + static_cast<long>(periods) * spp;  // [k0, k1)
     const double t_end = (k1 - 1) * dt;
     rs.duration = t_end + 1.0;
-    const OrbitalModel model(rs);
-    for (size_t k = 0; k < model.umbilicals().size() && k < preloads.size(); ++k) {
-      model.umbilicals()[k].params->w0 = preloads[k].first;
-      model.umbilicals()[k].params->x0 = preloads[k].second;
-    }
+    const OrbitalModel model(rs);  // its equilibrium solve ignores the drive (the loads are quiet during it)
     const int rb = model.body_index(rack.name);
     std::vector<double> tt, yy;
     tt.reserve(k1 - k0);

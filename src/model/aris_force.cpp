@@ -53,7 +53,7 @@ ArisForceImpl::ArisForceImpl(const OrbitalModel* model, int rack_body, SimTK::Su
                      "the controller has a direct feedthrough from acceleration to force (" + std::to_string(dua) +
                          "): the force element needs a strictly proper acceleration path");
   const Scenario& sc = model->scenario();
-  f_terms_ = sc.output.specific_force == "kinematic" ? TermSwitches{} : sc.terms;
+  f_terms_ = specific_force_terms(sc);
 }
 
 void ArisForceImpl::realizeTopology(SimTK::State& s) const {
@@ -98,24 +98,10 @@ void ArisForceImpl::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spati
 }
 
 Vec6 ArisForceImpl::raw_specific_force(const SimTK::State& s) const {
-  // as sample_body (sim/outputs.cpp): the consistent / kinematic specific force at the CM
-  const TermBody& b = model_->bodies()[rack_body_].term;
-  const FrameState fs = model_->orbit().at(s.getTime());
-  const SimTK::Vec3 com(to_simtk(b.com_B));
-  const Mat3 R_GB = to_eigen(b.mobod.getBodyRotation(s).asMat33());
-  const Vec3 p = to_eigen(b.mobod.findStationLocationInGround(s, com));
-  const Vec3 v = to_eigen(b.mobod.findStationVelocityInGround(s, com));
-  const Vec3 a_rel = to_eigen(b.mobod.findStationAccelerationInGround(s, com));
-  Vec3 f = a_rel - orbital_acceleration(p, v, fs, f_terms_);
-  if (f_terms_.gravity_gradient_force) {
-    const Mat3 I = R_GB * b.inertia_B * R_GB.transpose();
-    f -= gravity_gradient_force(I, p, fs) / b.mass;
-  }
-  const Vec3 w_G = to_eigen(b.mobod.getBodyAngularVelocity(s));
-  Vec3 alpha = to_eigen(b.mobod.getBodyAngularAcceleration(s));
-  if (f_terms_.rotational_coupling) alpha += fs.omega_dot + fs.omega.cross(w_G);
+  const CmAcceleration acc =
+      cm_acceleration(model_->bodies()[rack_body_].term, s, model_->orbit().at(s.getTime()), f_terms_);
   Vec6 out;
-  out << R_GB.transpose() * f, R_GB.transpose() * alpha;
+  out << acc.specific_force_B, acc.angular_acceleration_B;
   return out;
 }
 

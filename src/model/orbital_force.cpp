@@ -24,6 +24,25 @@ TermWrench orbital_wrench(const TermBody& b, const SimTK::State& s, const FrameS
   return tw;
 }
 
+TermSwitches specific_force_terms(const Scenario& sc) {
+  if (sc.output.specific_force == "kinematic") return TermSwitches{};
+  return sc.terms;
+}
+
+CmAcceleration cm_acceleration(const TermBody& b, const SimTK::State& s, const FrameState& fs,
+                               const TermSwitches& on) {
+  const SimTK::Vec3 com(to_simtk(b.com_B));
+  const Mat3 R_GB = to_eigen(b.mobod.getBodyRotation(s).asMat33());
+  const Vec3 p = to_eigen(b.mobod.findStationLocationInGround(s, com));
+  const Vec3 v = to_eigen(b.mobod.findStationVelocityInGround(s, com));
+  const Vec3 a_rel = to_eigen(b.mobod.findStationAccelerationInGround(s, com));
+  Vec3 f = a_rel - orbital_acceleration(p, v, fs, on);
+  if (on.gravity_gradient_force) f -= gravity_gradient_force(R_GB * b.inertia_B * R_GB.transpose(), p, fs) / b.mass;
+  Vec3 alpha = to_eigen(b.mobod.getBodyAngularAcceleration(s));
+  if (on.rotational_coupling) alpha += fs.omega_dot + fs.omega.cross(to_eigen(b.mobod.getBodyAngularVelocity(s)));
+  return {R_GB.transpose() * f, R_GB.transpose() * alpha};
+}
+
 void OrbitalForceImpl::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
   const FrameState fs = orbit_->at(s.getTime());

@@ -7,6 +7,8 @@
 
 #include "arisim/scenario/loader.hpp"
 
+#include "arisim/orbit/terms.hpp"
+
 namespace arisim {
 namespace {
 
@@ -125,14 +127,7 @@ void orbit(Json& j, const OrbitSpec& o) {
 
 void terms(Json& j, const TermSwitches& t) {
   j.open("terms", '{');
-  j.boolean("tidal_gravity", t.tidal_gravity);
-  j.boolean("centripetal", t.centripetal);
-  j.boolean("coriolis", t.coriolis);
-  j.boolean("tangential", t.tangential);
-  j.boolean("gravity_gradient_torque", t.gravity_gradient_torque);
-  j.boolean("gravity_gradient_force", t.gravity_gradient_force);
-  j.boolean("rotational_coupling", t.rotational_coupling);
-  j.boolean("external_forces", t.external_forces);
+  for (const auto& info : kTermTable) j.boolean(info.name, t.*info.flag);  // the one term table
   j.close('}');
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "arisim/orbit/terms.hpp"
 #include "arisim/scenario/loader.hpp"
 
 namespace arisim {
@@ -36,14 +37,9 @@ void orbit_line(std::ostream& os, const OrbitSpec& o) {
 }
 
 void terms_line(std::ostream& os, const TermSwitches& t) {
-  const std::pair<const char*, bool> all[] = {
-      {"tidal_gravity", t.tidal_gravity}, {"centripetal", t.centripetal}, {"coriolis", t.coriolis},
-      {"tangential", t.tangential}, {"gravity_gradient_torque", t.gravity_gradient_torque},
-      {"gravity_gradient_force", t.gravity_gradient_force}, {"rotational_coupling", t.rotational_coupling},
-      {"external_forces", t.external_forces}};
   std::string off;
-  for (const auto& [name, on] : all)
-    if (!on) off += std::string(off.empty() ? "" : ", ") + name;
+  for (const auto& info : kTermTable)  // the one term table
+    if (!(t.*info.flag)) off += std::string(off.empty() ? "" : ", ") + info.name;
   os << "  terms: " << (off.empty() ? "all on" : "off: " + off) << "\n";
 }
 

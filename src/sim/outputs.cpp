@@ -4,11 +4,6 @@
 
 namespace arisim {
 
-TermSwitches specific_force_terms(const Scenario& sc) {
-  if (sc.output.specific_force == "kinematic") return TermSwitches{};
-  return sc.terms;
-}
-
 BodySample sample_body(const OrbitalModel& m, int body, const SimTK::State& s, const FrameState& fs,
                        const TermSwitches& on) {
   const TermBody& b = m.bodies()[body].term;
@@ -22,16 +17,9 @@ BodySample sample_body(const OrbitalModel& m, int body, const SimTK::State& s, c
   o.attitude << q.w(), q.x(), q.y(), q.z();
   const Vec3 w_G = to_eigen(b.mobod.getBodyAngularVelocity(s));
   o.angular_velocity = R_GB.transpose() * w_G;
-  const Vec3 a_rel = to_eigen(b.mobod.findStationAccelerationInGround(s, com));
-  Vec3 f = a_rel - orbital_acceleration(o.position, o.velocity, fs, on);
-  if (on.gravity_gradient_force) {
-    const Mat3 I = R_GB * b.inertia_B * R_GB.transpose();
-    f -= gravity_gradient_force(I, o.position, fs) / b.mass;
-  }
-  o.specific_force_cm = R_GB.transpose() * f;
-  Vec3 alpha = to_eigen(b.mobod.getBodyAngularAcceleration(s));
-  if (on.rotational_coupling) alpha += fs.omega_dot + fs.omega.cross(w_G);
-  o.angular_acceleration = R_GB.transpose() * alpha;
+  const CmAcceleration acc = cm_acceleration(b, s, fs, on);
+  o.specific_force_cm = acc.specific_force_B;
+  o.angular_acceleration = acc.angular_acceleration_B;
   return o;
 }
 

@@ -67,7 +67,7 @@ RunResult run_thesis_to_file(const Scenario& sc, const RunOptions& opt) {
   const Mat3 R_LR = to_eigen(X_GF.R().asMat33());
   const Vec3 p_eq = to_eigen(X_GF.p());
   const FrameState fs0 = full.orbit().at(0.0);
-  const TermSwitches on = sc.output.specific_force == "kinematic" ? TermSwitches{} : sc.terms;
+  const TermSwitches on = specific_force_terms(sc);
   auto dc_at = [&](const Vec3& r_R) {
     Vec3 f = -orbital_acceleration(p_eq + R_LR * r_R, Vec3::Zero(), fs0, on);
     if (r_R.isZero() && on.gravity_gradient_force)

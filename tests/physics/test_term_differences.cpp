@@ -49,12 +49,16 @@ TEST(TermDifference, TangentialTermIsExactlyZeroInACircularOrbit) {
       seen = true;
       EXPECT_EQ(r.peak_ug, 0.0) << r.signal;
     }
-    if (r.name == "coriolis") EXPECT_GT(r.peak_ug, 0.0) << "the rack moves, so Coriolis must show";
+    if (r.name == "coriolis") {
+      EXPECT_GT(r.peak_ug, 0.0) << "the rack moves, so Coriolis must show";
+    }
   }
   EXPECT_TRUE(seen);
   // eccentric orbit: the tangential term is no longer zero
   s.orbit.eccentricity = 0.001;
   const analysis::TermStudy ecc = analysis::run_term_study(s, opt);
   for (const auto& r : ecc.rows)
-    if (r.name == "tangential") EXPECT_GT(r.peak_ug, 0.0) << r.signal;
+    if (r.name == "tangential") {
+      EXPECT_GT(r.peak_ug, 0.0) << r.signal;
+    }
 }

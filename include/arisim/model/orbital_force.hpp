@@ -10,6 +10,7 @@
 
 #include "arisim/orbit/reference_orbit.hpp"
 #include "arisim/orbit/terms.hpp"
+#include "arisim/scenario/scenario.hpp"
 
 namespace arisim {
 
@@ -27,6 +28,22 @@ struct TermWrench {
   Vec3 torque = Vec3::Zero();
 };
 TermWrench orbital_wrench(const TermBody& b, const SimTK::State& s, const FrameState& fs, const TermSwitches& on);
+
+// The term switches the specific force uses (output.specific_force):
+// "consistent" = the model's own switches, "kinematic" = every term.
+TermSwitches specific_force_terms(const Scenario& sc);
+
+// What an accelerometer at a body's CM reads, and the body's angular
+// acceleration, both in body axes, from a state realized through
+// Acceleration (see sim/outputs.hpp for the definition and its modes):
+//   f = a_rel - orbital_acceleration(p, v) - F_gg / m,
+//   alpha = w_dot_rel (+ w_L' + w_L x w when rotational_coupling is on).
+struct CmAcceleration {
+  Vec3 specific_force_B = Vec3::Zero();
+  Vec3 angular_acceleration_B = Vec3::Zero();
+};
+CmAcceleration cm_acceleration(const TermBody& b, const SimTK::State& s, const FrameState& fs,
+                               const TermSwitches& on);
 
 class OrbitalForceImpl : public SimTK::Force::Custom::Implementation {
  public:

@@ -32,8 +32,6 @@ BodySample sample_body(const OrbitalModel& m, int body, const SimTK::State& s, c
 // Specific force at a point of a body (body axes from its CM), body axes.
 Vec3 point_specific_force(const OrbitalModel& m, int body, const Vec3& point_B, const SimTK::State& s,
                           const FrameState& fs, const TermSwitches& f_terms);
-// The term switches the specific force uses for this scenario (see header comment).
-TermSwitches specific_force_terms(const Scenario& sc);
 
 // Declares the datasets of a run on a recorder and appends one sample row per call.
 class OutputWriter {
