@@ -86,6 +86,9 @@ def main(argv=None):
     p.add_argument("--title", default="")
     p.add_argument("--ylabel", default=None, help="magnitude axis label (default: dB of the first file's units)")
     p.add_argument("--no-phase", action="store_true", help="magnitude only")
+    p.add_argument("--phase-only", action="store_true", help="phase only")
+    p.add_argument("--hline", action="append", default=[],
+                   help="horizontal reference line on the magnitude axis: DB[:LABEL] (repeatable)")
     p.add_argument("--fmin", type=float, default=None)
     p.add_argument("--fmax", type=float, default=None)
     p.add_argument("--dpi", type=int, default=120)
@@ -99,17 +102,24 @@ def main(argv=None):
             label = f"{d.get('input', '?')} -> {d.get('output', '?')}" if "input" in d else os.path.basename(path)
         curves.append((label, d))
 
-    nrows = 1 if a.no_phase else 2
+    nrows = 1 if (a.no_phase or a.phase_only) else 2
     fig, axes = plt.subplots(nrows, 1, sharex=True, figsize=(8, 6.5 if nrows == 2 else 4))
     axes = np.atleast_1d(axes)
     styles = ["-", "--", "-.", ":"]
     for k, (label, d) in enumerate(curves):
         ls = "--" if "full" in label else styles[(k // 10) % len(styles)]  # full-model curves dashed
-        axes[0].semilogx(d["frequency_hz"], d["magnitude_db"], ls, label=label)
-        if nrows == 2:
-            axes[1].semilogx(d["frequency_hz"], d["phase_deg"], ls, label=label)
+        if not a.phase_only:
+            axes[0].semilogx(d["frequency_hz"], d["magnitude_db"], ls, label=label)
+        if nrows == 2 or a.phase_only:
+            axes[-1].semilogx(d["frequency_hz"], d["phase_deg"], ls, label=label)
+    for h in a.hline:
+        v, _, lab = h.partition(":")
+        axes[0].axhline(float(v), color="k", lw=0.8, ls=":", label=lab or None)
     units = curves[0][1].get("units", "")
-    axes[0].set_ylabel(a.ylabel or (f"magnitude [dB re 1 {units}]" if units and units != "1" else "magnitude [dB]"))
+    if a.phase_only:
+        axes[0].set_ylabel("phase [deg]")
+    else:
+        axes[0].set_ylabel(a.ylabel or (f"magnitude [dB re 1 {units}]" if units and units != "1" else "magnitude [dB]"))
     axes[0].grid(True, which="both", alpha=0.3)
     axes[0].legend(fontsize=8)
     if a.title:

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 
+#include "arisim/analysis/rme.hpp"
 #include "arisim/error.hpp"
 #include "arisim/io/recorder.hpp"
 #include "arisim/linear/freqresp.hpp"
@@ -44,6 +45,7 @@ struct FreqArgs {
   double settle = 0.0;
   int periods = 0;
   bool from_rest = false;
+  bool closed_loop = false;
   bool json = false;
 };
 
@@ -161,6 +163,8 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
                  "sine amplitude, with or without a unit (\"1e-5 m/s^2\", \"1 ug\", \"0.01 N\"); default: automatic");
   app.add_option("--settle", a->settle, "sine: seconds discarded before the fit (whole periods; default 0)");
   app.add_option("--periods", a->periods, "sine: periods fitted (default: enough for 20 s, at least 2)");
+  app.add_flag("--closed-loop", a->closed_loop,
+               "thesis model closed by the ARIS controller of the scenario's aris: section (linear; Figs. 18-22)");
   app.add_flag("--from-rest", a->from_rest, "sine: start at the equilibrium at rest instead of the linear steady state");
   app.add_option("--rack", a->rack, "rack name (default: the first rack)");
   app.add_option("--thesis-terms", a->thesis_terms, "thesis model: off (default, Eq. 73) | scenario")
@@ -190,7 +194,17 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
     linear::FreqResp r;
     const std::string model = a->model.empty() ? "thesis" : a->model;
     std::string model_name = sine ? "full" : model;
-    if (!sine && model == "thesis") {
+    if (a->closed_loop) {
+      if (sine || model != "thesis" || a->thesis_terms != "off")
+        throw InputError("", 0, "--closed-loop", "only with --model thesis, --method linear and --thesis-terms off");
+      analysis::ClosedLoopOptions co;
+      co.rack_index = ri;
+      co.force_point = at;
+      const analysis::ThesisClosedLoop cl = analysis::thesis_closed_loop(sc, co);
+      header.push_back("model: thesis rigid-rack plant (Eq. 73) closed by the linear ARIS controller (" +
+                       std::to_string(cl.ss.A.rows()) + " states), method: linear");
+      r = linear::FreqRespSolver(cl.ss).response(in, out, f);
+    } else if (!sine && model == "thesis") {
       linear::ThesisOptions o = thesis_options_for(sc, a->thesis_terms);
       o.force_point = at;
       const linear::ThesisModel m = linear::build_thesis_model(sc, ri, o);

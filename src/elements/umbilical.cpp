@@ -54,7 +54,8 @@ UmbilicalReading UmbilicalForceImpl::read(const SimTK::State& s) const {
   r.xdot.head<3>() = R_FG * to_eigen(v_rel);
   r.xdot.tail<3>() = R_FG * to_eigen(w_rel);
 
-  const Vec6 g = p_->K * (r.x - p_->x0);
+  Vec6 g = p_->K * (r.x - p_->x0);
+  if (p_->amplitude) g += p_->amplitude->gradient(r.x);
   Vec6 w;
   w.head<3>() = -g.head<3>();
   w.tail<3>() = -so3_left_jacobian_inverse(r.x.tail<3>()).transpose() * g.tail<3>();
@@ -91,6 +92,7 @@ SimTK::Real UmbilicalForceImpl::calcPotentialEnergy(const SimTK::State& s) const
   x.tail<3>() = rotation_vector(to_eigen(X_FM.R()));
   const Vec6 d = x - p_->x0;
   double v = 0.5 * d.dot(p_->K * d);
+  if (p_->amplitude) v += p_->amplitude->potential(x);
   if (p_->preload == PreloadMode::Station) v -= p_->w0.head<3>().dot(x.head<3>());  // translational part only
   return v;
 }

@@ -254,6 +254,7 @@ void OrbitalModel::build() {
     params->name = u.name;
     params->K = u.stiffness;
     params->preload = preload_mode_from_name(u.preload);
+    if (u.amplitude_dependence) params->amplitude = make_amplitude_law(u.stiffness, *u.amplitude_dependence);
     if (u.damping_ratio) {
       // Appendix D on this element's stiffness seen at the rack CM, mapped back to the point.
       const Mat6 Mr = rigid_body_mass_matrix(rs.mass, rs.inertia);

@@ -192,6 +192,13 @@ void umbilicals(Json& j, const std::vector<UmbilicalSpec>& v) {
     if (u.damping_ratio) j.num("damping_ratio", *u.damping_ratio);
     else j.null("damping_ratio");
     j.string("preload", u.preload);
+    if (u.amplitude_dependence) {
+      j.open("amplitude_dependence", '{');
+      j.num("small_motion_factor", u.amplitude_dependence->small_motion_factor);
+      j.num("transition", u.amplitude_dependence->transition);
+      j.num("rotation_transition", u.amplitude_dependence->rotation_transition);
+      j.close('}');
+    }
     j.close('}');
   }
   j.close(']');

@@ -182,9 +182,21 @@ Mat6 read_umbilical_stiffness(const MapView& m) {
   return k;
 }
 
+// umbilicals[i].amplitude_dependence (elements/amplitude_stiffness.hpp)
+AmplitudeDependenceSpec read_amplitude_dependence(const Ctx& c) {
+  MapView m(c, {"small_motion_factor", "transition", "rotation_transition"});
+  AmplitudeDependenceSpec a;
+  const Ctx fc = m.require("small_motion_factor", "K_small / K_large, >= 1");
+  a.small_motion_factor = read_positive(fc, u::kDimensionless);
+  if (a.small_motion_factor < 1.0) fc.fail("must be >= 1 (the umbilical is stiffer for small motions)");
+  a.transition = read_positive(m.require("transition", "a length, e.g. 1 mm"), u::kLength);
+  if (auto v = m.get("rotation_transition")) a.rotation_transition = read_positive(*v, u::kAngle);
+  return a;
+}
+
 UmbilicalSpec read_umbilical(const Ctx& c, const Bodies& bodies, std::set<std::string>& names) {
   MapView m(c, {"name", "rack", "point", "stiffness", "k_translation", "k_rotation", "damping", "damping_ratio",
-                "preload"});
+                "preload", "amplitude_dependence"});
   UmbilicalSpec s;
   s.name = unique_name(m, s.name, names, "umbilical");
   const auto rc = m.get("rack");
@@ -206,6 +218,7 @@ UmbilicalSpec read_umbilical(const Ctx& c, const Bodies& bodies, std::set<std::s
   }
   if (dr) s.damping_ratio = read_nonnegative(*dr, u::kDimensionless);
   if (auto v = m.get("preload")) s.preload = read_choice(*v, {"spring", "station", "rack", "none"});
+  if (auto v = m.get("amplitude_dependence")) s.amplitude_dependence = read_amplitude_dependence(*v);
   return s;
 }
 

@@ -26,7 +26,10 @@
 
 #include <string>
 
+#include "arisim/elements/amplitude_stiffness.hpp"
 #include "arisim/scenario/scenario.hpp"
+
+#include <optional>
 
 namespace arisim {
 
@@ -45,6 +48,9 @@ struct UmbilicalParams {
   PreloadMode preload = PreloadMode::Spring;
   Vec6 w0 = Vec6::Zero();   // preload wrench [force; torque] at M's origin, F axes
   Vec6 x0 = Vec6::Zero();   // spring rest offset (spring mode)
+  // Softening stiffness on top of K, a potential in x about the equilibrium
+  // (elements/amplitude_stiffness.hpp); unset: linear.
+  std::optional<AmplitudeLaw> amplitude;
 };
 
 // Relative pose and wrench of an umbilical at a state.

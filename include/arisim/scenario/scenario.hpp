@@ -99,6 +99,14 @@ struct RackSpec {
   Vec3 initial_angular_velocity = Vec3::Zero();  // racks[i].initial_angular_velocity: rel. LVLH, rack axes [rad/s]
 };
 
+// YAML: umbilicals[i].amplitude_dependence: {small_motion_factor: 2, transition: 1 mm,
+// rotation_transition: 1 mrad}.  The law is in elements/amplitude_stiffness.hpp.
+struct AmplitudeDependenceSpec {
+  double small_motion_factor = 1.0;  // small_motion_factor: K_small / K_large on the diagonal [-] (>= 1)
+  double transition = 0.0;           // transition: x0 of the translations [m] (> 0)
+  double rotation_transition = 0.0;  // rotation_transition: x0 of the rotations [rad]; 0 (absent): rotations linear
+};
+
 // YAML: umbilicals: [ {name: umbilical, rack: rack, ...} ]
 // A 6-DOF spring-damper between a frame F on the station and a frame M on the
 // rack that coincide at equilibrium.  Its 6x6 stiffness relates the wrench
@@ -116,6 +124,7 @@ struct UmbilicalSpec {
                                     //   station: constant wrench held in station axes
                                     //   rack: constant wrench held in rack axes
                                     //   none: no preload (rack is not in equilibrium)
+  std::optional<AmplitudeDependenceSpec> amplitude_dependence;  // umbilicals[i].amplitude_dependence (absent: linear)
 };
 
 // YAML: disturbers: [ {name: fan, body: rack, ...} ]

@@ -1,0 +1,215 @@
+// arisim rme: the RME flight comparison (seed thesis Sec. 9.2, Figs. 24-26):
+// SISO isolation x->x, y->y, z->z averaged over the thesis code's 1/3-octave
+// bands, beside the STS-79 flight data, for the thesis model and the full
+// model (analysis/rme.hpp; docs/aris.md "RME comparison").
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "arisim/analysis/rme.hpp"
+#include "arisim/error.hpp"
+#include "arisim/scenario/loader.hpp"
+#include "arisim/sim/simulation.hpp"
+#include "arisim/units/units.hpp"
+#include "command.hpp"
+
+namespace arisim::cli {
+
+int cli_rack_index(const Scenario& sc, const std::string& name);  // cmd_modes.cpp
+
+namespace {
+
+constexpr const char* kUnits = "dB of (m/s^2)/(m/s^2)";
+
+struct RmeArgs {
+  std::string scenario, rack, out_file, amplitude = "1 ug";
+  std::vector<std::string> sets;
+  std::string factor, transition, rotation_transition;
+  std::vector<int> bands;
+  bool json = false, no_full = false, no_amplitude_full = false;
+};
+
+void num(std::ostream& os, double v) {
+  if (!std::isfinite(v)) {
+    os << "null";
+    return;
+  }
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  os << b;
+}
+
+double at(const std::vector<double>& v, size_t i) {
+  return i < v.size() ? v[i] : std::numeric_limits<double>::quiet_NaN();
+}
+
+// {"x": v_x, "y": v_y, "z": v_z} of one band
+void per_axis(std::ostream& os, const analysis::RmeResult& r, size_t i,
+              const std::function<double(const analysis::RmeAxisResult&, size_t)>& get) {
+  os << '{';
+  for (size_t a = 0; a < r.axes.size(); ++a) {
+    os << (a ? ", " : "") << '"' << r.axes[a].axis << "\": ";
+    num(os, get(r.axes[a], i));
+  }
+  os << '}';
+}
+
+void write_json(std::ostream& os, const analysis::RmeResult& r, const std::string& scenario) {
+  using Ax = analysis::RmeAxisResult;
+  os << "{\n  \"scenario\": \"" << scenario << "\",\n  \"units\": \"" << kUnits << "\",\n  \"bands\": [\n";
+  for (size_t i = 0; i < r.center_hz.size(); ++i) {
+    os << "    {\"center_hz\": ";
+    num(os, r.center_hz[i]);
+    os << ", \"band\": " << r.bands[i] + 15 << ",\n     \"flight_db\": ";
+    per_axis(os, r, i, [](const Ax& a, size_t k) { return a.flight_db[k]; });
+    os << ",\n     \"thesis_db\": ";
+    per_axis(os, r, i, [](const Ax& a, size_t k) { return a.thesis_db[k]; });
+    os << ",\n     \"full_db\": ";
+    per_axis(os, r, i, [](const Ax& a, size_t k) { return a.full_db[k]; });
+    if (r.has_amplitude) {
+      os << ",\n     \"amplitude_thesis_db\": ";
+      per_axis(os, r, i, [](const Ax& a, size_t k) { return at(a.amplitude_thesis_db, k); });
+      os << ",\n     \"amplitude_small_db\": ";
+      per_axis(os, r, i, [](const Ax& a, size_t k) { return at(a.amplitude_small_db, k); });
+      os << ",\n     \"amplitude_full_db\": ";
+      per_axis(os, r, i, [](const Ax& a, size_t k) { return at(a.amplitude_full_db, k); });
+    }
+    os << ",\n     \"diff\": {\"thesis\": ";
+    per_axis(os, r, i, [](const Ax& a, size_t k) { return a.thesis_db[k] - a.flight_db[k]; });
+    os << ", \"full\": ";
+    per_axis(os, r, i, [](const Ax& a, size_t k) { return a.full_db[k] - a.flight_db[k]; });
+    if (r.has_amplitude) {
+      os << ", \"amplitude_thesis\": ";
+      per_axis(os, r, i, [](const Ax& a, size_t k) { return at(a.amplitude_thesis_db, k) - a.flight_db[k]; });
+      os << ", \"amplitude_full\": ";
+      per_axis(os, r, i, [](const Ax& a, size_t k) { return at(a.amplitude_full_db, k) - a.flight_db[k]; });
+    }
+    os << "}}" << (i + 1 < r.center_hz.size() ? "," : "") << "\n";
+  }
+  os << "  ],\n  \"rms\": {\"thesis\": ";
+  per_axis(os, r, 0, [](const Ax& a, size_t) { return a.rms_thesis; });
+  os << ", \"full\": ";
+  per_axis(os, r, 0, [](const Ax& a, size_t) { return a.rms_full; });
+  if (r.has_amplitude) {
+    os << ", \"amplitude_thesis\": ";
+    per_axis(os, r, 0, [](const Ax& a, size_t) { return a.rms_amplitude_thesis; });
+    os << ", \"amplitude_full\": ";
+    per_axis(os, r, 0, [](const Ax& a, size_t) { return a.rms_amplitude_full; });
+  }
+  os << "},\n  \"notes\": [";
+  for (size_t i = 0; i < r.notes.size(); ++i) os << (i ? ", " : "") << '"' << r.notes[i] << '"';
+  os << "]\n}\n";
+}
+
+void write_table(std::ostream& os, const analysis::RmeResult& r) {
+  for (const auto& n : r.notes) os << "# " << n << "\n";
+  for (const auto& a : r.axes) {
+    os << "\naxis " << a.axis << ": station " << a.axis << " acceleration -> rack CM " << a.axis
+       << " specific force, band averages [" << kUnits << "]\n";
+    char b[256];
+    std::snprintf(b, sizeof b, "%5s %10s %8s %8s %8s %8s %8s", "band", "center_Hz", "flight", "thesis", "diff",
+                  "full", "diff");
+    os << b;
+    if (r.has_amplitude) {
+      std::snprintf(b, sizeof b, " %8s %8s %8s %8s %8s", "amp_th", "diff", "small", "amp_full", "diff");
+      os << b;
+    }
+    os << "\n";
+    for (size_t i = 0; i < r.center_hz.size(); ++i) {
+      std::snprintf(b, sizeof b, "%5d %10.4g %8.2f %8.2f %+8.2f %8.2f %+8.2f", r.bands[i] + 15, r.center_hz[i],
+                    a.flight_db[i], a.thesis_db[i], a.thesis_db[i] - a.flight_db[i], a.full_db[i],
+                    a.full_db[i] - a.flight_db[i]);
+      os << b;
+      if (r.has_amplitude) {
+        std::snprintf(b, sizeof b, " %8.2f %+8.2f %8.2f %8.2f %+8.2f", at(a.amplitude_thesis_db, i),
+                      at(a.amplitude_thesis_db, i) - a.flight_db[i], at(a.amplitude_small_db, i),
+                      at(a.amplitude_full_db, i), at(a.amplitude_full_db, i) - a.flight_db[i]);
+        os << b;
+      }
+      os << "\n";
+    }
+    std::snprintf(b, sizeof b, "  RMS(model - flight) [dB]: thesis %.2f, full %.2f", a.rms_thesis, a.rms_full);
+    os << b;
+    if (r.has_amplitude) {
+      std::snprintf(b, sizeof b, ", amplitude-dependent thesis %.2f, full %.2f", a.rms_amplitude_thesis,
+                    a.rms_amplitude_full);
+      os << b;
+    }
+    os << "\n";
+  }
+}
+
+Registrar rme_cmd("rme", 45, [](CLI::App& app) -> std::function<int()> {
+  auto a = std::make_shared<RmeArgs>();
+  app.description(
+      "RME flight comparison (thesis Sec. 9.2, Figs. 24-26): SISO isolation station x->rack x, y->y, z->z\n"
+      "(station translational acceleration -> rack CM specific force) averaged over the thesis code's\n"
+      "1/3-octave bands (mean of |H| over its 150-point grid), at the 15 flight band centres 0.042-1.07 Hz,\n"
+      "beside the STS-79 flight data, for the thesis model (linear closed loop) and the full model (sine\n"
+      "dwell on the nonlinear model at every grid point of each band; slow, --no-full skips it).  With an\n"
+      "amplitude-dependent umbilical (umbilicals[i].amplitude_dependence, or --small-motion-factor and\n"
+      "--transition) also the describing-function thesis model and the full model at the --amplitude level.");
+  app.add_option("scenario", a->scenario, "scenario YAML file with an aris: section")->required();
+  app.add_option("--set", a->sets, "override a scenario value: key.path=value")->take_all();
+  app.add_option("--rack", a->rack, "rack name (default: the first rack)");
+  app.add_option("--amplitude", a->amplitude,
+                 "station acceleration amplitude of the dwell and of the describing function (default \"1 ug\")");
+  app.add_option("--small-motion-factor", a->factor, "add amplitude dependence to the rack's umbilicals: K_small/K_large");
+  app.add_option("--transition", a->transition, "... its transition amplitude x0 of the translations (e.g. \"1 mm\")");
+  app.add_option("--rotation-transition", a->rotation_transition, "... of the rotations (e.g. \"1 mrad\"; default: linear)");
+  app.add_option("--bands", a->bands, "flight bands to compute, 15..29 (default all)")->delimiter(',');
+  app.add_flag("--no-full", a->no_full, "thesis model only (no sine dwell)");
+  app.add_flag("--no-amplitude-full", a->no_amplitude_full, "no sine dwell with the amplitude-dependent umbilical");
+  app.add_flag("--json", a->json, "print JSON: bands[] {center_hz, flight_db, thesis_db, full_db, diff}, rms");
+  app.add_option("-o,--output-file", a->out_file, "also write the JSON to FILE");
+  return [a]() {
+    Scenario sc = load_scenario(a->scenario, a->sets);
+    analysis::RmeOptions o;
+    o.rack_index = cli_rack_index(sc, a->rack);
+    o.full = !a->no_full;
+    o.amplitude_full = !a->no_amplitude_full;
+    try {
+      o.amplitude.station_accel = units::to_si(a->amplitude, units::kAcceleration);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("", 0, "--amplitude", e.what());
+    }
+    if (!(o.amplitude.station_accel > 0.0)) throw InputError("", 0, "--amplitude", "must be > 0");
+    for (int b : a->bands) {
+      if (b < 15 || b > 29) throw InputError("", 0, "--bands", "band numbers are 15..29, got " + std::to_string(b));
+      o.bands.push_back(b - 15);
+    }
+    if (!a->factor.empty() || !a->transition.empty()) {
+      if (a->factor.empty() || a->transition.empty())
+        throw InputError("", 0, "--small-motion-factor/--transition", "give both");
+      AmplitudeDependenceSpec ad;
+      try {
+        ad.small_motion_factor = units::to_si(a->factor, units::kDimensionless);
+        ad.transition = units::to_si(a->transition, units::kLength);
+        if (!a->rotation_transition.empty()) ad.rotation_transition = units::to_si(a->rotation_transition, units::kAngle);
+      } catch (const std::invalid_argument& e) {
+        throw InputError("", 0, "--small-motion-factor/--transition", e.what());
+      }
+      if (!(ad.small_motion_factor >= 1.0)) throw InputError("", 0, "--small-motion-factor", "must be >= 1");
+      if (!(ad.transition > 0.0)) throw InputError("", 0, "--transition", "must be > 0");
+      for (auto& u : sc.umbilicals)
+        if (u.rack == sc.racks[o.rack_index].name) u.amplitude_dependence = ad;
+    }
+    install_stop_signal_handlers();
+    o.progress = [](const std::string& s) { std::cerr << s << "\n"; };
+    const analysis::RmeResult r = analysis::rme_compare(sc, o);
+    if (!a->out_file.empty()) {
+      std::ofstream f(a->out_file);
+      if (!f) throw RunError("cannot write '" + a->out_file + "'");
+      write_json(f, r, a->scenario);
+    }
+    if (a->json) write_json(std::cout, r, a->scenario);
+    else write_table(std::cout, r);
+    return 0;
+  };
+});
+
+}  // namespace
+}  // namespace arisim::cli
