@@ -29,6 +29,7 @@ struct RmeArgs {
   std::vector<std::string> sets;
   std::string factor, transition, rotation_transition;
   std::vector<int> bands;
+  double settle = 20.0, fit = 40.0;
   bool json = false, no_full = false, no_amplitude_full = false;
 };
 
@@ -161,6 +162,8 @@ Registrar rme_cmd("rme", 45, [](CLI::App& app) -> std::function<int()> {
   app.add_option("--transition", a->transition, "... its transition amplitude x0 of the translations (e.g. \"1 mm\")");
   app.add_option("--rotation-transition", a->rotation_transition, "... of the rotations (e.g. \"1 mrad\"; default: linear)");
   app.add_option("--bands", a->bands, "flight bands to compute, 15..29 (default all)")->delimiter(',');
+  app.add_option("--settle", a->settle, "sine dwell: seconds discarded before the fit, at least one period (default 20)");
+  app.add_option("--fit", a->fit, "sine dwell: seconds fitted, whole periods, at least 2 (default 40)");
   app.add_flag("--no-full", a->no_full, "thesis model only (no sine dwell)");
   app.add_flag("--no-amplitude-full", a->no_amplitude_full, "no sine dwell with the amplitude-dependent umbilical");
   app.add_flag("--json", a->json, "print JSON: bands[] {center_hz, flight_db, thesis_db, full_db, diff}, rms");
@@ -171,6 +174,9 @@ Registrar rme_cmd("rme", 45, [](CLI::App& app) -> std::function<int()> {
     o.rack_index = cli_rack_index(sc, a->rack);
     o.full = !a->no_full;
     o.amplitude_full = !a->no_amplitude_full;
+    if (!(a->settle >= 0.0) || !(a->fit > 0.0)) throw InputError("", 0, "--settle/--fit", "need settle >= 0, fit > 0");
+    o.settle_min = a->settle;
+    o.fit_min = a->fit;
     try {
       o.amplitude.station_accel = units::to_si(a->amplitude, units::kAcceleration);
     } catch (const std::invalid_argument& e) {

@@ -22,8 +22,9 @@ double softening_tangent(double dk, double x0, double x) {
 double softening_describing(double dk, double x0, double amplitude) {
   const double b = amplitude * amplitude / (4.0 * x0 * x0);
   if (b < 500.0) return dk * std::exp(-b) * (std::cyl_bessel_i(0.0, b) - std::cyl_bessel_i(1.0, b));
-  // asymptotic: exp(-b) (I0 - I1) = (1/sqrt(2 pi b)) (1/(2b) + 3/(16 b^2) + ...)
-  return dk / std::sqrt(2.0 * M_PI * b) * (0.5 / b + 3.0 / (16.0 * b * b));
+  // asymptotic: exp(-b) (I0 - I1) = (1/sqrt(2 pi b)) (1/(2b) + 3/(16 b^2) + 45/(256 b^3) + O(b^-4));
+  // the next term is 4e-9 of the value at b = 500
+  return dk / std::sqrt(2.0 * M_PI * b) * (0.5 / b + 3.0 / (16.0 * b * b) + 45.0 / (256.0 * b * b * b));
 }
 
 Vec6 AmplitudeLaw::gradient(const Vec6& x) const {

@@ -14,6 +14,7 @@
 #include "arisim/orbit/terms.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/simulation.hpp"
+#include "arisim/aris/geometry.hpp"
 #include "rme_fixture.hpp"
 
 using namespace arisim;
@@ -40,7 +41,7 @@ TEST(RmeBands, EdgesAndCentresAreTheThesisCodes) {
   // wcf(15) and wcf(29): arithmetic means of their edges, 0.04204 and 1.0676 Hz
   EXPECT_NEAR(b.centers_hz[14], 0.5 * 6.0 * (std::pow(2.0, -22.0 / 3) + std::pow(2.0, -21.0 / 3)), 1e-14);
   EXPECT_NEAR(b.centers_hz[14], 0.042040, 5e-6);
-  EXPECT_NEAR(b.centers_hz[28], 1.06757, 5e-5);
+  EXPECT_NEAR(b.centers_hz[28], 1.06775, 5e-5);
   std::printf("flight bands wcf(15:29) [Hz]:");
   for (int j = 14; j < 29; ++j) std::printf(" %.4g", b.centers_hz[j]);
   std::printf("\n");
@@ -88,10 +89,14 @@ TEST(RmeClosedLoop, NamedStateSpaceIsTheArisClosedLoop) {
   const linear::FreqRespSolver sol(cl.ss);
   for (double f : {1e-3, 0.05, 1.0}) {
     const Eigen::MatrixXcd h = sol.evaluate(f), hr = ref.loop.freq_hz(f);
-    for (int i = 0; i < 3; ++i)
-      for (int o = 0; o < 12; ++o) EXPECT_LT(std::abs(h(o, i) - hr(o, i)), 1e-9 * (std::abs(hr(o, i)) + 1e-12));
-    // force input at r_p: the loop's force column
-    for (int o = 0; o < 6; ++o) EXPECT_LT(std::abs(h(o, 6) - hr(o, 6)), 1e-9 * (std::abs(hr(o, 6)) + 1e-12));
+    // two evaluations of an 86-state system (Hessenberg solve vs LU, conditioning ~1e-6 at 1e-3 Hz):
+    // relative to the largest entry of the column among outputs of the same kind (accelerations, displacements)
+    for (int i : {0, 1, 2, 6, 7, 8})
+      for (int g = 0; g < 2; ++g) {
+        const double scale = hr.col(i).segment(6 * g, 6).cwiseAbs().maxCoeff();
+        for (int o = 6 * g; o < 6 * g + 6; ++o)
+          EXPECT_LT(std::abs(h(o, i) - hr(o, i)), 1e-5 * scale) << f << " " << i << " " << o;
+      }
   }
   // station x -> rack x about 0 dB at 1e-3 Hz; force -> accel ~ 1/M_R at 10 Hz (ft/s^2 per lbf: -34.8 dB)
   const double d0 = 20 * std::log10(std::abs(sol.evaluate_input(1e-3, 0)[0]));
@@ -103,6 +108,22 @@ TEST(RmeClosedLoop, NamedStateSpaceIsTheArisClosedLoop) {
 }
 
 // ============================================================== RME comparison
+TEST(RmeFixture, PlantStiffnessIsTheMeasuredKmu) {
+  const Scenario s = test::rme_fixture();
+  const ArisSetup st = build_aris_setup(s);
+  const Mat6 kt = aris::stiffness_to_thesis_units(st.K);
+  const Mat6 kmu = test::rme_kmu_thesis_units();
+  std::printf("fixture umbilical stiffness at the CM (SI, Kmu - K_act), as in rme_fixture.yaml:\n");
+  for (int i = 0; i < 6; ++i) {
+    std::printf("        - [");
+    for (int j = 0; j < 6; ++j) std::printf("%s%.10g", j ? ", " : "", s.umbilicals[0].stiffness(i, j));
+    std::printf("]\n");
+  }
+  EXPECT_LT((kt - kmu).cwiseAbs().maxCoeff(), 1e-6 * kmu.cwiseAbs().maxCoeff());
+  EXPECT_EQ(s.aris->loop_gain, 2.0);
+  EXPECT_EQ(s.aris->failed_actuators, std::vector<int>{8});
+}
+
 TEST(Rme, ThesisModelFifteenBandsThreeAxesFinite) {
   RmeOptions o;
   o.full = false;

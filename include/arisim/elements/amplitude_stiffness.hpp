@@ -22,7 +22,7 @@
 //     N_i(A) = (1/(pi A)) int_0^{2 pi} f_i(A sin t) sin t dt
 //            = dK_i exp(-b) (I0(b) - I1(b)),   b = A^2 / (4 x0_i^2),
 // I0, I1 the modified Bessel functions; N(0) = dK_i, N ~ dK_i / (2 b sqrt(2 pi b))
-// for large b.
+// for large b (series used above b = 500).
 #pragma once
 
 #include "arisim/scenario/scenario.hpp"
