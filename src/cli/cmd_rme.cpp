@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <algorithm>
 
 #include "arisim/analysis/rme.hpp"
 #include "arisim/error.hpp"
@@ -29,6 +30,7 @@ struct RmeArgs {
   std::vector<std::string> sets;
   std::string factor, transition, rotation_transition;
   std::vector<int> bands;
+  std::string axes = "xyz";
   double settle = 20.0, fit = 40.0;
   bool json = false, no_full = false, no_amplitude_full = false;
 };
@@ -164,6 +166,7 @@ Registrar rme_cmd("rme", 45, [](CLI::App& app) -> std::function<int()> {
   app.add_option("--bands", a->bands, "flight bands to compute, 15..29 (default all)")->delimiter(',');
   app.add_option("--settle", a->settle, "sine dwell: seconds discarded before the fit, at least one period (default 20)");
   app.add_option("--fit", a->fit, "sine dwell: seconds fitted, whole periods, at least 2 (default 40)");
+  app.add_option("--axes", a->axes, "axes to compare, any of x, y, z (default xyz)");
   app.add_flag("--no-full", a->no_full, "thesis model only (no sine dwell)");
   app.add_flag("--no-amplitude-full", a->no_amplitude_full, "no sine dwell with the amplitude-dependent umbilical");
   app.add_flag("--json", a->json, "print JSON: bands[] {center_hz, flight_db, thesis_db, full_db, diff}, rms");
@@ -183,6 +186,14 @@ Registrar rme_cmd("rme", 45, [](CLI::App& app) -> std::function<int()> {
       throw InputError("", 0, "--amplitude", e.what());
     }
     if (!(o.amplitude.station_accel > 0.0)) throw InputError("", 0, "--amplitude", "must be > 0");
+    o.axes.clear();
+    for (char c : a->axes) {
+      const auto k = std::string("xyz").find(c);
+      if (k == std::string::npos || std::find(o.axes.begin(), o.axes.end(), int(k)) != o.axes.end())
+        throw InputError("", 0, "--axes", "expected distinct letters x, y, z, got '" + a->axes + "'");
+      o.axes.push_back(static_cast<int>(k));
+    }
+    if (o.axes.empty()) throw InputError("", 0, "--axes", "empty");
     for (int b : a->bands) {
       if (b < 15 || b > 29) throw InputError("", 0, "--bands", "band numbers are 15..29, got " + std::to_string(b));
       o.bands.push_back(b - 15);

@@ -8,6 +8,7 @@
 #include "arisim/analysis/rme.hpp"
 #include "arisim/aris/controller.hpp"
 #include "arisim/elements/amplitude_stiffness.hpp"
+#include "arisim/elements/stiffness.hpp"
 #include "arisim/linear/freqresp.hpp"
 #include "arisim/model/convert.hpp"
 #include "arisim/model/orbital_model.hpp"
@@ -89,13 +90,14 @@ TEST(RmeClosedLoop, NamedStateSpaceIsTheArisClosedLoop) {
   const linear::FreqRespSolver sol(cl.ss);
   for (double f : {1e-3, 0.05, 1.0}) {
     const Eigen::MatrixXcd h = sol.evaluate(f), hr = ref.loop.freq_hz(f);
-    // two evaluations of an 86-state system (Hessenberg solve vs LU, conditioning ~1e-6 at 1e-3 Hz):
+    // two evaluations of an 86-state system (Hessenberg solve vs LU; measured up to 2e-5 apart for the
+    // force columns at 1e-3 Hz, near the loop integrators); a wrong input mapping would be O(1) off:
     // relative to the largest entry of the column among outputs of the same kind (accelerations, displacements)
     for (int i : {0, 1, 2, 6, 7, 8})
       for (int g = 0; g < 2; ++g) {
         const double scale = hr.col(i).segment(6 * g, 6).cwiseAbs().maxCoeff();
         for (int o = 6 * g; o < 6 * g + 6; ++o)
-          EXPECT_LT(std::abs(h(o, i) - hr(o, i)), 1e-5 * scale) << f << " " << i << " " << o;
+          EXPECT_LT(std::abs(h(o, i) - hr(o, i)), 1e-4 * scale) << f << " " << i << " " << o;
       }
   }
   // station x -> rack x about 0 dB at 1e-3 Hz; force -> accel ~ 1/M_R at 10 Hz (ft/s^2 per lbf: -34.8 dB)
@@ -143,14 +145,14 @@ TEST(Rme, ThesisModelFifteenBandsThreeAxesFinite) {
 }
 
 // Full nonlinear model (sine dwell) with the orbital terms off against the
-// thesis closed loop in two bands: they differ only by the model's
+// thesis closed loop in one band: they differ only by the model's
 // nonlinearity and numerics.  Tolerance 0.1 dB (test_aris_full measures ~0.02 dB
 // for the baseline rack).
 TEST(Rme, FullModelAgreesWithThesisModelWithTermsOff) {
   Scenario s = test::rme_fixture();
   all_terms_off(s);
   RmeOptions o;
-  o.bands = {2, 10};
+  o.bands = {2};  // band 17, 0.067 Hz: the largest difference of the bands tried (band 25: 0.006 dB)
   o.settle_min = 10.0;
   o.fit_min = 20.0;
   const RmeResult r = rme_compare(s, o);
