@@ -158,17 +158,13 @@ ThesisClosedLoop thesis_closed_loop(const Scenario& sc, const ClosedLoopOptions&
       cl.zeta = *u.damping_ratio;
       break;
     }
-  cl.C = modal_damping(cl.setup.M, cl.setup.K, cl.zeta);  // as aris::build_closed_loop
-  cl.K_plant = o.K_umb_plant ? Mat6(*o.K_umb_plant + cl.setup.geometry.K_act) : cl.setup.K;
-  aris::Lti L;
-  if (!o.K_umb_plant) {
-    L = aris::build_closed_loop(cl.setup.M, cl.setup.K_umb, cl.zeta, cl.thesis.force_point, cl.setup.geometry.spec,
-                                cl.setup.controller.spec)
-            .loop;
-  } else {
-    L = close_with_plant(cl.setup, cl.K_plant, cl.C, cl.thesis.force_point);
-  }
-  cl.ss = named(L, cl.thesis);
+  // The plant is the one build_aris_setup gives the controller (setup.K: umbilicals plus whatever
+  // passive actuator stiffness the setup adds), damped as aris::build_closed_loop does; with
+  // K_umb_plant the umbilical part is replaced and the passive part kept.
+  cl.C = modal_damping(cl.setup.M, cl.setup.K, cl.zeta);
+  const Mat6 passive = cl.setup.K - cl.setup.K_umb;
+  cl.K_plant = o.K_umb_plant ? Mat6(*o.K_umb_plant + passive) : cl.setup.K;
+  cl.ss = named(close_with_plant(cl.setup, cl.K_plant, cl.C, cl.thesis.force_point), cl.thesis);
   return cl;
 }
 
@@ -370,7 +366,7 @@ RmeResult rme_compare(const Scenario& sc_in, const RmeOptions& o) {
   }
   r.notes.push_back("bands: thesis code's scheme (edges 6 Hz / 2^12 .. 6 Hz, 3 per octave, arithmetic centres); "
                     "band value = 20 log10 of the mean linear |H| over the code's grid logspace(-3,2,150) rad/s / 6.28");
-  r.notes.push_back("thesis model: linear rigid-rack closed loop (aris::build_closed_loop), orbital terms off");
+  r.notes.push_back("thesis model: linear rigid-rack plant (Eq. 73) closed by the linear ARIS controller, orbital terms off");
   if (o.full)
     r.notes.push_back("full model: sine dwell on the nonlinear Simbody model with the ARIS force element at every grid "
                       "point of each band, station sine amplitude " +
