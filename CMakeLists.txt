@@ -17,6 +17,7 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(GTest REQUIRED)
+find_package(MPI COMPONENTS CXX)  # optional: arisim sweep over MPI ranks (src/study)
 find_package(SUNDIALS CONFIG COMPONENTS cvode arkode nvecserial sunlinsoldense sunmatrixdense)
 
 # --- Trap 1: Debian's libSimTK* were built without NDEBUG, and StateImpl.h

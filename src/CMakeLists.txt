@@ -13,7 +13,7 @@ target_link_libraries(arisim_base INTERFACE
 
 # One static library per module folder under src/ (files globbed, so adding one
 # needs no edit here), in dependency order: a module links those before it.
-set(ARISIM_MODULES units elements aris orbit scenario io disturbance model integrate linear sim analysis)
+set(ARISIM_MODULES units elements aris orbit scenario io disturbance model integrate linear sim analysis study)
 set(ARISIM_MODULE_LIBS "")
 foreach(mod ${ARISIM_MODULES})
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/*.cpp)
@@ -26,6 +26,11 @@ foreach(mod ${ARISIM_MODULES})
     list(PREPEND ARISIM_MODULE_LIBS arisim_${mod})
   endif()
 endforeach()
+# MPI (optional): `arisim sweep` spreads its cases over ranks when launched by mpirun.
+if(MPI_CXX_FOUND AND TARGET arisim_study)
+  target_link_libraries(arisim_study PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(arisim_study PRIVATE ARISIM_MPI)
+endif()
 set(ARISIM_MODULE_LIBS ${ARISIM_MODULE_LIBS} PARENT_SCOPE)
 
 add_library(arisim_core INTERFACE)

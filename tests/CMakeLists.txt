@@ -18,6 +18,9 @@ foreach(dir ${ARISIM_TEST_DIRS})
       target_link_libraries(test_${mod} PRIVATE GTest::gtest_main arisim_warnings)
       target_compile_definitions(test_${mod} PRIVATE
         ARISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ARISIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+      if(mod STREQUAL "study" AND TARGET arisim)
+        add_dependencies(test_study arisim)  # the MPI/threads reproducibility test runs build/arisim
+      endif()
       if(mod STREQUAL "cli" AND TARGET arisim)
         add_dependencies(test_cli arisim)  # the CLI tests run build/arisim
       endif()

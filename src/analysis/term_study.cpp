@@ -5,10 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
+#include "arisim/analysis/parallel.hpp"
 #include "arisim/analysis/spectrum.hpp"
 #include "arisim/error.hpp"
 #include "arisim/io/recorder.hpp"
@@ -58,7 +57,30 @@ std::string verdict(const TermRow& r) {
   return "confirmed (below 1% of the requirement in every band)";
 }
 
-Scenario case_scenario(const Scenario& base, const std::string& name) {
+std::vector<std::string> signals_of(const Scenario& s) {
+  std::vector<std::string> sig;
+  for (const auto& r : s.racks) sig.push_back("/" + r.name + "/specific_force_cm");
+  for (const auto& p : s.points)
+    if (p.body != "station") sig.push_back("/points/" + p.name + "/specific_force");
+  return sig;
+}
+
+std::string esc(const std::string& s) {
+  std::string o;
+  for (char c : s) o += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  return o;
+}
+
+}  // namespace
+
+const std::vector<std::string>& term_case_names() {
+  static const std::vector<std::string> names = {"tidal_gravity", "centripetal", "coriolis", "tangential",
+                                                 "gravity_gradient_torque", "rotational_coupling",
+                                                 "disturber_coupling", "thesis_linear"};
+  return names;
+}
+
+Scenario term_case_scenario(const Scenario& base, const std::string& name) {
   Scenario s = base;
   if (name == "disturber_coupling") {
     for (auto& d : s.disturbers) d.model = d.model == "body" ? "force" : "body";
@@ -69,16 +91,13 @@ Scenario case_scenario(const Scenario& base, const std::string& name) {
   return s;
 }
 
-std::vector<std::string> signals_of(const Scenario& s) {
-  std::vector<std::string> sig;
-  for (const auto& r : s.racks) sig.push_back("/" + r.name + "/specific_force_cm");
-  for (const auto& p : s.points)
-    if (p.body != "station") sig.push_back("/points/" + p.name + "/specific_force");
-  return sig;
+void run_term_case(const Scenario& base, const std::string& name, const RunOptions& ro) {
+  if (name == "thesis_linear") run_thesis_to_file(base, ro);
+  else run_to_file(term_case_scenario(base, name), ro);
 }
 
-TermRow compare(const std::string& name, const std::string& signal, const Eigen::MatrixXd& ref,
-                const Eigen::MatrixXd& other, double fs, long first, const std::string& requirement) {
+TermRow compare_term_case(const std::string& name, const std::string& signal, const Eigen::MatrixXd& ref,
+                          const Eigen::MatrixXd& other, double fs, long first, const std::string& requirement) {
   TermRow r;
   r.name = name;
   r.signal = signal;
@@ -110,21 +129,6 @@ TermRow compare(const std::string& name, const std::string& signal, const Eigen:
   return r;
 }
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) o += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-  return o;
-}
-
-}  // namespace
-
-const std::vector<std::string>& term_case_names() {
-  static const std::vector<std::string> names = {"tidal_gravity", "centripetal", "coriolis", "tangential",
-                                                 "gravity_gradient_torque", "rotational_coupling",
-                                                 "disturber_coupling", "thesis_linear"};
-  return names;
-}
-
 TermStudy run_term_study(const Scenario& base, const TermStudyOptions& opt) {
   namespace fs = std::filesystem;
   if (opt.discard < 0 || opt.discard >= base.duration)
@@ -139,29 +143,18 @@ TermStudy run_term_study(const Scenario& base, const TermStudyOptions& opt) {
   std::vector<std::string> files(names.size());
   for (size_t i = 0; i < names.size(); ++i) files[i] = (dir / (names[i] + ".h5")).string();
   // each case is an independent run; a thread takes the next case until none is left
-  std::mutex mu;
-  size_t next = 0;
-  auto worker = [&]() {
-    for (;;) {
-      size_t i;
-      {
-        std::lock_guard<std::mutex> lock(mu);
-        if (next >= names.size()) return;
-        i = next++;
-      }
-      try {
-        RunOptions ro;
-        ro.output_path = files[i];
-        if (names[i] == "thesis_linear") run_thesis_to_file(base, ro);
-        else run_to_file(case_scenario(base, names[i]), ro);
-      } catch (const std::exception& e) {
-        errors[i] = e.what();
-      }
+  std::vector<size_t> all(names.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+  TaskQueue queue(all);
+  run_in_threads(opt.jobs, queue, [&](size_t i) {
+    try {
+      RunOptions ro;
+      ro.output_path = files[i];
+      run_term_case(base, names[i], ro);
+    } catch (const std::exception& e) {
+      errors[i] = e.what();
     }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::max(1, opt.jobs); ++j) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  });
   for (size_t i = 0; i < names.size(); ++i)
     if (!errors[i].empty()) throw RunError("term study case '" + names[i] + "' failed: " + errors[i]);
 
@@ -174,7 +167,7 @@ TermStudy run_term_study(const Scenario& base, const TermStudyOptions& opt) {
   for (const auto& sig : signals_of(base)) {
     const Eigen::MatrixXd ref = h5_read_matrix(files[0], sig);
     for (size_t i = 1; i < names.size(); ++i)
-      st.rows.push_back(compare(names[i], sig, ref, h5_read_matrix(files[i], sig), fs_hz, first, opt.requirement));
+      st.rows.push_back(compare_term_case(names[i], sig, ref, h5_read_matrix(files[i], sig), fs_hz, first, opt.requirement));
   }
   if (own_dir) fs::remove_all(dir);
   return st;

@@ -17,7 +17,10 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
+
 #include "arisim/scenario/scenario.hpp"
+#include "arisim/sim/simulation.hpp"
 
 namespace arisim::analysis {
 
@@ -48,6 +51,15 @@ struct TermStudy {
 };
 
 const std::vector<std::string>& term_case_names();  // the fixed names, without all_terms
+// One case of the study, shared with `arisim sweep` (outputs.terms):
+// the scenario with the named term off (disturber_coupling: rotor model
+// swapped); run_term_case runs it to ro.output_path (thesis_linear: the
+// thesis's linear model).  compare_term_case compares a case's record of
+// `signal` with the reference's (rows from `first` on, sample rate fs).
+Scenario term_case_scenario(const Scenario& base, const std::string& name);
+void run_term_case(const Scenario& base, const std::string& name, const RunOptions& ro);
+TermRow compare_term_case(const std::string& name, const std::string& signal, const Eigen::MatrixXd& ref,
+                          const Eigen::MatrixXd& other, double fs, long first, const std::string& requirement);
 TermStudy run_term_study(const Scenario& base, const TermStudyOptions& opt);
 std::string term_study_json(const TermStudy& st);
 std::string term_study_table(const TermStudy& st);
