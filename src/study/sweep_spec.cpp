@@ -75,7 +75,7 @@ std::string param_unit(const YAML::Node& units_note, const std::string& key, con
   if (leaf.Scalar() == "true" || leaf.Scalar() == "false") return "1";
   try {
     const units::Quantity q = units::parse_quantity(leaf.Scalar());
-    return q.has_unit ? units::si_unit_name(q.dim) : "";
+    return q.has_unit ? units::si_unit_name(q.dim) : "SI (a bare number, as given)";
   } catch (const std::exception&) {
     return "";
   }

@@ -2,6 +2,7 @@
 // renamed over FILE), read back to resume.
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -37,13 +38,23 @@ void write_strings(const std::string& file, const std::string& path, const std::
   std::vector<const char*> ptr;
   for (const auto& s : v) ptr.push_back(s.c_str());
   if (ok && n > 0) ok = H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptr.data()) >= 0;
+  if (ok) {  // attribute "description" (h5_write_string_attribute is for groups)
+    hid_t atype = H5Tcopy(H5T_C_S1);
+    H5Tset_size(atype, std::max<size_t>(1, description.size()));
+    H5Tset_cset(atype, H5T_CSET_UTF8);
+    hid_t aspace = H5Screate(H5S_SCALAR);
+    hid_t a = H5Acreate2(d, "description", atype, aspace, H5P_DEFAULT, H5P_DEFAULT);
+    ok = a >= 0 && H5Awrite(a, atype, description.c_str()) >= 0;
+    if (a >= 0) H5Aclose(a);
+    H5Sclose(aspace);
+    H5Tclose(atype);
+  }
   if (d >= 0) H5Dclose(d);
   H5Pclose(dcpl);
   H5Sclose(space);
   H5Tclose(type);
   H5Fclose(f);
   if (!ok) throw RunError(file + ": HDF5: cannot write dataset '" + path + "'");
-  h5_write_string_attribute(file, path, "description", description);
 }
 
 }  // namespace

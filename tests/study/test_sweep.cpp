@@ -78,6 +78,16 @@ void expect_same_tables(const std::string& a, const std::string& b, const std::s
   }
 }
 
+// Options for a quiet threaded run into a fresh tmp(table).
+SweepOptions fresh(const std::string& table, int jobs = 2) {
+  SweepOptions opt;
+  opt.output = tmp(table);
+  opt.jobs = jobs;
+  opt.quiet = true;
+  fs::remove(opt.output);
+  return opt;
+}
+
 }  // namespace
 
 TEST(SweepSpec, GridIsTheCartesianProductFirstKeySlowest) {
@@ -159,7 +169,7 @@ TEST(SweepSpec, BadInputNamesFileLineKeyAndReason) {
   EXPECT_NE(m.find("mas"), std::string::npos) << m;
   m = message("b4.yaml", kPassive + "study:\n  cases: [{name: a}]\noutputs:\n  signals: [points/nowhere]\n");
   EXPECT_NE(m.find("outputs.signals[0]"), std::string::npos) << m;
-  m = message("b5.yaml", kPassive + "study:\n  grid: {racks[0].mass: [1 kg]}\n  cases: [{name: a}]\n");
+  m = message("b5.yaml", kPassive + "study:\n  grid: {\"racks[0].mass\": [1 kg]}\n  cases: [{name: a}]\n");
   EXPECT_NE(m.find("exactly one"), std::string::npos) << m;
 }
 
@@ -171,16 +181,12 @@ TEST(SweepTable, RowsMatchDirectRunsAndAFailedCaseDoesNotStopTheOthers) {
     - name: broken
       set: ["racks[0].mass=-5 kg"]
     - name: shaken
-      set: [{disturbances.station.sines[0].amplitude: 1 ug}]
+      set: [{"disturbances.station.sines[0].amplitude": 1 ug}]
 outputs:
   signals: [rack, points/experiment]
 )");
   const SweepSpec sp = load_sweep(f);
-  SweepOptions opt;
-  opt.output = tmp("cases.h5");
-  opt.jobs = 2;
-  opt.quiet = true;
-  fs::remove(opt.output);
+  const SweepOptions opt = fresh("cases.h5");
   const SweepReport r = run_sweep_threads(sp, opt);
   EXPECT_TRUE(r.complete);
   EXPECT_EQ(r.ran, 3);
@@ -241,11 +247,7 @@ outputs:
   signals: [rack]
 )");
   const SweepSpec sp = load_sweep(f);
-  SweepOptions opt;
-  opt.output = tmp("fan.h5");
-  opt.jobs = 2;
-  opt.quiet = true;
-  fs::remove(opt.output);
+  const SweepOptions opt = fresh("fan.h5");
   ASSERT_TRUE(run_sweep_threads(sp, opt).complete);
   const Eigen::MatrixXd speed = h5_read_matrix(opt.output, "/cases/param/disturbers[0].speed");
   EXPECT_EQ(h5_read_string_attribute(opt.output, "/cases/param/disturbers[0].speed", "units"), "rad/s");
@@ -268,14 +270,8 @@ TEST(SweepResume, InterruptedThenResumedGivesTheUninterruptedTable) {
     disturbances.station.sines[0].amplitude: [0.1 ug, 1 ug]
 )";
   const SweepSpec sp = load_sweep(write("resume.yaml", text));
-  SweepOptions opt;
-  opt.jobs = 2;
-  opt.quiet = true;
-  opt.output = tmp("full.h5");
-  fs::remove(opt.output);
-  ASSERT_TRUE(run_sweep_threads(sp, opt).complete);
-  opt.output = tmp("part.h5");
-  fs::remove(opt.output);
+  ASSERT_TRUE(run_sweep_threads(sp, fresh("full.h5")).complete);
+  SweepOptions opt = fresh("part.h5");
   opt.max_cases = 2;
   SweepReport r = run_sweep_threads(sp, opt);
   EXPECT_FALSE(r.complete);
