@@ -35,19 +35,21 @@ std::string signal_group(const std::string& sig) {
 
 int n_bands() { return static_cast<int>(analysis::requirement_bands().size()); }
 
-YAML::Node walk(YAML::Node n, const std::vector<std::string>& segs) {
-  for (const auto& s : segs) {
-    if (!n.IsDefined() || n.IsNull()) return YAML::Node();
-    if (s[0] == '[') {
-      const size_t i = std::stoul(s.substr(1, s.size() - 2));
-      if (!n.IsSequence() || i >= n.size()) return YAML::Node();
-      n = n[i];
-    } else {
-      if (!n.IsMap() || !n[s]) return YAML::Node();
-      n = n[s];
-    }
+// The node at `segs` below n, or an undefined node.  Read-only: YAML::Node's
+// operator[] and operator= would insert into or rewrite the tree.
+YAML::Node walk(const YAML::Node& n, const std::vector<std::string>& segs, size_t i = 0) {
+  if (i == segs.size()) return n;
+  if (!n.IsDefined() || n.IsNull()) return YAML::Node(YAML::NodeType::Undefined);
+  const std::string& s = segs[i];
+  if (s[0] == '[') {
+    const size_t k = std::stoul(s.substr(1, s.size() - 2));
+    if (!n.IsSequence() || k >= n.size()) return YAML::Node(YAML::NodeType::Undefined);
+    return walk(n[k], segs, i + 1);
   }
-  return n;
+  if (!n.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  const YAML::Node c = n[s];
+  if (!c) return YAML::Node(YAML::NodeType::Undefined);
+  return walk(c, segs, i + 1);
 }
 
 bool as_number(const YAML::Node& n, double& v) {
@@ -73,7 +75,7 @@ std::vector<double> param_values(const YAML::Node& resolved, const std::string& 
   YAML::Node n = walk(resolved, split_key(key));
   if (!n.IsDefined() || n.IsNull()) {
     try {
-      n = YAML::Load(given);
+      n.reset(YAML::Load(given));
     } catch (const YAML::Exception&) {
       return out;
     }

@@ -242,6 +242,7 @@ TEST(SweepTable, FanBandFollowsTheImbalanceForceOverTheRackMass) {
   const std::string f = write("fan.yaml", "base: " + kSrc + "/scenarios/rotating_disturber.yaml\n" + R"(duration: 20 s
 study:
   grid:
+    disturbers[0].position: [[1.75 ft, 1.59 ft, 3.17 ft]]
     disturbers[0].speed: [4 Hz, 8 Hz]
 outputs:
   signals: [rack]
@@ -251,6 +252,8 @@ outputs:
   ASSERT_TRUE(run_sweep_threads(sp, opt).complete);
   const Eigen::MatrixXd speed = h5_read_matrix(opt.output, "/cases/param/disturbers[0].speed");
   EXPECT_EQ(h5_read_string_attribute(opt.output, "/cases/param/disturbers[0].speed", "units"), "rad/s");
+  const Eigen::MatrixXd pos = h5_read_matrix(opt.output, "/cases/param/disturbers[0].position");
+  for (int i = 0; i < 2; ++i) EXPECT_DOUBLE_EQ(pos(i, 2), 3.17 * 0.3048);
   const Eigen::MatrixXd bands = h5_read_matrix(opt.output, "/cases/summary/rack/band_rms_ug");
   const Scenario sc = load_scenario(sp.base_path);
   const double M = sc.racks[0].mass, mp = sc.disturbers[0].imbalance_mass, e = sc.disturbers[0].eccentricity;
