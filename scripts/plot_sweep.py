@@ -22,6 +22,10 @@ def main():
     ap.add_argument("table")
     ap.add_argument("-o", "--output", default="docs/figures/study_disturber_speed.png")
     ap.add_argument("--signal", default="points_experiment")
+    ap.add_argument("--mpe", type=float, default=5e-6,
+                    help="imbalance m_p e [kg m] for the reference line (the study's fan: 0.01 kg x 0.5 mm)")
+    ap.add_argument("--mass", type=float, default=803.45,
+                    help="rack + rotor mass [kg] for the reference line (54.916 slug + 2 kg)")
     a = ap.parse_args()
     with h5py.File(a.table, "r") as f:
         c = f["cases"]
@@ -45,7 +49,12 @@ def main():
                 label = "fan at (%.2f, %.2f, %.2f) m, ARIS %s" % (loc + ("on" if on else "off",))
                 ax.loglog(speed_hz[m][order], ratio[sig][m][order], ("-o" if on else "--s"),
                           color="C%d" % li, label=label, ms=4)
-        f0 = np.array([0.5, 20.0])
+        if sig == "rack" and req == "iss":
+            # free mass above the umbilical modes: |f_CM| = m_p e W^2 / M, against 18 f ug (0.1-100 Hz)
+            fr = np.geomspace(0.5, 20.0, 50)
+            ax.loglog(fr, a.mpe * (2 * math.pi * fr) ** 2 / a.mass / 9.80665e-6 / (18 * fr), ":k", lw=1,
+                      label="m_p e W^2 / M / (18 f ug)")
+            ax.legend(fontsize=7, loc="upper left")
         ax.set_title("%s: worst band RMS / requirement (%s)" % (sig, req))
         ax.set_xlabel("fan speed [Hz]")
         ax.grid(True, which="both", alpha=0.3)
