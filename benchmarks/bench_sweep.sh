@@ -28,16 +28,18 @@ study:
 YAML
 echo "arisim sweep benchmark: 64 cases of baseline_passive, $DURATION s each; $(nproc) cores; work in $WORK"
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
-timed() {  # name, command...
+timed() {  # name, command...  (wall from date; CPU = user + sys of the whole process tree, /usr/bin/time)
   local name=$1; shift
   rm -f "$WORK/$name.h5"
   local t0 t1
   t0=$(date +%s.%N)
-  "$@" "$WORK/bench64.yaml" --quiet -o "$WORK/$name.h5" > "$WORK/$name.log" 2>&1 || { echo "$name failed:"; cat "$WORK/$name.log"; exit 1; }
+  /usr/bin/time -f "%U %S" -o "$WORK/$name.cpu" "$@" "$WORK/bench64.yaml" --quiet -o "$WORK/$name.h5" \
+    > "$WORK/$name.log" 2>&1 || { echo "$name failed:"; cat "$WORK/$name.log"; exit 1; }
   t1=$(date +%s.%N)
-  local t; t=$(echo "$t1 - $t0" | bc -l)
-  printf "%-10s %8.2f s  %6.3f s/case   (%s)\n" "$name" "$t" "$(echo "$t / 64" | bc -l)" "$(tail -1 "$WORK/$name.log")"
-  eval "T_$name=$t"
+  local t cpu; t=$(echo "$t1 - $t0" | bc -l); cpu=$(awk '{print $1 + $2}' "$WORK/$name.cpu")
+  printf "%-6s wall %7.2f s  %6.3f s/case   cpu %7.2f s  %6.3f s/case\n" "$name" "$t" "$(echo "$t / 64" | bc -l)" \
+    "$cpu" "$(echo "$cpu / 64" | bc -l)"
+  eval "T_$name=$t; C_$name=$cpu"
 }
 timed jobs1 "$BIN" sweep --jobs 1
 timed jobs2 "$BIN" sweep --jobs 2
@@ -45,6 +47,10 @@ timed mpi1 "${MPIRUN[@]}" -n 1 "$BIN" sweep
 timed mpi2 "${MPIRUN[@]}" -n 2 --oversubscribe "$BIN" sweep
 printf "threads: efficiency T(jobs 1) / (2 T(jobs 2)) = %.3f\n" "$(echo "$T_jobs1 / (2 * $T_jobs2)" | bc -l)"
 printf "MPI:     efficiency T(-n 1) / (2 T(-n 2))      = %.3f\n" "$(echo "$T_mpi1 / (2 * $T_mpi2)" | bc -l)"
+# On a loaded machine the wall-time efficiency says more about the load than
+# about arisim; the CPU ratio shows the work parallelism adds (1 = none).
+printf "CPU time ratio jobs2/jobs1 = %.3f, mpi2/mpi1 = %.3f\n" "$(echo "$C_jobs2 / $C_jobs1" | bc -l)" \
+  "$(echo "$C_mpi2 / $C_mpi1" | bc -l)"
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
 "$PY" - "$WORK" <<'PY'
 import sys, h5py, numpy as np
