@@ -84,7 +84,7 @@ class Sink {
     SweepReport r = rep_;
     r.complete = true;
     for (size_t i = 0; i < t_.status.size(); ++i) r.complete = r.complete && t_.done(i);
-    if (g_stop_signal.load()) r.interrupted = true;
+    if (g_stop_signal.load() && !r.complete) r.interrupted = true;  // a signal after the last case changes nothing
     return r;
   }
 
@@ -237,7 +237,7 @@ int run_sweep_mpi(const std::string& sweep_file, const SweepOptions& opt,
   int bad = err.empty() ? 0 : 1, any_bad = 0;
   MPI_Allreduce(&bad, &any_bad, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
   if (any_bad) {
-    if (rank == 0) std::fprintf(stderr, "error: %s\n", err.empty() ? "the sweep file failed to load on another rank" : err.c_str());
+    if (rank == 0) std::fprintf(stderr, "arisim: error: %s\n", err.empty() ? "the sweep file failed to load on another rank" : err.c_str());
     MPI_Finalize();
     return 2;
   }
@@ -247,7 +247,7 @@ int run_sweep_mpi(const std::string& sweep_file, const SweepOptions& opt,
     try {
       sink = std::make_unique<Sink>(sp, opt, read_table(opt.output, sp));
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
+      std::fprintf(stderr, "arisim: error: %s\n", e.what());
       status = 2;
     }
     MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
