@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "arisim/analysis/analyze.hpp"
+#include "arisim/analysis/term_study.hpp"
 #include "arisim/error.hpp"
 #include "arisim/io/recorder.hpp"
 #include "arisim/scenario/loader.hpp"
@@ -314,4 +315,34 @@ TEST(SweepParallel, SameTableWhateverThreadsAndRanks) {
   expect_same_tables(tmp("j1.h5"), tmp("k1.h5"));
   expect_same_tables(tmp("j1.h5"), tmp("k2.h5"));
   EXPECT_NE(last_log().find("2 rank(s)"), std::string::npos) << last_log();
+}
+
+TEST(SweepTable, TermRatiosAsTheTermStudyComputesThem) {
+  // baseline_passive's orbit is circular: the tangential (Euler) term is zero,
+  // so switching it off changes nothing; Coriolis is not zero once the rack moves.
+  const std::string f = write("terms.yaml", kPassive + R"(study:
+  cases:
+    - name: base
+outputs:
+  signals: [rack]
+  terms: [tangential, coriolis]
+)");
+  const SweepSpec sp = load_sweep(f);
+  const SweepOptions opt = fresh("terms.h5");
+  ASSERT_TRUE(run_sweep_threads(sp, opt).complete);
+  EXPECT_EQ(read_string_dataset(opt.output, "/cases/status")[0], "ok");
+  EXPECT_EQ(h5_read_matrix(opt.output, "/cases/summary/rack/term_ratio/tangential")(0, 0), 0.0);
+  const double coriolis = h5_read_matrix(opt.output, "/cases/summary/rack/term_ratio/coriolis")(0, 0);
+  EXPECT_GT(coriolis, 0.0);
+  // the same number as the term study's comparison of the two runs
+  const Scenario sc = load_scenario(sp.base_path, sp.case_overrides(0));
+  RunOptions a, b;
+  a.output_path = tmp("t_ref.h5");
+  b.output_path = tmp("t_cor.h5");
+  run_to_file(sc, a);
+  analysis::run_term_case(sc, "coriolis", b);
+  const analysis::TermRow row = analysis::compare_term_case(
+      "coriolis", "/rack/specific_force_cm", h5_read_matrix(a.output_path, "/rack/specific_force_cm"),
+      h5_read_matrix(b.output_path, "/rack/specific_force_cm"), sc.output.rate, 0, "iss");
+  EXPECT_DOUBLE_EQ(coriolis, row.worst_band_ratio);
 }
