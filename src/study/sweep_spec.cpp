@@ -96,6 +96,14 @@ std::string read_override(const Ctx& c) {
   return it->first.Scalar() + "=" + value_text(it->second);
 }
 
+// The key path of "key.path=value", trimmed.
+std::string override_key(const std::string& spec) {
+  std::string key = spec.substr(0, spec.find('='));
+  while (!key.empty() && key.back() == ' ') key.pop_back();
+  while (!key.empty() && key.front() == ' ') key.erase(0, 1);
+  return key;
+}
+
 void add_param(SweepSpec& sp, const Ctx& at, const std::string& key, int width) {
   for (size_t k = 0; k < sp.param_keys.size(); ++k)
     if (sp.param_keys[k] == key) {
@@ -223,9 +231,7 @@ void read_cases(const Ctx& c, SweepSpec& sp) {
     if (auto s = m.get("set"))
       for (const Ctx& o : scen::read_seq(*s)) {
         const std::string spec = read_override(o);
-        std::string key = spec.substr(0, spec.find('='));
-        while (!key.empty() && key.back() == ' ') key.pop_back();
-        while (!key.empty() && key.front() == ' ') key.erase(0, 1);
+        const std::string key = override_key(spec);
         const std::string value = spec.substr(spec.find('=') + 1);
         YAML::Node parsed;
         try {
@@ -242,9 +248,7 @@ void read_cases(const Ctx& c, SweepSpec& sp) {
   for (auto& sc : sp.cases) {
     sc.values.assign(sp.param_keys.size(), "");
     for (const auto& o : sc.overrides) {
-      std::string key = o.substr(0, o.find('='));
-      while (!key.empty() && key.back() == ' ') key.pop_back();
-      while (!key.empty() && key.front() == ' ') key.erase(0, 1);
+      const std::string key = override_key(o);
       for (size_t k = 0; k < sp.param_keys.size(); ++k)
         if (sp.param_keys[k] == key) sc.values[k] = o.substr(o.find('=') + 1);
     }
