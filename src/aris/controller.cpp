@@ -4,6 +4,8 @@
 #include "arisim/elements/stiffness.hpp"
 #include "arisim/error.hpp"
 
+#include <stdexcept>
+
 namespace arisim::aris {
 
 using Eigen::MatrixXd;
@@ -49,12 +51,13 @@ ArisController build_controller(const ArisGeometry& g, const ArisControllerSpec&
   if (!s.stiffness_compensation) c.pk.setZero();
 
   const MatrixXd Twtom = g.Twtom, Txtow = g.Txtow, Tmtox = g.Tmtox, Txtop = g.Txtop, Tptox = g.Tptox;
-  // Acceleration path: a6 -> accel command (6).
-  Lti acc = series(Lti::gain(Twtom * Txtow), replicate(s.elliptic, 8));
+  // Acceleration path: the 8 sensing-axis readings -> accel command (6).
+  Lti acc = replicate(s.elliptic, 8);
   acc = series(acc, replicate(s.accel_filter, 8));
   acc = series(acc, Lti::gain(s.loop_gain * c.ctm * Tmtox));
   acc = series(acc, replicate(s.accel_comp, 6));
-  if (!s.accel_loop) acc = Lti::gain(MatrixXd::Zero(6, 6));
+  acc = series(acc, replicate(s.lag, 6));
+  if (!s.accel_loop) acc = Lti::gain(MatrixXd::Zero(6, 8));
   // Position path: z6 -> position command (6).
   Lti pos = series(Lti::gain(Txtop), replicate(s.pos_analog, 8));
   pos = series(pos, Lti::gain(Tptox));
@@ -65,7 +68,7 @@ ArisController build_controller(const ArisGeometry& g, const ArisControllerSpec&
   MatrixXd sum(6, 12);
   sum << c.ctmi * M, c.ctmi * M;
   Lti F = series(append(acc, pos), Lti::gain(sum));
-  MatrixXd pkz = MatrixXd::Zero(6, 12);
+  MatrixXd pkz = MatrixXd::Zero(6, 14);
   pkz.rightCols(6) = c.pk;
   F = parallel(F, Lti::gain(pkz));
   // Negative feedback -> actuator commands -> actuator dynamics -> [u; w].
@@ -73,7 +76,14 @@ ArisController build_controller(const ArisGeometry& g, const ArisControllerSpec&
   u = series(u, replicate(s.actuator, 8));
   MatrixXd out(14, 8);
   out << MatrixXd::Identity(8, 8), MatrixXd(g.Tutox);
-  c.ss = series(u, Lti::gain(out));
+  c.ss_axes = series(u, Lti::gain(out));
+  // CM-acceleration inputs: w8 = Twtom Txtow a6 (the rigid-body transfer to the heads).
+  const MatrixXd G = Twtom * Txtow;
+  c.ss = c.ss_axes;
+  c.ss.B = MatrixXd(c.ss_axes.states(), 12);
+  c.ss.B << c.ss_axes.B.leftCols(8) * G, c.ss_axes.B.rightCols(6);
+  c.ss.D = MatrixXd(14, 12);
+  c.ss.D << c.ss_axes.D.leftCols(8) * G, c.ss_axes.D.rightCols(6);
   return c;
 }
 
@@ -101,15 +111,15 @@ Lti rack_plant(const Mat6& M, const Mat6& K, const Mat6& C, const Vec3& rp) {
   return p;
 }
 
-ArisClosedLoop build_closed_loop(const Mat6& M, const Mat6& K_umb, double zeta, const Vec3& rp,
-                                 const ArisGeometrySpec& gspec, const ArisControllerSpec& cspec) {
+ArisClosedLoop close_aris_loop(const Mat6& M, const Mat6& K_umb, const Mat6& K, const Mat6& C, const Vec3& rp,
+                               const ArisGeometry& geometry, const ArisController& controller) {
   ArisClosedLoop cl;
   cl.M = M;
   cl.K_umb = K_umb;
-  cl.geometry = build_geometry(gspec);
-  cl.K = K_umb + cl.geometry.K_act;
-  cl.C = modal_damping(M, cl.K, zeta);
-  cl.controller = build_controller(cl.geometry, cspec, M, cl.K);
+  cl.K = K;
+  cl.C = C;
+  cl.geometry = geometry;
+  cl.controller = controller;
   cl.plant = rack_plant(M, cl.K, cl.C, rp);
   std::vector<int> y_idx(12), u_idx(6), k_idx(6);
   for (int i = 0; i < 12; ++i) y_idx[i] = i;
@@ -119,6 +129,44 @@ ArisClosedLoop build_closed_loop(const Mat6& M, const Mat6& K_umb, double zeta, 
   }
   cl.loop = close_loop(cl.plant, cl.controller.ss, y_idx, u_idx, k_idx);
   return cl;
+}
+
+Lti discrete_aris_loop(const ArisClosedLoop& cl, double T) {
+  const Lti Pd = c2d_zoh(cl.plant, T), Kd = c2d_zoh(cl.controller.ss, T);
+  const int np = Pd.states(), nc = Kd.states(), n = np + nc + 6;
+  const MatrixXd Ca = Pd.C.topRows(6), Cz = Pd.C.bottomRows(6);
+  const MatrixXd Dad = Pd.D.block(0, 0, 6, 9), Daw = Pd.D.block(0, 9, 6, 6);
+  const MatrixXd Bdd = Pd.B.leftCols(9), Bdw = Pd.B.rightCols(6);
+  const MatrixXd Cc = Kd.C.bottomRows(6), Dcz = Kd.D.block(8, 6, 6, 6);
+  if (Kd.D.block(8, 0, 6, 6).cwiseAbs().maxCoeff() != 0.0 || Pd.D.bottomRows(6).cwiseAbs().maxCoeff() != 0.0)
+    throw std::invalid_argument("discrete_aris_loop: needs no feedthrough from acceleration to force");
+  const MatrixXd Bca = Kd.B.leftCols(6), Bcz = Kd.B.rightCols(6);
+  Lti g;
+  g.A = MatrixXd::Zero(n, n);
+  g.A.block(0, 0, np, np) = Pd.A + Bdw * Dcz * Cz;
+  g.A.block(0, np, np, nc) = Bdw * Cc;
+  g.A.block(np, 0, nc, np) = Bca * Ca + Bcz * Cz;
+  g.A.block(np, np, nc, nc) = Kd.A;
+  g.A.block(np, np + nc, nc, 6) = Bca * Daw;
+  g.A.block(np + nc, 0, 6, np) = Dcz * Cz;
+  g.A.block(np + nc, np, 6, nc) = Cc;
+  g.B = MatrixXd::Zero(n, 9);
+  g.B.topRows(np) = Bdd;
+  g.B.middleRows(np, nc) = Bca * Dad;
+  g.C = MatrixXd::Zero(12, n);
+  g.C.block(0, 0, 6, np) = Ca;
+  g.C.block(0, np + nc, 6, 6) = Daw;
+  g.C.block(6, 0, 6, np) = Cz;
+  g.D = MatrixXd::Zero(12, 9);
+  g.D.topRows(6) = Dad;
+  return g;
+}
+
+ArisClosedLoop build_closed_loop(const Mat6& M, const Mat6& K_umb, double zeta, const Vec3& rp,
+                                 const ArisGeometrySpec& gspec, const ArisControllerSpec& cspec) {
+  const ArisGeometry g = build_geometry(gspec);
+  const Mat6 K = K_umb + g.K_act;
+  return close_aris_loop(M, K_umb, K, modal_damping(M, K, zeta), rp, g, build_controller(g, cspec, M, K));
 }
 
 }  // namespace arisim::aris

@@ -2,6 +2,7 @@
 #include "arisim/aris/lti.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include <cmath>
 #include <stdexcept>
@@ -494,6 +495,28 @@ cplx asne(cplx w, double k) {
   return 2.0 / kPi * std::asin(w);
 }
 }  // namespace
+
+Lti c2d_zoh(const Lti& g, double T) {
+  if (!(T > 0.0)) throw std::invalid_argument("c2d_zoh: the sample period must be > 0");
+  g.check();
+  const int n = g.states(), m = g.inputs();
+  MatrixXd big = MatrixXd::Zero(n + m, n + m);
+  big.topLeftCorner(n, n) = g.A * T;
+  big.topRightCorner(n, m) = g.B * T;
+  const MatrixXd e = big.exp();
+  Lti d;
+  d.A = e.topLeftCorner(n, n);
+  d.B = e.topRightCorner(n, m);
+  d.C = g.C;
+  d.D = g.D;
+  return d;
+}
+
+Eigen::VectorXcd discrete_poles(const Lti& gd) {
+  if (gd.states() == 0) return Eigen::VectorXcd(0);
+  Eigen::EigenSolver<MatrixXd> es(balance(gd.A), false);
+  return es.eigenvalues();
+}
 
 TransferFunction elliptic_lowpass(int n, double fp_hz, double ripple_db, double stop_db) {
   if (n < 1 || !(fp_hz > 0) || !(ripple_db > 0) || !(stop_db > ripple_db))

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "arisim/error.hpp"
+#include "arisim/model/aris_stability.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/simulation.hpp"
 #include "arisim/sim/thesis_run.hpp"
@@ -28,6 +29,7 @@ struct RunArgs {
   double duration = -1.0;
   std::string model = "full";
   bool no_progress = false;
+  bool allow_unstable = false;
 };
 
 Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
@@ -44,11 +46,21 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
                  "model to run: full (nonlinear orbital multibody, default) or thesis (the thesis's linear Eq. 73)")
       ->check(CLI::IsMember({"full", "thesis"}));
   app.add_flag("--no-progress", a->no_progress, "no progress bar on stderr");
+  app.add_flag("--allow-unstable", a->allow_unstable,
+               "run even when the ARIS closed loop (rigid-rack linearisation) has an unstable pole");
   return [a]() {
     if (a->scenario.empty()) a->scenario = default_scenario();
     std::vector<std::string> sets = a->sets;
     if (a->duration >= 0) sets.push_back("duration=" + std::to_string(a->duration));
     Scenario sc = load_scenario(a->scenario, sets);
+    if (sc.aris && sc.aris->enabled) {
+      // refuse an unstable controller before spending the run on it
+      const LoopStability st = aris_loop_stability(sc);
+      if (!st.stable && !a->allow_unstable)
+        throw InputError(sc.source_file, 0, "aris",
+                         st.message + "; refusing to run (pass --allow-unstable to run anyway)");
+      if (!st.stable) std::fprintf(stderr, "arisim: warning: %s (running: --allow-unstable)\n", st.message.c_str());
+    }
     RunOptions opt;
     opt.output_path = a->output.empty() ? (sc.name.empty() ? "arisim_out" : sc.name) + ".h5" : a->output;
     opt.progress = !a->no_progress && isatty(STDERR_FILENO);
@@ -57,6 +69,9 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
     std::printf("wrote %s: %ld samples over %.3f s simulated, %ld steps, %.3f s wall (%.0fx real time)\n",
                 opt.output_path.c_str(), r.stats.samples, r.stats.t_end, r.stats.steps, r.wall_seconds,
                 r.stats.t_end / std::max(r.wall_seconds, 1e-9));
+    if (r.aris_saturated_samples >= 0)
+      std::printf("aris: %ld of %ld samples with an actuator at its force limit\n", r.aris_saturated_samples,
+                  r.stats.samples);
     return 0;
   };
 });

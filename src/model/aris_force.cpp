@@ -1,7 +1,9 @@
 #include "arisim/model/aris_force.hpp"
 
+#include <array>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 
 #include "arisim/elements/stiffness.hpp"
 #include "arisim/error.hpp"
@@ -10,6 +12,13 @@
 #include "arisim/orbit/terms.hpp"
 
 namespace arisim {
+
+aris::ArisControllerSpec aris_controller_spec(const ArisSpec& a) {
+  aris::ArisControllerSpec cs = a.controller;
+  cs.loop_gain = a.loop_gain;
+  cs.pk_omega = a.target_frequency;
+  return cs;
+}
 
 ArisSetup build_aris_setup(const Scenario& sc) {
   if (!sc.aris) throw InputError(sc.source_file, 0, "aris", "no aris section");
@@ -24,17 +33,39 @@ ArisSetup build_aris_setup(const Scenario& sc) {
   try {
     out.geometry = aris::build_geometry(gs);
   } catch (const InputError& e) {
-    throw InputError(sc.source_file, 0, "aris.failed_actuators", e.what());
+    throw InputError(sc.source_file, 0, "aris.failed_actuators", std::string("singular actuator geometry: ") + e.what());
   }
   out.M = rigid_body_mass_matrix(rack->mass, rack->inertia);
-  for (const auto& u : sc.umbilicals)
-    if (u.rack == a.rack) out.K_umb += transfer_to_origin(u.stiffness, u.point);
-  out.K = out.K_umb + out.geometry.K_act;
-  aris::ArisControllerSpec cs;
-  cs.loop_gain = a.loop_gain;
-  cs.pk_omega = a.target_frequency;
-  out.controller = aris::build_controller(out.geometry, cs, out.M, out.K);
+  for (const auto& u : sc.umbilicals) {
+    if (u.rack != a.rack) continue;
+    const Mat6 k_cm = transfer_to_origin(u.stiffness, u.point);
+    out.K_umb += k_cm;
+    out.C_umb += u.damping_ratio ? modal_damping(out.M, k_cm, *u.damping_ratio) : transfer_to_origin(u.damping, u.point);
+  }
+  out.K = out.K_umb;
+  if (a.passive_stiffness) out.K += out.geometry.K_act;
+  try {
+    out.controller = aris::build_controller(out.geometry, aris_controller_spec(a), out.M, out.K);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(sc.source_file, 0, "aris.controller", e.what());
+  }
+  out.force_limit = a.force_limit;
   return out;
+}
+
+double aris_gaussian(unsigned long seed, long k, int channel) {
+  auto mix = [](std::uint64_t x) {
+    x += 0x9E3779B97F4A7C15ull;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    return x ^ (x >> 31);
+  };
+  const std::uint64_t h = mix(mix(mix(static_cast<std::uint64_t>(seed)) ^ static_cast<std::uint64_t>(k)) ^
+                              static_cast<std::uint64_t>(channel + 1) * 0x632BE59BD9B4E019ull);
+  const std::uint64_t h2 = mix(h);
+  const double u1 = (static_cast<double>(h >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  const double u2 = (static_cast<double>(h2 >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
 
 ArisForceImpl::ArisForceImpl(const OrbitalModel* model, int rack_body, SimTK::SubsystemIndex forces,
@@ -44,15 +75,38 @@ ArisForceImpl::ArisForceImpl(const OrbitalModel* model, int rack_body, SimTK::Su
   reader_params_.name = "aris_pose";
   reader_params_.preload = PreloadMode::None;
   reader_ = std::make_unique<UmbilicalForceImpl>(station, X_SF, rack, SimTK::Transform(), &reader_params_);
-  const aris::Lti& ss = setup_.controller.ss;
-  Cu_ = ss.C.topRows(8);
-  Duz_ = ss.D.block(0, 6, 8, 6);
-  const double dua = ss.D.block(0, 0, 8, 6).cwiseAbs().maxCoeff();
-  if (dua != 0.0)
-    throw InputError(model->scenario().source_file, 0, "aris",
-                     "the controller has a direct feedthrough from acceleration to force (" + std::to_string(dua) +
-                         "): the force element needs a strictly proper acceleration path");
   const Scenario& sc = model->scenario();
+  const aris::Lti& ss = setup_.controller.ss_axes;
+  n_ = ss.states();
+  A_ = ss.A;
+  B_ = ss.B;
+  Cu_ = ss.C.topRows(8);
+  Du_ = ss.D.topRows(8);
+  const double duw = Du_.leftCols(8).cwiseAbs().maxCoeff();
+  if (duw != 0.0 && !(setup_.controller.spec.sample_rate > 0.0))
+    throw InputError(sc.source_file, 0, "aris.controller",
+                     "the controller has a direct feedthrough from acceleration to force (" + std::to_string(duw) +
+                         "): the continuous force element needs a strictly proper acceleration path "
+                         "(or give aris.controller.sample_rate)");
+  Twtom_ = setup_.geometry.Twtom;
+  Txtow_ = setup_.geometry.Txtow;
+  acc_ = sc.aris->accelerometers;
+  heads_ = acc_.location == "heads";
+  if (setup_.controller.spec.sample_rate > 0.0) {
+    sample_period_ = 1.0 / setup_.controller.spec.sample_rate;
+    const aris::Lti d = aris::c2d_zoh(ss, sample_period_);
+    Ad_ = d.A;
+    Bd_ = d.B;
+  }
+  if (acc_.noise_density > 0.0) {
+    const double rate = acc_.noise_rate > 0.0 ? acc_.noise_rate : discrete() ? 1.0 / sample_period_ : 1000.0;
+    if (discrete() && acc_.noise_rate > 0.0 && std::abs(acc_.noise_rate * sample_period_ - 1.0) > 1e-12)
+      throw InputError(sc.source_file, 0, "aris.sensors.accelerometers.noise_rate",
+                       "with a discrete controller the noise is sampled at its sample_rate; leave noise_rate out");
+    noise_period_ = 1.0 / rate;
+    // white noise of one-sided density nd held over 1/rate: variance nd^2 rate / 2
+    noise_sigma_ = acc_.noise_density * std::sqrt(rate / 2.0);
+  }
   f_terms_ = specific_force_terms(sc);
 }
 
@@ -73,18 +127,45 @@ Eigen::VectorXd ArisForceImpl::states(const SimTK::State& s) const {
 
 void ArisForceImpl::set_states(SimTK::State& s, const Eigen::VectorXd& xc) const {
   SimTK::Vector& z = s.updZ(sub_);
-  for (int i = 0; i < num_states(); ++i) z[z0_ + i] = xc[i];
+  const int n = static_cast<int>(std::min<Eigen::Index>(xc.size(), num_states()));
+  for (int i = 0; i < n; ++i) z[z0_ + i] = xc[i];
 }
 
 Vec6 ArisForceImpl::relative_pose(const SimTK::State& s) const { return reader_->read(s).x; }
 
-Eigen::Matrix<double, 8, 1> ArisForceImpl::actuator_forces(const SimTK::State& s) const {
-  return Cu_ * states(s) + Duz_ * relative_pose(s);
+Vec8 ArisForceImpl::actuator_commands(const SimTK::State& s) const {
+  const SimTK::Vector& z = s.getZ(sub_);
+  Vec8 u;
+  if (discrete()) {
+    for (int j = 0; j < 8; ++j) u[j] = z[z0_ + n_ + j];
+    return u;
+  }
+  Eigen::VectorXd xc(n_);
+  for (int i = 0; i < n_; ++i) xc[i] = z[z0_ + i];
+  return Cu_ * xc + Du_.rightCols(6) * relative_pose(s);
+}
+
+Vec8 ArisForceImpl::limit(const Vec8& u) const {
+  if (setup_.force_limit.empty()) return u;
+  Vec8 f = u;
+  for (int j = 0; j < 8; ++j) f[j] = std::max(-setup_.force_limit[j], std::min(setup_.force_limit[j], u[j]));
+  return f;
+}
+
+Vec8 ArisForceImpl::actuator_forces(const SimTK::State& s) const { return limit(actuator_commands(s)); }
+
+int ArisForceImpl::saturated_actuators(const SimTK::State& s) const {
+  if (setup_.force_limit.empty()) return 0;
+  const Vec8 u = actuator_commands(s);
+  int n = 0;
+  for (int j = 0; j < 8; ++j)
+    if (!setup_.geometry.spec.failed[j] && std::abs(u[j]) > setup_.force_limit[j]) ++n;
+  return n;
 }
 
 void ArisForceImpl::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bf,
                               SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
-  const Eigen::Matrix<double, 8, 1> u = actuator_forces(s);
+  const Vec8 u = actuator_forces(s);
   const SimTK::Rotation& R_GR = rack_.getBodyRotation(s);
   const aris::ArisGeometry& g = setup_.geometry;
   for (int j = 0; j < aris::kActuators; ++j) {
@@ -97,35 +178,88 @@ void ArisForceImpl::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spati
   }
 }
 
-Vec6 ArisForceImpl::raw_specific_force(const SimTK::State& s) const {
-  const CmAcceleration acc =
-      cm_acceleration(model_->bodies()[rack_body_].term, s, model_->orbit().at(s.getTime()), f_terms_);
-  Vec6 out;
-  out << acc.specific_force_B, acc.angular_acceleration_B;
-  return out;
+Vec8 ArisForceImpl::axis_readings(const SimTK::State& s) const {
+  const TermBody& b = model_->bodies()[rack_body_].term;
+  const FrameState fs = model_->orbit().at(s.getTime());
+  if (!heads_) {
+    const CmAcceleration acc = cm_acceleration(b, s, fs, f_terms_);
+    Vec6 a6;
+    a6 << acc.specific_force_B, acc.angular_acceleration_B;
+    return Twtom_ * (Txtow_ * a6);
+  }
+  const aris::ArisGeometrySpec& gs = setup_.geometry.spec;
+  std::array<Vec3, aris::kHeads> f;
+  for (int h = 0; h < aris::kHeads; ++h) f[h] = point_specific_force(b, gs.head[h], s, fs, f_terms_);
+  Vec8 w;
+  for (int i = 0; i < aris::kAxes; ++i) w[i] = gs.axis[i].dot(f[gs.axis_head[i]]);
+  return w;
+}
+
+Vec8 ArisForceImpl::sensed_axes(const SimTK::State& s, const Vec8& noise) const {
+  Vec8 r = axis_readings(s);
+  r.array() += acc_.bias;
+  r += noise;
+  if (acc_.quantization > 0.0)
+    for (int i = 0; i < 8; ++i) r[i] = acc_.quantization * std::round(r[i] / acc_.quantization);
+  return r - bias_;
+}
+
+Vec8 ArisForceImpl::noise(long k) const {
+  Vec8 n = Vec8::Zero();
+  if (noise_sigma_ > 0.0)
+    for (int i = 0; i < 8; ++i) n[i] = noise_sigma_ * aris_gaussian(static_cast<unsigned long>(acc_.seed), k, i);
+  return n;
 }
 
 void ArisForceImpl::realizeAcceleration(const SimTK::State& s) const {
-  const aris::Lti& ss = setup_.controller.ss;
-  Eigen::Matrix<double, 12, 1> in;
-  in << raw_specific_force(s) - bias_, relative_pose(s);
-  const Eigen::VectorXd xd = ss.A * states(s) + ss.B * in;
   SimTK::Vector& zd = s.updZDot(sub_);
-  for (int i = 0; i < num_states(); ++i) zd[z0_ + i] = xd[i];
+  if (discrete()) {
+    for (int i = 0; i < num_states(); ++i) zd[z0_ + i] = 0.0;
+    return;
+  }
+  const Eigen::VectorXd x = states(s);
+  Eigen::Matrix<double, 14, 1> in;
+  in << sensed_axes(s, sampled() ? Vec8(x.segment<8>(n_ + 8)) : Vec8::Zero()), relative_pose(s);
+  const Eigen::VectorXd xd = A_ * x.head(n_) + B_ * in;
+  for (int i = 0; i < n_; ++i) zd[z0_ + i] = xd[i];
+  for (int i = n_; i < num_states(); ++i) zd[z0_ + i] = 0.0;
+}
+
+std::vector<double> ArisForceImpl::sample_times(double t_end) const {
+  std::vector<double> t;
+  if (!sampled()) return t;
+  const double T = sample_period();
+  for (long k = 0; k * T < t_end - 1e-9 * T; ++k) t.push_back(k * T);
+  return t;
+}
+
+Eigen::VectorXd ArisForceImpl::sample_update(const SimTK::State& s) const {
+  Eigen::VectorXd z = states(s);
+  if (!sampled()) return z;
+  const long k = std::lround(s.getTime() / sample_period());
+  const Vec8 nk = noise(k);
+  z.segment<8>(n_ + 8) = nk;
+  if (discrete()) {
+    Eigen::Matrix<double, 14, 1> e;
+    e << sensed_axes(s, nk), relative_pose(s);
+    const Eigen::VectorXd xc = z.head(n_);
+    z.segment<8>(n_) = Cu_ * xc + Du_ * e;
+    z.head(n_) = Ad_ * xc + Bd_ * e;
+  }
+  return z;
 }
 
 std::vector<double> ArisForceImpl::state_atol(double accuracy) const {
-  const aris::Lti& ss = setup_.controller.ss;
-  const int n = num_states();
+  const int n = n_;
   Eigen::VectorXd gain = Eigen::VectorXd::Zero(n);
   for (double f : {0.01, 0.1, 1.0, 10.0, 100.0}) {
-    Eigen::MatrixXcd Mj = -ss.A.cast<std::complex<double>>();
+    Eigen::MatrixXcd Mj = -A_.cast<std::complex<double>>();
     Mj.diagonal().array() += std::complex<double>(0.0, 6.283185307179586 * f);
     // row block Cu (jwI - A)^-1: solve (jwI - A)^T X = Cu^T
     const Eigen::MatrixXcd X = Mj.transpose().partialPivLu().solve(Cu_.transpose().cast<std::complex<double>>());
     for (int i = 0; i < n; ++i) gain[i] = std::max(gain[i], X.row(i).norm());
   }
-  std::vector<double> atol(n);
+  std::vector<double> atol(num_states(), accuracy);
   for (int i = 0; i < n; ++i) atol[i] = accuracy * 1.0 / std::max(gain[i], 1e-300);
   return atol;
 }
@@ -163,12 +297,13 @@ void OrbitalModel::capture_aris_bias() {
   SimTK::State s = state0_;
   s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
   realize_acceleration(s);
-  aris_->set_bias(aris_->raw_specific_force(s));
+  aris_->set_bias(aris_->axis_readings(s));
   const std::vector<double>& x0 = sc_.aris->initial_states;
   if (!x0.empty()) {
-    if (static_cast<int>(x0.size()) != aris_->num_states())
+    if (static_cast<int>(x0.size()) != aris_->controller_states())
       throw InputError(sc_.source_file, 0, "aris.initial_states",
-                       "expected " + std::to_string(aris_->num_states()) + " values, got " + std::to_string(x0.size()));
+                       "expected " + std::to_string(aris_->controller_states()) + " values, got " +
+                           std::to_string(x0.size()));
     aris_->set_states(state0_, Eigen::Map<const Eigen::VectorXd>(x0.data(), static_cast<Eigen::Index>(x0.size())));
   }
 }

@@ -43,6 +43,16 @@ CmAcceleration cm_acceleration(const TermBody& b, const SimTK::State& s, const F
   return {R_GB.transpose() * f, R_GB.transpose() * alpha};
 }
 
+Vec3 point_specific_force(const TermBody& b, const Vec3& point_B, const SimTK::State& s, const FrameState& fs,
+                          const TermSwitches& on) {
+  const SimTK::Vec3 pt = to_simtk(point_B);
+  const Vec3 p = to_eigen(b.mobod.findStationLocationInGround(s, pt));
+  const Vec3 v = to_eigen(b.mobod.findStationVelocityInGround(s, pt));
+  const Vec3 a = to_eigen(b.mobod.findStationAccelerationInGround(s, pt));
+  const Mat3 R_GB = to_eigen(b.mobod.getBodyRotation(s).asMat33());
+  return R_GB.transpose() * (a - orbital_acceleration(p, v, fs, on));
+}
+
 void OrbitalForceImpl::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
   const FrameState fs = orbit_->at(s.getTime());

@@ -296,7 +296,7 @@ void points(Json& j, const std::vector<PointSpec>& v) {
   j.close(']');
 }
 
-void aris(Json& j, const ArisSpec& a) {
+void aris_section(Json& j, const ArisSpec& a) {
   j.open("aris", '{');
   j.boolean("enabled", a.enabled);
   j.string("rack", a.rack);
@@ -306,6 +306,48 @@ void aris(Json& j, const ArisSpec& a) {
   for (int k : a.failed_actuators) j.integer(nullptr, k);
   j.close(']');
   j.boolean("passive_stiffness", a.passive_stiffness);
+  const aris::ArisControllerSpec& c = a.controller;
+  j.open("controller", '{');
+  const std::pair<const char*, const aris::TransferFunction*> blocks[] = {
+      {"elliptic", &c.elliptic},   {"accel_filter", &c.accel_filter}, {"accel_comp", &c.accel_comp},
+      {"lag", &c.lag},             {"pos_analog", &c.pos_analog},     {"pos_filter", &c.pos_filter},
+      {"actuator", &c.actuator}};
+  for (const auto& b : blocks) {  // resolved polynomial form, highest power first
+    j.open(b.first, '{');
+    j.list("num", b.second->num());
+    j.list("den", b.second->den());
+    j.close('}');
+  }
+  j.open("pid", '{');
+  j.num("p", c.kp);
+  j.num("i", c.ki);
+  j.num("d", c.kd);
+  j.num("derivative_pole", c.deriv_pole);
+  j.close('}');
+  j.open("pk", '{');
+  j.string("mass", c.pk_mass);
+  j.open("zero", '[');
+  for (const auto& e : c.pk_zero) j.vec(nullptr, Eigen::Vector2d(e.first, e.second));
+  j.close(']');
+  j.close('}');
+  j.vec("cg", c.cg);
+  j.boolean("accel_loop", c.accel_loop);
+  j.boolean("position_loop", c.position_loop);
+  j.boolean("stiffness_compensation", c.stiffness_compensation);
+  j.num("sample_rate", c.sample_rate);
+  j.close('}');
+  j.list("force_limit", a.force_limit);
+  j.boolean("record_states", a.record_states);
+  j.open("sensors", '{');
+  j.open("accelerometers", '{');
+  j.string("location", a.accelerometers.location);
+  j.num("noise_density", a.accelerometers.noise_density);
+  j.num("bias", a.accelerometers.bias);
+  j.num("quantization", a.accelerometers.quantization);
+  j.integer("seed", a.accelerometers.seed);
+  j.num("noise_rate", a.accelerometers.noise_rate);
+  j.close('}');
+  j.close('}');
   j.close('}');
 }
 
@@ -332,7 +374,7 @@ std::string scenario_to_json(const Scenario& s) {
   forces(j, s.forces);
   j.close('}');
   points(j, s.points);
-  if (s.aris) aris(j, *s.aris);  // only when given (older outputs stay unchanged)
+  if (s.aris) aris_section(j, *s.aris);  // only when given (older outputs stay unchanged)
   j.string("source_text", s.source_text);
   j.close('}');
   return j.str();

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "arisim/aris/geometry.hpp"
 #include "arisim/error.hpp"
 #include "arisim/orbit/terms.hpp"
 #include "loader_parts.hpp"
@@ -352,8 +353,124 @@ PointSpec read_point(const Ctx& c, const Bodies& bodies, std::set<std::string>& 
   return p;
 }
 
+// "0.5 dB" or 0.5 -> 0.5 (a level in decibels).
+double read_db(const Ctx& c) {
+  if (c.node().IsScalar()) {
+    std::string t = c.node().Scalar();
+    const size_t n = t.size();
+    if (n > 2 && (t.compare(n - 2, 2, "dB") == 0 || t.compare(n - 2, 2, "db") == 0)) {
+      YAML::Node stripped(t.substr(0, n - 2));
+      return read_positive(Ctx(stripped, c.path(), &c.source(), c.line()), u::kDimensionless);
+    }
+  }
+  return read_positive(c, u::kDimensionless);
+}
+
+// Roots [rad/s]: each entry a real number or an [re, im] pair (im != 0 stands
+// for the conjugate pair re +- j im).
+std::vector<aris::cplx> read_roots(const Ctx& c) {
+  std::vector<aris::cplx> r;
+  for (const auto& e : read_seq(c)) {
+    if (e.node().IsSequence()) {
+      const std::vector<double> v = read_list(e, u::kAngularRate);
+      if (v.size() != 2) e.fail("a complex root is [re, im], got " + std::to_string(v.size()) + " numbers");
+      r.emplace_back(v[0], v[1]);
+      if (v[1] != 0.0) r.emplace_back(v[0], -v[1]);
+    } else {
+      r.emplace_back(read_scalar(e, u::kAngularRate), 0.0);
+    }
+  }
+  return r;
+}
+
+// One LTI block: {num, den} | {zeros, poles, gain} | {elliptic: {order, passband, ripple, stopband}}.
+aris::TransferFunction read_tf(const Ctx& c, const std::string& name) {
+  MapView m(c, {"num", "den", "zeros", "poles", "gain", "elliptic"});
+  const bool poly = m.has("num") || m.has("den"), zpk = m.has("zeros") || m.has("poles") || m.has("gain"),
+             ell = m.has("elliptic");
+  if (int(poly) + int(zpk) + int(ell) != 1)
+    c.fail("give one of {num, den}, {zeros, poles, gain} or {elliptic: {...}}");
+  try {
+    if (poly) {
+      const std::vector<double> num = read_list(m.require("num"), u::kDimensionless);
+      const std::vector<double> den = read_list(m.require("den"), u::kDimensionless);
+      if (num.empty()) m.require("num").fail("needs at least one coefficient");
+      if (den.empty()) m.require("den").fail("needs at least one coefficient");
+      return aris::TransferFunction(num, den, name);
+    }
+    if (zpk) {
+      std::vector<aris::cplx> z, p;
+      if (auto v = m.get("zeros")) z = read_roots(*v);
+      if (auto v = m.get("poles")) p = read_roots(*v);
+      const double k = read_scalar(m.require("gain"), u::kDimensionless);
+      if (k == 0.0) m.require("gain").fail("gain must not be zero");
+      return aris::TransferFunction::from_zpk(z, p, k, name);
+    }
+    MapView e(m.require("elliptic"), {"order", "passband", "ripple", "stopband"});
+    const int order = static_cast<int>(read_int(e.require("order"), 1, 16));
+    const double fp = read_positive(e.require("passband"), u::kFrequency);
+    const double rp = read_db(e.require("ripple"));
+    const double rs = read_db(e.require("stopband"));
+    if (!(rs > rp)) e.require("stopband").fail("stopband attenuation must exceed the passband ripple");
+    aris::TransferFunction t = aris::elliptic_lowpass(order, fp, rp, rs);
+    return aris::TransferFunction::from_zpk(t.zeros(), t.poles(), t.gain(), name);
+  } catch (const std::invalid_argument& e) {
+    c.fail(e.what());
+  }
+}
+
+void read_aris_controller(const Ctx& c, aris::ArisControllerSpec& s) {
+  MapView m(c, {"elliptic", "accel_filter", "accel_comp", "lag", "pos_analog", "pos_filter", "actuator", "pid", "pk",
+                "cg", "accel_loop", "position_loop", "stiffness_compensation", "sample_rate"});
+  const std::pair<const char*, aris::TransferFunction*> blocks[] = {
+      {"elliptic", &s.elliptic},     {"accel_filter", &s.accel_filter}, {"accel_comp", &s.accel_comp},
+      {"lag", &s.lag},               {"pos_analog", &s.pos_analog},     {"pos_filter", &s.pos_filter},
+      {"actuator", &s.actuator}};
+  for (const auto& b : blocks)
+    if (auto v = m.get(b.first)) *b.second = read_tf(*v, b.first);
+  if (auto v = m.get("pid")) {
+    MapView p(*v, {"p", "i", "d", "derivative_pole"});
+    if (auto x = p.get("p")) s.kp = read_scalar(*x, u::kDimensionless);
+    if (auto x = p.get("i")) s.ki = read_scalar(*x, u::kDimensionless);
+    if (auto x = p.get("d")) s.kd = read_scalar(*x, u::kDimensionless);
+    if (auto x = p.get("derivative_pole")) s.deriv_pole = read_positive(*x, u::kAngularRate);
+  }
+  if (auto v = m.get("pk")) {
+    MapView p(*v, {"mass", "zero"});
+    if (auto x = p.get("mass")) s.pk_mass = read_choice(*x, {"diagonal", "full"});
+    if (auto x = p.get("zero")) {
+      s.pk_zero.clear();
+      for (const auto& e : read_seq(*x)) {
+        const std::vector<Ctx> ij = read_seq(e);
+        if (ij.size() != 2) e.fail("an entry is [i, j] (0-based row and column, 0..5)");
+        s.pk_zero.emplace_back(static_cast<int>(read_int(ij[0], 0, 5)), static_cast<int>(read_int(ij[1], 0, 5)));
+      }
+    }
+  }
+  if (auto v = m.get("cg")) s.cg = read_vec3(*v, u::kLength);
+  if (auto v = m.get("accel_loop")) s.accel_loop = read_bool(*v);
+  if (auto v = m.get("position_loop")) s.position_loop = read_bool(*v);
+  if (auto v = m.get("stiffness_compensation")) s.stiffness_compensation = read_bool(*v);
+  if (auto v = m.get("sample_rate")) s.sample_rate = read_positive(*v, u::kFrequency);
+}
+
+void read_aris_sensors(const Ctx& c, ArisSpec::Accelerometers& a) {
+  MapView m(c, {"accelerometers"});
+  if (auto v = m.get("accelerometers")) {
+    MapView ac(*v, {"location", "noise_density", "bias", "quantization", "seed", "noise_rate"});
+    if (auto x = ac.get("location")) a.location = read_choice(*x, {"heads", "cm"});
+    // noise_density: an acceleration per sqrt(Hz), given as an acceleration ("1 ug", "1e-5 m/s^2")
+    if (auto x = ac.get("noise_density")) a.noise_density = read_nonnegative(*x, u::kAcceleration);
+    if (auto x = ac.get("bias")) a.bias = read_scalar(*x, u::kAcceleration);
+    if (auto x = ac.get("quantization")) a.quantization = read_nonnegative(*x, u::kAcceleration);
+    if (auto x = ac.get("seed")) a.seed = read_int(*x, 0, 4294967295L);
+    if (auto x = ac.get("noise_rate")) a.noise_rate = read_positive(*x, u::kFrequency);
+  }
+}
+
 ArisSpec read_aris(const Ctx& c, const Bodies& bodies) {
-  MapView m(c, {"enabled", "rack", "loop_gain", "target_frequency", "failed_actuators", "passive_stiffness"});
+  MapView m(c, {"enabled", "rack", "loop_gain", "target_frequency", "failed_actuators", "passive_stiffness",
+                "controller", "force_limit", "sensors", "record_states"});
   ArisSpec a;
   if (auto v = m.get("enabled")) a.enabled = read_bool(*v);
   const auto rc = m.get("rack");
@@ -365,17 +482,45 @@ ArisSpec read_aris(const Ctx& c, const Bodies& bodies) {
     if (rc) rc->fail(reason);
     c.fail_key("rack", reason);
   }
-  if (auto v = m.get("loop_gain")) a.loop_gain = read_positive(*v, u::kDimensionless);
+  // loop_gain may be any nonzero number: a negative one is a (deliberately) wrong sign,
+  // which the stability check before a run reports
+  if (auto v = m.get("loop_gain")) {
+    a.loop_gain = read_scalar(*v, u::kDimensionless);
+    if (a.loop_gain == 0.0) v->fail("must not be zero (switch the loop off with controller.accel_loop: false)");
+  }
   if (auto v = m.get("target_frequency")) a.target_frequency = read_positive(*v, u::kAngularRate);
   if (auto v = m.get("failed_actuators")) {
     std::set<long> seen;
+    aris::ArisGeometrySpec gs = aris::thesis_geometry_spec();
     for (const auto& e : read_seq(*v)) {
       const long k = read_int(e, 1, 8);
       if (!seen.insert(k).second) e.fail("actuator " + std::to_string(k) + " is listed twice");
       a.failed_actuators.push_back(static_cast<int>(k));
+      gs.failed[k - 1] = true;
+    }
+    try {
+      aris::build_geometry(gs);  // the remaining actuators must still span the 6 rack motions
+    } catch (const InputError& e) {
+      v->fail("singular actuator geometry: " + e.reason);
     }
   }
   if (auto v = m.get("passive_stiffness")) a.passive_stiffness = read_bool(*v);
+  if (auto v = m.get("controller")) read_aris_controller(*v, a.controller);
+  a.controller.loop_gain = a.loop_gain;
+  a.controller.pk_omega = a.target_frequency;
+  if (auto v = m.get("force_limit")) {
+    if (v->node().IsSequence()) {
+      a.force_limit = read_list(*v, u::kForce);
+      if (a.force_limit.size() != 8)
+        v->fail("give one limit for all actuators or a list of 8, got " + std::to_string(a.force_limit.size()));
+    } else {
+      a.force_limit.assign(8, read_positive(*v, u::kForce));
+    }
+    for (double f : a.force_limit)
+      if (!(f > 0.0)) v->fail("limits must be > 0");
+  }
+  if (auto v = m.get("sensors")) read_aris_sensors(*v, a.accelerometers);
+  if (auto v = m.get("record_states")) a.record_states = read_bool(*v);
   return a;
 }
 

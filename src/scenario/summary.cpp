@@ -1,6 +1,7 @@
 // scenario_summary: a few lines per section for humans, SI with the thesis's
 // English units alongside where they help, and derived numbers (orbit period,
 // disturber force amplitude m_p e W^2 and its frequency).
+#include <algorithm>
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
@@ -86,6 +87,28 @@ void motion_lines(std::ostream& os, const StationMotionSpec& m) {
        << " .. " << g(m.csv->t.back()) << " s\n";
 }
 
+void aris_lines(std::ostream& os, const ArisSpec& a) {
+  const aris::ArisControllerSpec& c = a.controller;
+  os << "  aris " << (a.enabled ? "on" : "off") << " on rack '" << a.rack << "': loop gain " << g(a.loop_gain)
+     << ", target " << g(a.target_frequency) << " rad/s, " << (c.sample_rate > 0 ? "discrete at " + g(c.sample_rate) + " Hz (ZOH)" : std::string("continuous"))
+     << ", passive stiffness " << (a.passive_stiffness ? "on" : "off");
+  if (!a.failed_actuators.empty()) {
+    os << ", failed actuators";
+    for (int k : a.failed_actuators) os << " " << k;
+  }
+  os << "\n    blocks: elliptic order " << c.elliptic.order() << ", accel filter order " << c.accel_filter.order()
+     << ", compensator order " << c.accel_comp.order() << ", lag order " << c.lag.order() << ", actuator order "
+     << c.actuator.order() << "; PID " << g(c.kp) << "/" << g(c.ki) << "/" << g(c.kd) << "; pk " << c.pk_mass
+     << " (" << c.pk_zero.size() << " zeroed); cg " << v3(c.cg) << " m; loops accel "
+     << (c.accel_loop ? "on" : "off") << ", position " << (c.position_loop ? "on" : "off") << ", stiffness comp "
+     << (c.stiffness_compensation ? "on" : "off") << "\n";
+  os << "    accelerometers at " << a.accelerometers.location << ", noise " << g(a.accelerometers.noise_density)
+     << " (m/s^2)/rtHz, bias " << g(a.accelerometers.bias) << " m/s^2, quantization "
+     << g(a.accelerometers.quantization) << " m/s^2; force limit "
+     << (a.force_limit.empty() ? std::string("none") : g(*std::max_element(a.force_limit.begin(), a.force_limit.end())) + " N (max)")
+     << "\n";
+}
+
 }  // namespace
 
 std::string scenario_summary(const Scenario& s) {
@@ -108,6 +131,7 @@ std::string scenario_summary(const Scenario& s) {
     os << "  force '" << f.name << "' on " << f.body << ": " << f.shape << ", amplitude " << g(f.amplitude)
        << (f.shape == "impulse" ? " N s" : " N") << " along " << v3(f.direction) << "\n";
   for (const auto& p : s.points) os << "  point '" << p.name << "' on " << p.body << " at " << v3(p.position) << " m\n";
+  if (s.aris) aris_lines(os, *s.aris);
   return os.str();
 }
 

@@ -1,5 +1,6 @@
 #include "arisim/sim/outputs.hpp"
 
+#include "arisim/model/aris_force.hpp"
 #include "arisim/model/convert.hpp"
 
 namespace arisim {
@@ -25,13 +26,7 @@ BodySample sample_body(const OrbitalModel& m, int body, const SimTK::State& s, c
 
 Vec3 point_specific_force(const OrbitalModel& m, int body, const Vec3& point_B, const SimTK::State& s,
                           const FrameState& fs, const TermSwitches& on) {
-  const TermBody& b = m.bodies()[body].term;
-  const SimTK::Vec3 pt = to_simtk(point_B);
-  const Vec3 p = to_eigen(b.mobod.findStationLocationInGround(s, pt));
-  const Vec3 v = to_eigen(b.mobod.findStationVelocityInGround(s, pt));
-  const Vec3 a = to_eigen(b.mobod.findStationAccelerationInGround(s, pt));
-  const Mat3 R_GB = to_eigen(b.mobod.getBodyRotation(s).asMat33());
-  return R_GB.transpose() * (a - orbital_acceleration(p, v, fs, on));
+  return point_specific_force(m.bodies()[body].term, point_B, s, fs, on);
 }
 
 OutputWriter::OutputWriter(const OrbitalModel& model, Recorder& rec)
@@ -67,6 +62,13 @@ OutputWriter::OutputWriter(const OrbitalModel& model, Recorder& rec)
     elements_.push_back(rec_.add_series("/elements/" + u.name + "/force_torque", 6, "N,N,N,N*m,N*m,N*m",
                                         "umbilical F (station side, rack equilibrium axes)",
                                         "wrench on the rack at the connection point [force; torque]"));
+  if (const ArisForceImpl* a = m_.aris()) {
+    aris_force_ = rec_.add_series("/aris/actuator_force", 8, "N", "along each pushrod (rdnorm_j, rack axes)",
+                                  "force each ARIS actuator pushes on the rack, after the force limit");
+    if (model.scenario().aris->record_states)
+      aris_states_ = rec_.add_series("/aris/controller_states", a->num_states(), "1", "",
+                                     "controller z states (xc, then held commands and noise when sampled)");
+  }
 }
 
 void OutputWriter::write(const SimTK::State& s) {
@@ -89,6 +91,16 @@ void OutputWriter::write(const SimTK::State& s) {
   for (size_t k = 0; k < elements_.size(); ++k) {
     const Vec6 w = m_.umbilicals()[k].impl->read(s).wrench;
     rec_.append(elements_[k], w.data());
+  }
+  if (aris_force_ >= 0) {
+    const ArisForceImpl* a = m_.aris();
+    const Vec8 u = a->actuator_forces(s);
+    rec_.append(aris_force_, u.data());
+    if (a->saturated_actuators(s) > 0) ++saturated_;
+    if (aris_states_ >= 0) {
+      const Eigen::VectorXd x = a->states(s);
+      rec_.append(aris_states_, x.data());
+    }
   }
 }
 

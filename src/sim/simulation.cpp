@@ -1,5 +1,6 @@
 #include "arisim/sim/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -106,11 +107,36 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
                      std::to_string(t) + " s");
   };
   const long n_out = static_cast<long>(std::floor(t_end / dt_out + 1e-9));
-  emit(0.0, y);
   // loads that jump (steps, impulses) split the run: the integrators stop at
   // each jump and restart after it, so that no step straddles one
   std::vector<double> stops = m_.load_breakpoints(t_end);
+  // a sampled ARIS controller (discrete, or with held sensor noise) updates its
+  // held z states at its sample instants: the integrators stop there too
+  const ArisForceImpl* aris = m_.aris();
+  const std::vector<double> samples = aris ? aris->sample_times(t_end) : std::vector<double>{};
+  size_t next_sample = 0;
+  auto sample_at = [&](double t, std::vector<double>& yv) {
+    if (next_sample >= samples.size() || std::abs(samples[next_sample] - t) > 1e-9 * std::max(1.0, t)) return;
+    ++next_sample;
+    load(t, yv.data());
+    const Eigen::VectorXd z = aris->sample_update(s);
+    const int z0 = aris->y_start(s);
+    for (Eigen::Index i = 0; i < z.size(); ++i) yv[z0 + i] = z[i];
+  };
+  if (!samples.empty()) {
+    if (spec.method == "rkm" || spec.method == "cpodes")
+      throw InputError(m_.scenario().source_file, 0, "integrator.method",
+                       "a sampled ARIS controller (aris.controller.sample_rate or accelerometer noise) needs dopri5 "
+                       "or a SUNDIALS method");
+    stops.insert(stops.end(), samples.begin() + 1, samples.end());
+    std::sort(stops.begin(), stops.end());
+    stops.erase(std::unique(stops.begin(), stops.end(),
+                            [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, a); }),
+                stops.end());
+    sample_at(0.0, y);
+  }
   stops.push_back(t_end);
+  emit(0.0, y);
   if (spec.method == "dopri5") {
     Dopri5 ode([&](double t, const std::vector<double>& yy, std::vector<double>& dy) {
       dy.resize(ny);
@@ -120,7 +146,9 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
     double lo = 0.0;
     for (double hi : stops) {
       m_.set_load_window(lo, hi);
-      ode.reset(lo, lo == 0.0 ? y : ode.y());
+      std::vector<double> y_lo = lo == 0.0 ? y : ode.y();
+      if (lo > 0.0) sample_at(lo, y_lo);
+      ode.reset(lo, y_lo);
       ode.set_limit(hi);
       while (ode.t() < hi) {
         check_signal(ode.t());
@@ -196,7 +224,10 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
   std::vector<double> ycur = y;
   for (double hi : stops) {
     m_.set_load_window(lo, hi);
-    if (lo > 0.0) ode.reinit(lo, ycur.data());
+    if (lo > 0.0) {
+      sample_at(lo, ycur);
+      ode.reinit(lo, ycur.data());
+    }
     try {
       for (; k <= n_out && k * dt_out <= hi + 1e-12; ++k) {
         check_signal(ode.time());
@@ -260,6 +291,11 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
   res.status = "complete: " + std::to_string(res.stats.samples) + " samples, " + std::to_string(res.stats.steps) +
                " steps";
   rec.set_attribute("/", "integrator_steps", static_cast<double>(res.stats.steps));
+  if (sc.aris && sc.aris->enabled) {
+    res.aris_saturated_samples = out.aris_saturated_samples();
+    rec.set_attribute("/aris", "saturated_samples", static_cast<double>(res.aris_saturated_samples));
+    rec.set_attribute("/aris", "sample_rate", sc.aris->controller.sample_rate);
+  }
   rec.finish(true, res.status);
   return res;
 }

@@ -167,6 +167,17 @@ case("csv_one_sample.yaml", "CSV with a single sample", add(CSV_YAML.format(f="o
 case("csv_wrong_unit.yaml", "CSV unit that is not an acceleration", add(CSV_YAML.format(f="nan.csv").replace("unit: ug", "unit: ft")), "disturbances.station.csv.unit", "expected acceleration", marker="unit: ft")
 case("csv_two_columns.yaml", "csv.columns with two names", add(CSV_YAML.format(f="nan.csv").replace("[ax, ay, az]", "[ax, ay]")), "disturbances.station.csv.columns", "expected 3 column names", marker="columns: [ax, ay]")
 
+# --- ARIS (aris: section)
+ARIS = "aris:\n  enabled: true\n  rack: rack\n"
+case("aris_improper_tf.yaml", "ARIS block with deg(num) > deg(den)", add(ARIS + "  controller:\n    lag: {num: [1, 0, 0], den: [1, 1]}\n"), "aris.controller.lag", "improper", marker="lag: {num")
+case("aris_singular_geometry.yaml", "three actuators failed: Tutox has rank < 6", add(ARIS + "  failed_actuators: [1, 2, 3]\n"), "aris.failed_actuators", "singular actuator geometry", marker="failed_actuators")
+case("aris_unknown_block.yaml", "unknown controller block 'elliptc'", add(ARIS + "  controller:\n    elliptc: {num: [1], den: [1, 1]}\n"), "aris.controller.elliptc", "did you mean 'elliptic'?", marker="elliptc")
+case("aris_zpk_without_gain.yaml", "zeros/poles block without its gain", add(ARIS + "  controller:\n    accel_comp:\n      zeros: [-0.1]\n      poles: [-0.04, -0.5]\n"), "aris.controller.accel_comp.gain", "missing required key 'gain'", marker="accel_comp:")
+case("aris_two_block_forms.yaml", "block given both as num/den and as zeros/poles", add(ARIS + "  controller:\n    pos_filter: {num: [1], den: [1, 1], poles: [-1], gain: 1}\n"), "aris.controller.pos_filter", "give one of", marker="pos_filter:")
+case("aris_elliptic_stopband.yaml", "elliptic stopband attenuation below its ripple", add(ARIS + "  controller:\n    elliptic:\n      elliptic: {order: 8, passband: 25 Hz, ripple: 3 dB, stopband: 2 dB}\n"), "aris.controller.elliptic.elliptic.stopband", "must exceed the passband ripple", marker="      elliptic: {order")
+case("aris_force_limit_count.yaml", "force_limit list of 2 (needs 1 or 8)", add(ARIS + "  force_limit: [1 N, 2 N]\n"), "aris.force_limit", "list of 8", marker="force_limit")
+case("aris_bad_location.yaml", "accelerometer location not heads|cm", add(ARIS + "  sensors:\n    accelerometers: {location: head}\n"), "aris.sensors.accelerometers.location", "not one of: heads, cm", marker="accelerometers:")
+
 with open(out + "/README.md", "w") as f:
     f.write("""# Bad scenario inputs
 

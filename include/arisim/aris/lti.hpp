@@ -113,6 +113,14 @@ Eigen::MatrixXd balance(Eigen::MatrixXd a);
 // Submatrix of a block: the given inputs and outputs (all states kept).
 Lti select(const Lti& g, const std::vector<int>& inputs, const std::vector<int>& outputs);
 
+// Zero-order-hold discretisation at period T > 0: x[k+1] = Ad x[k] + Bd u[k],
+// y[k] = C x[k] + D u[k], with [Ad, Bd; 0, I] = exp([A, B; 0, 0] T) (exact
+// when u is held constant over each period).  Returns {Ad, Bd, C, D} in an Lti.
+Lti c2d_zoh(const Lti& g, double T);
+
+// Poles of a discrete block (eig of Ad, balanced).
+Eigen::VectorXcd discrete_poles(const Lti& gd);
+
 // Elliptic (Cauer) low-pass of order n: passband edge fp_hz (|H| = 10^(-ripple/20)
 // at fp), equiripple passband ripple_db, stopband attenuation >= stop_db.  The DC
 // gain is 1 for odd n and 10^(-ripple/20) for even n (standard convention).  A

@@ -3,14 +3,19 @@
 // owns its continuous states (Simbody z, allocated in the force subsystem).
 //
 //   controller states xc (z of the force subsystem), inputs
-//     a6   = rack CM specific force [m/s^2; rad/s^2] in rack axes, minus its
-//            value at the equilibrium (the quasi-steady part: the preload
-//            carries it and the controller starts at zero; the ARIS's
-//            accelerometer DC input is not modelled, as in the linear loop)
-//     zrel = rack pose relative to the station at the CM [m; rad]
+//     w8   = specific force along the 8 sensing axes (at the heads, or from
+//            the CM via Txtow), plus the sensor errors, minus its value at the
+//            equilibrium (the quasi-steady part: the preload carries it and
+//            the controller starts at zero; the ARIS's accelerometer DC input
+//            is not modelled, as in the linear loop)
+//     zrel = rack pose relative to the station at the CM [m; rad] (the 8
+//            pushrod position sensors are Txtop zrel inside the controller)
 //            (F = the rack's equilibrium frame on the station, UmbilicalForceImpl::read)
-//   actuator forces u = C_u xc + D_uz zrel          (D_ua = 0: checked)
-//   xc'             = A xc + B [a6; zrel]
+//   actuator commands u = C_u xc + D_uz zrel        (D_uw = 0: checked)
+//   xc'               = A xc + B [w8; zrel]
+//   forces            = clamp(u, -force_limit, force_limit)
+// Discrete mode (sample_rate): xc and the held command u change only at the
+// sample instants (sample_update, called by the Simulator, which stops there).
 // The forces are evaluated in calcForce (Dynamics stage) from states only, and
 // xc' in realizeAcceleration, where the rack's accelerations are known: no
 // algebraic loop.  Actuator j pushes with u_j along rdnorm_j at ract_j (rack
@@ -37,11 +42,24 @@ struct ArisSetup {
   aris::ArisController controller;
   Mat6 M = Mat6::Zero();      // rack mass matrix at the CM
   Mat6 K_umb = Mat6::Zero();  // the rack's umbilicals at the CM
-  Mat6 K = Mat6::Zero();      // K_umb + K_act (the controller's plant stiffness)
+  Mat6 K = Mat6::Zero();      // K_umb + K_act (K_act when passive_stiffness) : the controller's plant stiffness
+  Mat6 C_umb = Mat6::Zero();  // the umbilicals' damping at the CM, as the full model has it (none on K_act)
+  std::vector<double> force_limit;  // per actuator [N], empty = none
 };
+
+// The controller spec of a scenario's aris: section (its loop_gain and
+// target_frequency, the rest from aris.controller).
+aris::ArisControllerSpec aris_controller_spec(const ArisSpec& a);
 
 // Geometry and controller of a scenario's aris: section (M, K from its rack and umbilicals).
 ArisSetup build_aris_setup(const Scenario& sc);
+
+using Vec8 = Eigen::Matrix<double, 8, 1>;
+
+// Deterministic N(0, 1) value for (seed, sample k, channel i): a counter-based
+// generator (splitmix64 + Box-Muller), so a noise sequence depends on the
+// sample index only, never on how the integrator stepped.
+double aris_gaussian(unsigned long seed, long k, int channel);
 
 class ArisForceImpl : public SimTK::Force::Custom::Implementation {
  public:
@@ -54,22 +72,45 @@ class ArisForceImpl : public SimTK::Force::Custom::Implementation {
   void realizeTopology(SimTK::State& s) const override;
   void realizeAcceleration(const SimTK::State& s) const override;
 
-  int num_states() const { return static_cast<int>(setup_.controller.ss.A.rows()); }
-  // Index of the first controller state in the system's Y = [q; u; z].
+  // z layout: [xc (controller_states()); (sampled only) held commands u (8); held noise (8)]
+  int num_states() const { return n_ + (sampled() ? 16 : 0); }
+  int controller_states() const { return n_; }
+  // Discrete controller (aris.controller.sample_rate > 0).
+  bool discrete() const { return sample_period_ > 0.0; }
+  // Anything updated at sample instants (a discrete controller, or accelerometer noise).
+  bool sampled() const { return discrete() || noise_sigma_ > 0.0; }
+  double sample_period() const { return discrete() ? sample_period_ : noise_period_; }
+  // Index of the first z state in the system's Y = [q; u; z].
   int y_start(const SimTK::State& s) const;
-  Eigen::VectorXd states(const SimTK::State& s) const;
-  void set_states(SimTK::State& s, const Eigen::VectorXd& xc) const;
-  Eigen::Matrix<double, 8, 1> actuator_forces(const SimTK::State& s) const;
-  Vec6 relative_pose(const SimTK::State& s) const;        // zrel
-  Vec6 raw_specific_force(const SimTK::State& s) const;   // a6 before the bias (needs Acceleration)
-  void set_bias(const Vec6& b) { bias_ = b; }
-  const Vec6& bias() const { return bias_; }
+  Eigen::VectorXd states(const SimTK::State& s) const;                 // all num_states()
+  void set_states(SimTK::State& s, const Eigen::VectorXd& xc) const;   // xc: controller_states() or all
+  Vec8 actuator_commands(const SimTK::State& s) const;  // before the force limit
+  Vec8 actuator_forces(const SimTK::State& s) const;    // what the actuators push (limited)
+  int saturated_actuators(const SimTK::State& s) const; // commands beyond their limit
+  Vec6 relative_pose(const SimTK::State& s) const;      // zrel
+  // True specific force along the 8 sensing axes (no sensor errors), at the
+  // heads or via Txtow from the CM (aris.sensors.accelerometers.location).
+  // Needs Acceleration.
+  Vec8 axis_readings(const SimTK::State& s) const;
+  // What the controller reads: quantize(axis_readings + bias + noise) - equilibrium readings.
+  Vec8 sensed_axes(const SimTK::State& s, const Vec8& noise) const;
+  void set_bias(const Vec8& b) { bias_ = b; }
+  const Vec8& bias() const { return bias_; }
+  // Sample instants in [0, t_end) (empty unless sampled()).
+  std::vector<double> sample_times(double t_end) const;
+  // The z values after the sample at s.getTime() (s realized through
+  // Acceleration with the values before it): noise latched, and in discrete
+  // mode u = C xc + D e, xc <- Ad xc + Bd e with e the sensed inputs.
+  Eigen::VectorXd sample_update(const SimTK::State& s) const;
   // Absolute tolerances of the states: accuracy * 1 N / g_i, g_i the largest
-  // actuator-force gain |C_u (jwI - A)^-1 e_i| [N per unit of state i] over 0.01-100 Hz.
+  // actuator-force gain |C_u (jwI - A)^-1 e_i| [N per unit of state i] over
+  // 0.01-100 Hz (held values: accuracy; they are not integrated).
   std::vector<double> state_atol(double accuracy) const;
   const ArisSetup& setup() const { return setup_; }
 
  private:
+  Vec8 noise(long k) const;
+  Vec8 limit(const Vec8& u) const;
   const OrbitalModel* model_;
   int rack_body_;
   SimTK::SubsystemIndex sub_;
@@ -77,9 +118,16 @@ class ArisForceImpl : public SimTK::Force::Custom::Implementation {
   ArisSetup setup_;
   UmbilicalParams reader_params_;              // K = 0: pose reading only
   std::unique_ptr<UmbilicalForceImpl> reader_;
-  Eigen::MatrixXd Cu_, Duz_;                   // u = Cu xc + Duz zrel
+  int n_ = 0;                                  // controller states
+  Eigen::MatrixXd A_, B_, Cu_, Du_;            // ss_axes, inputs [w8; zrel], outputs u8
+  Eigen::MatrixXd Ad_, Bd_;                    // its ZOH discretisation (discrete mode)
+  Eigen::Matrix<double, 8, 9> Twtom_;
+  Eigen::Matrix<double, 9, 6> Txtow_;
+  bool heads_ = false;
+  double sample_period_ = 0.0, noise_period_ = 0.0, noise_sigma_ = 0.0;
+  ArisSpec::Accelerometers acc_;
   TermSwitches f_terms_;
-  Vec6 bias_ = Vec6::Zero();
+  Vec8 bias_ = Vec8::Zero();
   mutable SimTK::ZIndex z0_;
 };
 

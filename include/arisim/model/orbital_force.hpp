@@ -45,6 +45,12 @@ struct CmAcceleration {
 CmAcceleration cm_acceleration(const TermBody& b, const SimTK::State& s, const FrameState& fs,
                                const TermSwitches& on);
 
+// What an accelerometer at a point of a body reads (the point in body axes
+// from the body origin; result in body axes), from a state realized through
+// Acceleration:  f_P = R_GB^T (a_P,rel - orbital_acceleration(p_P, v_P)).
+Vec3 point_specific_force(const TermBody& b, const Vec3& point_B, const SimTK::State& s, const FrameState& fs,
+                          const TermSwitches& on);
+
 class OrbitalForceImpl : public SimTK::Force::Custom::Implementation {
  public:
   OrbitalForceImpl(const ReferenceOrbit* orbit, const TermSwitches* terms, std::vector<TermBody> bodies)

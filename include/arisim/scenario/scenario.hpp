@@ -17,6 +17,8 @@
 
 #include <Eigen/Dense>
 
+#include "arisim/aris/controller_spec.hpp"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -205,6 +207,24 @@ struct ArisSpec {
   double target_frequency = 1.4;         // aris.target_frequency [rad/s]: stiffness-compensation target (pk_omega)
   std::vector<int> failed_actuators;     // aris.failed_actuators: 1-based actuator numbers (1..8)
   bool passive_stiffness = true;         // aris.passive_stiffness: the actuators' flex-joint stiffness K_act at the CM
+  // aris.controller.*: every block (TFs, PID, pk, cg, loop switches, sample_rate);
+  // defaults = the thesis readings.  loop_gain and pk_omega are taken from
+  // aris.loop_gain / aris.target_frequency above (the copies here are ignored).
+  aris::ArisControllerSpec controller;
+  // aris.force_limit [N]: symmetric per-actuator limit on the commanded force
+  // (a scalar for all 8, or a list of 8); empty = no limit.
+  std::vector<double> force_limit;
+  bool record_states = false;            // aris.record_states: write /aris/controller_states
+  // aris.sensors.accelerometers: where the 8 sensing axes read and their errors.
+  struct Accelerometers {
+    std::string location = "cm";     // heads: specific force at each head point; cm: the CM's, via Txtow
+    double noise_density = 0.0;      // noise_density [(m/s^2)/sqrt(Hz)], white, per axis
+    double bias = 0.0;               // bias [m/s^2], added to every axis
+    double quantization = 0.0;       // quantization [m/s^2 per count]; 0 = none
+    long seed = 1;                   // seed of the noise sequence
+    double noise_rate = 0.0;         // noise_rate [Hz]: rate of the piecewise-constant noise (0: the
+                                     // controller's sample_rate, else 1 kHz)
+  } accelerometers;
   // Not a YAML key: the controller's states at t = 0, set by programs (a
   // steady-state start of a sine dwell); empty = zeros.  Applied after the
   // equilibrium solve (which always sees zero controller states).

@@ -38,6 +38,9 @@ class OutputWriter {
  public:
   OutputWriter(const OrbitalModel& model, Recorder& rec);
   void write(const SimTK::State& s);
+  // Recorded samples in which at least one ARIS actuator command exceeded its
+  // force limit (-1 without an ARIS controller).
+  long aris_saturated_samples() const { return aris_force_ < 0 ? -1 : saturated_; }
 
  private:
   const OrbitalModel& m_;
@@ -54,6 +57,8 @@ class OutputWriter {
   };
   std::vector<PointIds> points_;
   std::vector<int> elements_;
+  int aris_force_ = -1, aris_states_ = -1;  // /aris/actuator_force, /aris/controller_states
+  long saturated_ = 0;
 };
 
 }  // namespace arisim

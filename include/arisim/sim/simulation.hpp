@@ -49,6 +49,7 @@ struct RunResult {
   double wall_seconds = 0.0;
   bool complete = false;
   std::string status;
+  long aris_saturated_samples = -1;  // recorded samples with an ARIS actuator at its limit (-1: no ARIS)
 };
 
 // What the HDF5 root says about a run: version, commit, the scenario as given
