@@ -69,7 +69,7 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
     std::printf("wrote %s: %ld samples over %.3f s simulated, %ld steps, %.3f s wall (%.0fx real time)\n",
                 opt.output_path.c_str(), r.stats.samples, r.stats.t_end, r.stats.steps, r.wall_seconds,
                 r.stats.t_end / std::max(r.wall_seconds, 1e-9));
-    if (r.aris_saturated_samples >= 0)
+    if (r.aris_saturated_samples >= 0 && !sc.aris->force_limit.empty())
       std::printf("aris: %ld of %ld samples with an actuator at its force limit\n", r.aris_saturated_samples,
                   r.stats.samples);
     return 0;

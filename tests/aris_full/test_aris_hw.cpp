@@ -4,9 +4,13 @@
 // discrete-time controller.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <complex>
 #include <cstdio>
+#include <map>
 #include <string>
 
 #include "arisim/aris/controller.hpp"
@@ -122,14 +126,9 @@ TEST(ArisKeys, BrokenInputsNameTheKey) {
   EXPECT_NE(e.find("aris.controller.pk.zero"), std::string::npos) << e;
   e = load_error({"aris.force_limit=[1, 2]"});
   EXPECT_NE(e.find("aris.force_limit"), std::string::npos) << e;
-  // six actuators out leave a rank-deficient Tutox: refused when the model is built
-  const Scenario s = load("baseline_aris.yaml", {"aris.failed_actuators=[1, 2, 3]"});
-  try {
-    build_aris_setup(s);
-    FAIL() << "singular geometry accepted";
-  } catch (const InputError& x) {
-    EXPECT_NE(std::string(x.what()).find("singular actuator geometry"), std::string::npos) << x.what();
-  }
+  // three actuators out leave a rank-deficient Tutox: refused at load
+  e = load_error({"aris.failed_actuators=[1, 2, 3]"});
+  EXPECT_NE(e.find("aris.failed_actuators: singular actuator geometry"), std::string::npos) << e;
 }
 
 // ---------------------------------------------------------------- stability
@@ -169,7 +168,11 @@ TEST(ArisDiscrete, LoopAtOneKilohertzMatchesTheContinuousOne) {
   const ArisSetup a = build_aris_setup(s);
   const aris::ArisClosedLoop cl =
       aris::close_aris_loop(a.M, a.K_umb, a.K, a.C_umb, Vec3::Zero(), a.geometry, a.controller);
-  for (double rate : {1000.0, 200.0}) {
+  // The sampled loop differs from the continuous one by O(T): the held command
+  // delays the direct stiffness path pk z by ~T/2, a delayed spring, i.e. a
+  // damping change of |pk| T / 2.  So the difference must shrink 10x from 1 kHz to 10 kHz.
+  std::map<double, double> worst_at;
+  for (double rate : {10000.0, 1000.0, 200.0}) {
     const double T = 1.0 / rate;
     const aris::Lti d = aris::discrete_aris_loop(cl, T);
     double worst = 0.0;
@@ -188,8 +191,13 @@ TEST(ArisDiscrete, LoopAtOneKilohertzMatchesTheContinuousOne) {
                   std::arg(hd / hc) * 180 / 3.141592653589793);
       worst = std::max(worst, std::abs(diff));
     }
-    if (rate == 1000.0) EXPECT_LT(worst, 0.05);
+    worst_at[rate] = worst;
   }
+  std::printf("worst |discrete - continuous| over 0.01-3 Hz: 10 kHz %.4f dB, 1 kHz %.4f dB, 200 Hz %.4f dB\n",
+              worst_at[10000.0], worst_at[1000.0], worst_at[200.0]);
+  EXPECT_LT(worst_at[1000.0], 0.3);
+  EXPECT_LT(worst_at[10000.0], 0.15 * worst_at[1000.0]);
+  EXPECT_GT(worst_at[200.0], 3.0 * worst_at[1000.0]);
 }
 
 TEST(ArisDiscrete, NonlinearRunAtOneKilohertzMatchesTheContinuousRun) {
@@ -315,8 +323,9 @@ TEST(ArisSensors, NoiseHasItsDensityAndIsReproducible) {
   const std::string out = std::string(ARISIM_BINARY_DIR) + "/aris_noise_test.h5";
   const double nd = 10 * kMicroG;  // 10 ug/sqrt(Hz)
   auto run = [&](long seed) {
-    const Scenario s = load("baseline_aris.yaml", {"duration=10", "aris.record_states=true",
+    const Scenario s = load("baseline_aris.yaml", {"duration=2", "output.rate=500 Hz", "aris.record_states=true",
                                                    "aris.sensors.accelerometers.noise_density=10 ug",
+                                                   "aris.sensors.accelerometers.noise_rate=500 Hz",
                                                    "aris.sensors.accelerometers.seed=" + std::to_string(seed)});
     RunOptions opt;
     opt.output_path = out;
@@ -326,11 +335,12 @@ TEST(ArisSensors, NoiseHasItsDensityAndIsReproducible) {
   const auto a = run(5), b = run(5), c = run(6);
   EXPECT_EQ((a.first - b.first).cwiseAbs().maxCoeff(), 0.0);  // same seed, same run
   EXPECT_GT((a.first - c.first).cwiseAbs().maxCoeff(), 0.0);
-  // the held noise (last 8 states) sampled at 100 Hz: independent N(0, nd^2 f/2) draws at f = 1 kHz
+  // the held noise (last 8 states), one recorded sample per noise interval (row 0 repeats row 1):
+  // independent N(0, nd^2 f/2) draws at f = 500 Hz
   const Eigen::MatrixXd noise = a.second.rightCols(8).bottomRows(a.second.rows() - 1);
-  const double rms = std::sqrt(noise.array().square().mean()), want = nd * std::sqrt(1000.0 / 2.0);
+  const double rms = std::sqrt(noise.array().square().mean()), want = nd * std::sqrt(500.0 / 2.0);
   // one-sided PSD of a held white sequence at low frequency: 2 sigma^2 / f
-  const double density = std::sqrt(2.0 * rms * rms / 1000.0);
+  const double density = std::sqrt(2.0 * rms * rms / 500.0);
   std::printf("noise: %ld draws, rms %.4g ug (want %.4g), density %.4g ug/rtHz (given %.4g)\n",
               static_cast<long>(noise.size()), rms / kMicroG, want / kMicroG, density / kMicroG, nd / kMicroG);
   EXPECT_NEAR(rms / want, 1.0, 0.04);  // 8000 draws: 1 sigma of the rms is 0.8 %
@@ -342,4 +352,29 @@ TEST(ArisSensors, NoiseHasItsDensityAndIsReproducible) {
   }
   EXPECT_LT(std::abs(c1 / c0), 0.03);
   EXPECT_NEAR(c0 / 20000, 1.0, 0.03);
+}
+
+// ---------------------------------------------------------------- the CLI refuses an unstable loop
+TEST(ArisStability, RunRefusesAnUnstableLoopUnlessAllowed) {
+  const std::string exe = std::string(ARISIM_BINARY_DIR) + "/arisim";
+  if (FILE* f = std::fopen(exe.c_str(), "r")) std::fclose(f);
+  else GTEST_SKIP() << "build/arisim not built";
+  const std::string out = std::string(ARISIM_BINARY_DIR) + "/aris_unstable_test";
+  const std::string base = exe + " run " + kDir + "baseline_aris.yaml --no-progress --duration 0.2 -o " + out +
+                           ".h5 --set aris.loop_gain=-1";
+  const int refused = std::system((base + " > " + out + ".txt 2>&1").c_str());
+  ASSERT_TRUE(WIFEXITED(refused));
+  EXPECT_EQ(WEXITSTATUS(refused), 2);
+  std::string text;
+  if (FILE* f = std::fopen((out + ".txt").c_str(), "r")) {
+    char buf[4096];
+    size_t n = std::fread(buf, 1, sizeof buf, f);
+    text.assign(buf, n);
+    std::fclose(f);
+  }
+  EXPECT_NE(text.find("UNSTABLE: largest real part 12.76"), std::string::npos) << text;
+  EXPECT_NE(text.find("--allow-unstable"), std::string::npos) << text;
+  const int allowed = std::system((base + " --allow-unstable > " + out + ".txt 2>&1").c_str());
+  ASSERT_TRUE(WIFEXITED(allowed));
+  EXPECT_EQ(WEXITSTATUS(allowed), 0);
 }

@@ -176,7 +176,7 @@ case("aris_zpk_without_gain.yaml", "zeros/poles block without its gain", add(ARI
 case("aris_two_block_forms.yaml", "block given both as num/den and as zeros/poles", add(ARIS + "  controller:\n    pos_filter: {num: [1], den: [1, 1], poles: [-1], gain: 1}\n"), "aris.controller.pos_filter", "give one of", marker="pos_filter:")
 case("aris_elliptic_stopband.yaml", "elliptic stopband attenuation below its ripple", add(ARIS + "  controller:\n    elliptic:\n      elliptic: {order: 8, passband: 25 Hz, ripple: 3 dB, stopband: 2 dB}\n"), "aris.controller.elliptic.elliptic.stopband", "must exceed the passband ripple", marker="      elliptic: {order")
 case("aris_force_limit_count.yaml", "force_limit list of 2 (needs 1 or 8)", add(ARIS + "  force_limit: [1 N, 2 N]\n"), "aris.force_limit", "list of 8", marker="force_limit")
-case("aris_bad_location.yaml", "accelerometer location not heads|cm", add(ARIS + "  sensors:\n    accelerometers: {location: head}\n"), "aris.sensors.accelerometers.location", "not one of: heads, cm", marker="accelerometers:")
+case("aris_bad_location.yaml", "accelerometer location neither heads nor cm", add(ARIS + "  sensors:\n    accelerometers: {location: head}\n"), "aris.sensors.accelerometers.location", "not one of: heads, cm", marker="accelerometers:")
 
 with open(out + "/README.md", "w") as f:
     f.write("""# Bad scenario inputs
