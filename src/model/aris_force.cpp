@@ -146,9 +146,12 @@ Vec8 ArisForceImpl::actuator_commands(const SimTK::State& s) const {
 }
 
 Vec8 ArisForceImpl::limit(const Vec8& u) const {
-  if (setup_.force_limit.empty()) return u;
   Vec8 f = u;
-  for (int j = 0; j < 8; ++j) f[j] = std::max(-setup_.force_limit[j], std::min(setup_.force_limit[j], u[j]));
+  for (int j = 0; j < 8; ++j) {
+    if (setup_.geometry.spec.failed[j]) f[j] = 0.0;  // a failed actuator pushes nothing
+    else if (!setup_.force_limit.empty())
+      f[j] = std::max(-setup_.force_limit[j], std::min(setup_.force_limit[j], u[j]));
+  }
   return f;
 }
 

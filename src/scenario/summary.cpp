@@ -89,7 +89,7 @@ void motion_lines(std::ostream& os, const StationMotionSpec& m) {
 
 void aris_lines(std::ostream& os, const ArisSpec& a) {
   const aris::ArisControllerSpec& c = a.controller;
-  os << "  aris " << (a.enabled ? "on" : "off") << " on rack '" << a.rack << "': loop gain " << g(a.loop_gain)
+  os << "  aris " << (a.enabled ? "enabled" : "disabled") << ", rack '" << a.rack << "': loop gain " << g(a.loop_gain)
      << ", target " << g(a.target_frequency) << " rad/s, " << (c.sample_rate > 0 ? "discrete at " + g(c.sample_rate) + " Hz (ZOH)" : std::string("continuous"))
      << ", passive stiffness " << (a.passive_stiffness ? "on" : "off");
   if (!a.failed_actuators.empty()) {

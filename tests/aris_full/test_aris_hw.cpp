@@ -378,3 +378,32 @@ TEST(ArisStability, RunRefusesAnUnstableLoopUnlessAllowed) {
   ASSERT_TRUE(WIFEXITED(allowed));
   EXPECT_EQ(WEXITSTATUS(allowed), 0);
 }
+
+// ---------------------------------------------------------------- RME scenarios
+TEST(ArisRme, TotalStiffnessAtTheCmIsKmuAndBothRun) {
+  Mat6 kmu_thesis;
+  kmu_thesis << 64.5, 3.6, 2.6, 4.5, -194, 31, 3.6, 54.5, 0, 145, -12, -17, 2.6, 0, 49.2, -20, 11, 5, 4.5, 145, -20,
+      503, -29, -54, -194, -12, 11, -29, 662, -86, 31, -17, 5, -54, -86, 72.4;
+  const Mat6 kmu = aris::stiffness_from_thesis_units(kmu_thesis);
+  for (const char* name : {"rme_high_gain.yaml", "rme_baseline_robust.yaml"}) {
+    Scenario s = load(name, {"duration=5"});
+    const ArisSetup a = build_aris_setup(s);
+    // the controller's plant stiffness and the model's elements at the CM: both Kmu
+    EXPECT_LT((a.K - kmu).cwiseAbs().maxCoeff(), 1e-9 * kmu.cwiseAbs().maxCoeff()) << name;
+    EXPECT_FALSE(s.aris->passive_stiffness);
+    EXPECT_TRUE(a.geometry.spec.failed[7]);
+    EXPECT_NEAR(s.racks[0].mass, 27.6 * 14.593902937206364, 1e-9);
+    OrbitalModel m(s);
+    Simulator sim(m);
+    double umax = 0.0;
+    bool finite = true;
+    sim.run(s.duration, 0.05, [&](const SimTK::State& st) {
+      const Vec8 u = m.aris()->actuator_forces(st);
+      finite = finite && u.allFinite();
+      umax = std::max(umax, u.cwiseAbs().maxCoeff());
+      EXPECT_EQ(u[7], 0.0);  // actuator #8 is out
+    });
+    EXPECT_TRUE(finite) << name;
+    std::printf("%s: 5 s run, max |u| %.4g N\n", name, umax);
+  }
+}
