@@ -217,7 +217,7 @@ struct ArisSpec {
   bool record_states = false;            // aris.record_states: write /aris/controller_states
   // aris.sensors.accelerometers: where the 8 sensing axes read and their errors.
   struct Accelerometers {
-    std::string location = "cm";     // heads: specific force at each head point; cm: the CM's, via Txtow
+    std::string location = "heads";  // heads: specific force at each head point; cm: the CM's, via Txtow
     double noise_density = 0.0;      // noise_density [(m/s^2)/sqrt(Hz)], white, per axis
     double bias = 0.0;               // bias [m/s^2], added to every axis
     double quantization = 0.0;       // quantization [m/s^2 per count]; 0 = none
