@@ -42,6 +42,12 @@ configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/arisim/version
 
 add_subdirectory(src)
 
+# libFuzzer targets for the scenario parser and the CSV reader (clang only, off by default).
+option(ARISIM_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang++)" OFF)
+if(ARISIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 enable_testing()
 add_subdirectory(tests)
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "arisim/error.hpp"
 #include "arisim/scenario/loader.hpp"
@@ -28,6 +29,8 @@ struct RunArgs {
   double duration = -1.0;
   std::string model = "full";
   bool no_progress = false;
+  std::string resume;                // --resume FILE
+  double checkpoint_interval = -1.0;  // --checkpoint-interval SECONDS
 };
 
 Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
@@ -44,13 +47,33 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
                  "model to run: full (nonlinear orbital multibody, default) or thesis (the thesis's linear Eq. 73)")
       ->check(CLI::IsMember({"full", "thesis"}));
   app.add_flag("--no-progress", a->no_progress, "no progress bar on stderr");
+  app.add_option("--checkpoint-interval", a->checkpoint_interval,
+                 "write OUTPUT.ckpt every this many simulated seconds (sets output.checkpoint_interval)");
+  app.add_option("--resume", a->resume,
+                 "continue the interrupted run in FILE from its checkpoint FILE.ckpt (the scenario and --set values "
+                 "stored there are used; if given, they must be the same)");
   return [a]() {
-    if (a->scenario.empty()) a->scenario = default_scenario();
     std::vector<std::string> sets = a->sets;
     if (a->duration >= 0) sets.push_back("duration=" + std::to_string(a->duration));
-    Scenario sc = load_scenario(a->scenario, sets);
+    if (a->checkpoint_interval >= 0)
+      sets.push_back("output.checkpoint_interval=" + std::to_string(a->checkpoint_interval) + " s");
     RunOptions opt;
-    opt.output_path = a->output.empty() ? (sc.name.empty() ? "arisim_out" : sc.name) + ".h5" : a->output;
+    std::optional<ResumePlan> plan;
+    if (!a->resume.empty()) {
+      if (a->model != "full") throw InputError("", 0, "--resume", "only runs of --model full can be resumed");
+      if (!a->output.empty() && a->output != a->resume)
+        throw InputError("", 0, "--output", "--resume continues FILE itself; do not name another output");
+      std::optional<Scenario> given;
+      if (!a->scenario.empty()) given = load_scenario(a->scenario, sets);
+      plan = prepare_resume(a->resume, given);
+      opt.resume = &plan->checkpoint;
+      opt.output_path = a->resume;
+    }
+    if (a->scenario.empty()) a->scenario = default_scenario();
+    Scenario sc = plan ? plan->scenario : load_scenario(a->scenario, sets);
+    if (a->model == "thesis" && sc.output.checkpoint_interval > 0)
+      throw InputError(sc.source_file, 0, "output.checkpoint_interval", "checkpoints are written by --model full only");
+    if (!plan) opt.output_path = a->output.empty() ? (sc.name.empty() ? "arisim_out" : sc.name) + ".h5" : a->output;
     opt.progress = !a->no_progress && isatty(STDERR_FILENO);
     install_stop_signal_handlers();
     const RunResult r = a->model == "thesis" ? run_thesis_to_file(sc, opt) : run_to_file(sc, opt);

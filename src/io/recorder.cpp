@@ -10,6 +10,16 @@
 //  * Object time tracking is off for the root group, groups and datasets, and
 //    the fill value is fixed, so two identical runs give identical bytes except
 //    for the root "created" attribute.
+//  * A full disk (ENOSPC, or EFBIG past RLIMIT_FSIZE) must never reach HDF5:
+//    once one of its writes fails, HDF5 1.10 leaves a superblock whose end of
+//    file lies past the real end ("truncated file", unreadable) and crashes
+//    closing it at exit.  So before every write (a chunk, a flush) the
+//    recorder reserves the space with posix_fallocate: HDF5's allocated end
+//    (H5Fget_eoa) + the bytes about to be written + kReserveMargin for the
+//    metadata that goes with them.  When that fails the recorder stops
+//    writing (RunError naming the file and the OS error) and the file stays
+//    as of its last flush: readable, complete = 0, every sample up to the
+//    last chunk written.
 //  * HDF5's automatic error printing is silenced; failures become RunError
 //    (InputError for missing objects in the readers) naming the file, what
 //    failed and the innermost HDF5 message.
@@ -19,7 +29,11 @@
 
 #include <hdf5.h>
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 
 #include <cstdio>
 #include <cstring>
@@ -317,6 +331,10 @@ std::string format_double(double v) {
 
 // ====================================================================== Recorder
 
+// Metadata that may come with a write (chunk index nodes, object header and
+// heap updates) on top of its raw data; far more than one chunk write needs.
+constexpr hsize_t kReserveMargin = 64 * 1024;
+
 struct Recorder::Impl {
   struct Series {
     std::string path;
@@ -332,6 +350,31 @@ struct Recorder::Impl {
   hid_t file = -1;
   std::vector<Series> series;
   bool finished = false;
+  long resume_rows = -1;  // >= 0: reopened to continue from a checkpoint (Recorder(path, Resume))
+  int fd = -1;             // the same file, for posix_fallocate (see the design notes)
+  std::string full;        // set when space could not be reserved: no more writes
+
+  // Makes sure the file can grow by `bytes` + `margin` beyond what HDF5 has
+  // allocated; throws RunError (and stops all writing) when it cannot.
+  // `last_try`: once full, finish() still asks for the little room its status needs.
+  void reserve(hsize_t bytes, const std::string& what, hsize_t margin = kReserveMargin, bool last_try = false) {
+    if (!full.empty() && !last_try) throw RunError(full);
+    if (fd < 0) fd = ::open(path.c_str(), O_RDWR | O_CLOEXEC);
+    if (fd < 0) return;  // cannot check; HDF5 reports any write failure itself
+    haddr_t eoa = 0;
+    if (H5Fget_eoa(file, &eoa) < 0) return;
+    struct stat st;
+    const hsize_t want = static_cast<hsize_t>(eoa) + bytes + margin;
+    if (::fstat(fd, &st) == 0 && static_cast<hsize_t>(st.st_size) >= want) return;
+    const int err = ::posix_fallocate(fd, 0, static_cast<off_t>(want));
+    if (err == 0) return;
+    if (!full.empty()) throw RunError(full);
+    full = path + ": " + what + ": no space (" + std::strerror(err) + ", errno " + std::to_string(err) +
+           "); the file keeps every row written up to its last flush" +
+           (series.empty() ? std::string() : " (" + std::to_string(series.front().written) + " rows of " + series.front().path + ")");
+    throw RunError(full);
+  }
+
 
   ~Impl() { close_all(); }
 
@@ -349,6 +392,8 @@ struct Recorder::Impl {
   // Appends the buffered rows of `s` to its dataset (no flush).
   void write_buffer(Series& s) {
     if (s.nbuf == 0) return;
+    reserve(static_cast<hsize_t>(s.nbuf) * static_cast<hsize_t>(s.width) * sizeof(double),
+            "cannot append " + std::to_string(s.nbuf) + " rows to '" + s.path + "'");
     const std::string what = "cannot append " + std::to_string(s.nbuf) + " rows to '" + s.path + "'";
     const int rank = s.width == 1 ? 1 : 2;
     hsize_t new_dims[2] = {static_cast<hsize_t>(s.written + s.nbuf), static_cast<hsize_t>(s.width)};
@@ -363,7 +408,10 @@ struct Recorder::Impl {
     s.nbuf = 0;
   }
 
-  void flush_file() { check(H5Fflush(file, H5F_SCOPE_LOCAL), path, "cannot flush file"); }
+  void flush_file() {
+    reserve(0, "cannot flush file");
+    check(H5Fflush(file, H5F_SCOPE_LOCAL), path, "cannot flush file");
+  }
 
   void flush_all() {
     if (file < 0) return;
@@ -371,8 +419,43 @@ struct Recorder::Impl {
     flush_file();
   }
 
+  // Resume: opens the existing series `p`, checks its width, cuts it to resume_rows.
+  int reopen_series(const std::string& p, int width) {
+    const std::string what = "cannot resume series '" + p + "'";
+    if (!object_exists(file, p, path) || object_type(file, p, path) != H5O_TYPE_DATASET)
+      throw RunError(path + ": cannot resume: no dataset '" + p + "' (not a file of this run)");
+    Handle dapl = make(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose, path, what);
+    check(H5Pset_chunk_cache(dapl.get(), H5D_CHUNK_CACHE_NSLOTS_DEFAULT, 0, H5D_CHUNK_CACHE_W0_DEFAULT), path, what);
+    Handle dset = make(H5Dopen2(file, p.c_str(), dapl.get()), H5Dclose, path, what);
+    Handle space = make(H5Dget_space(dset.get()), H5Sclose, path, what);
+    const int rank = H5Sget_simple_extent_ndims(space.get());
+    hsize_t dims[2] = {0, 1};
+    if (rank < 1 || rank > 2 || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0)
+      throw RunError(path + ": cannot resume: dataset '" + p + "' is not a series");
+    const int have = rank == 1 ? 1 : static_cast<int>(dims[1]);
+    if (have != width || (width == 1) != (rank == 1))
+      throw RunError(path + ": cannot resume: dataset '" + p + "' has " + std::to_string(have) + " columns, the run writes " +
+                     std::to_string(width));
+    if (static_cast<long>(dims[0]) < resume_rows)
+      throw RunError(path + ": cannot resume: dataset '" + p + "' has " + std::to_string(dims[0]) +
+                     " rows, fewer than the checkpoint's " + std::to_string(resume_rows));
+    hsize_t cut[2] = {static_cast<hsize_t>(resume_rows), dims[1]};
+    check(H5Dset_extent(dset.get(), cut), path, what + " (cut to the checkpoint)");
+    Series s;
+    s.path = p;
+    s.width = width;
+    s.written = resume_rows;
+    s.buf.assign(static_cast<size_t>(chunk_rows) * static_cast<size_t>(width), 0.0);
+    series.push_back(std::move(s));
+    series.back().dset = dset.release();
+    flush_file();
+    return static_cast<int>(series.size()) - 1;
+  }
+
   // Closes every id; returns false when the final close failed.
   bool close_all() noexcept {
+    if (fd >= 0) ::close(fd);
+    fd = -1;
     for (auto& s : series) {
       if (s.dset >= 0) H5Dclose(s.dset);
       s.dset = -1;
@@ -405,6 +488,23 @@ Recorder::Recorder(const std::string& path, const RecorderInfo& info, int chunk_
   impl_->flush_file();
 }
 
+Recorder::Recorder(const std::string& path, Resume at, int chunk_rows) : impl_(new Impl) {
+  quiet_hdf5();
+  impl_->path = path;
+  if (chunk_rows < 1) throw RunError(path + ": HDF5: chunk_rows must be positive (got " + std::to_string(chunk_rows) + ")");
+  if (at.rows < 0) throw RunError(path + ": HDF5: cannot resume at a negative row count");
+  impl_->chunk_rows = chunk_rows;
+  impl_->resume_rows = at.rows;
+  if (!file_exists(path)) throw RunError(path + ": cannot resume: the output file does not exist");
+  impl_->file = make(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, path, "cannot open file to resume")
+                    .release();
+  Handle root = make(H5Gopen2(impl_->file, "/", H5P_DEFAULT), H5Gclose, path, "cannot open root group");
+  write_int_attribute(root.get(), "complete", 0, path, "/");
+  write_string_attribute(root.get(), "status", "running", path, "/");
+  root.reset();
+  impl_->flush_file();
+}
+
 Recorder::~Recorder() {
   if (!impl_) return;
   try {
@@ -428,6 +528,7 @@ int Recorder::add_series(const std::string& path, int width, const std::string& 
   for (const auto& s : m.series)
     if (s.path == p) throw RunError(m.path + ": HDF5: add_series: series '" + p + "' already declared");
 
+  if (m.resume_rows >= 0) return m.reopen_series(p, width);
   const std::string what = "cannot create dataset '" + p + "'";
   ensure_group(m.file, parent_path(p), m.path);
 
@@ -525,11 +626,15 @@ void Recorder::finish(bool complete, const std::string& status) {
     complete = false;
   }
   try {
+    // on a full disk, only when the status still fits (else it stays "running", complete = 0)
+    const bool disk_full = !m.full.empty();
+    if (disk_full) m.reserve(status.size(), "cannot write the status", 16 * 1024, true);
     Handle root = make(H5Gopen2(m.file, "/", H5P_DEFAULT), H5Gclose, m.path, "cannot open root group");
     write_string_attribute(root.get(), "status", status, m.path, "/");
     write_int_attribute(root.get(), "complete", complete ? 1 : 0, m.path, "/");
     root.reset();
-    m.flush_file();
+    if (disk_full) check(H5Fflush(m.file, H5F_SCOPE_LOCAL), m.path, "cannot flush file");
+    else m.flush_file();
   } catch (const RunError& e) {
     if (first_error.empty()) first_error = e.what();
   }

@@ -101,7 +101,7 @@ void units_note(Json& j) {
   j.open("units", '{');
   j.string("note", "SI throughout; angles in rad; frequencies in Hz (cycles/s); rotor speeds in rad/s");
   const char* table[][2] = {
-      {"duration, start, time_scale, max_step, t", "s"}, {"mass, imbalance_mass, rotor_mass", "kg"},
+      {"duration, start, time_scale, max_step, checkpoint_interval, t", "s"}, {"mass, imbalance_mass, rotor_mass", "kg"},
       {"inertia, axial_inertia, transverse_inertia", "kg m^2"},
       {"position, point, semi_major_axis, earth_radius, eccentricity (disturber), rotor_radius, length_scale", "m"},
       {"attitude, true_anomaly, phase, initial_rotation, angle_scale", "rad"},
@@ -144,6 +144,7 @@ void integrator_output(Json& j, const IntegratorSpec& i, const OutputSpec& o) {
   j.num("rate", o.rate);
   j.integer("chunk", o.chunk);
   j.string("specific_force", o.specific_force);
+  if (o.checkpoint_interval > 0) j.num("checkpoint_interval", o.checkpoint_interval);  // only when set
   j.close('}');
 }
 

@@ -1,6 +1,10 @@
 // YAML document parsing and --set overrides ("racks[0].mass=30 slug").
 #include <cctype>
 
+#include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
+
 #include "arisim/error.hpp"
 #include "loader_parts.hpp"
 
@@ -101,21 +105,62 @@ YAML::Node parse_value(const std::string& text, const std::string& spec, const s
 
 }  // namespace
 
+namespace {
+// Counts the documents of a YAML stream (parse events are dropped), and where
+// the second one starts (its first node, else its start).
+struct DocumentCounter : YAML::EventHandler {
+  int docs = 0;
+  YAML::Mark second;
+  bool second_node = false;
+  void node(const YAML::Mark& m) {
+    if (docs == 2 && !second_node) second = m, second_node = true;
+  }
+  void OnDocumentStart(const YAML::Mark& m) override {
+    if (docs++ == 1) second = m;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { node(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnMapEnd() override {}
+};
+}  // namespace
+
 YAML::Node parse_document(const std::string& text, const Source& src) {
-  std::vector<YAML::Node> docs;
+  // Not YAML::LoadAll: in yaml-cpp 0.7 it loops forever, allocating, on text it
+  // cannot consume, e.g. a leading ',' (found by fuzz/fuzz_scenario; fixed
+  // upstream in yaml-cpp 0.8, jbeder/yaml-cpp#1319).  Instead: the first
+  // document with YAML::Load, and at most two parser passes to see whether a
+  // second one follows.
+  YAML::Node doc;
+  DocumentCounter count;
   try {
-    docs = YAML::LoadAll(text);
+    doc = YAML::Load(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    for (int i = 0; i < 2 && parser.HandleNextDocument(count); ++i) {
+    }
   } catch (const YAML::Exception& e) {
     throw InputError(src.file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid YAML: " + e.msg);
   }
-  if (docs.empty() || docs[0].IsNull())
+  if (doc.IsNull() && count.docs > 1)  // the parser did not move: nothing it can read as a document
+    throw InputError(src.file, count.second.line >= 0 ? count.second.line + 1 : 0, "",
+                     "invalid YAML: no document can be read here (a stray ',' or flow indicator?)");
+  if (count.docs == 0 || doc.IsNull())
     throw InputError(src.file, 0, "", "the scenario file is empty (no YAML document)");
-  if (docs.size() > 1) {
-    const int line = docs[1].Mark().line >= 0 ? docs[1].Mark().line + 1 : 0;
+  if (count.docs > 1) {
+    const int line = count.second.line >= 0 ? count.second.line + 1 : 0;
     throw InputError(src.file, line, "", "more than one YAML document ('---'); a scenario is one document");
   }
-  if (!docs[0].IsMap()) throw InputError(src.file, docs[0].Mark().line + 1, "", "the top level must be a mapping of keys");
-  return docs[0];
+  if (!doc.IsMap()) throw InputError(src.file, doc.Mark().line + 1, "", "the top level must be a mapping of keys");
+  return doc;
 }
 
 void apply_overrides(YAML::Node root, const std::vector<std::string>& overrides, Source& src) {

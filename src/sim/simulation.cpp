@@ -1,5 +1,6 @@
 #include "arisim/sim/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -68,6 +69,11 @@ void Simulator::check_finite(const SimTK::State& s) const {
   }
 }
 
+void Simulator::set_checkpoints(double interval, std::function<void(const RestartPoint&)> on_checkpoint) {
+  checkpoint_interval_ = interval;
+  on_checkpoint_ = std::move(on_checkpoint);
+}
+
 SimulationStats Simulator::run(double t_end, double dt_out, const std::function<void(const SimTK::State&)>& on_sample,
                                const std::function<void(double)>& on_progress) {
   const auto& spec = m_.scenario().integrator;
@@ -106,21 +112,65 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
                      std::to_string(t) + " s");
   };
   const long n_out = static_cast<long>(std::floor(t_end / dt_out + 1e-9));
-  emit(0.0, y);
   // loads that jump (steps, impulses) split the run: the integrators stop at
-  // each jump and restart after it, so that no step straddles one
-  std::vector<double> stops = m_.load_breakpoints(t_end);
-  stops.push_back(t_end);
+  // each jump and restart after it, so that no step straddles one; so do
+  // checkpoints, so that the state there is all a resumed run needs
+  const std::vector<double> load_stops = m_.load_breakpoints(t_end);
+  if (checkpoint_interval_ > 0.0 && (spec.method == "rkm" || spec.method == "cpodes"))
+    throw InputError(m_.scenario().source_file, 0, "output.checkpoint_interval",
+                     "checkpoints need integrator.method dopri5 or a SUNDIALS method (cvode_*, arkode_*), not " +
+                         spec.method);
+  // the next stop after t (t_end at the last), and whether it is a checkpoint
+  auto next_stop = [&](double t, bool& is_checkpoint) {
+    double hi = t_end;
+    is_checkpoint = false;
+    const auto it = std::upper_bound(load_stops.begin(), load_stops.end(), t + 1e-9);
+    if (it != load_stops.end()) hi = std::min(hi, *it);
+    if (checkpoint_interval_ > 0.0) {
+      const double tc = (std::floor(t / checkpoint_interval_ + 1e-9) + 1.0) * checkpoint_interval_;
+      if (tc < t_end - 1e-9 && tc <= hi) {
+        hi = tc;
+        is_checkpoint = true;
+      }
+    }
+    return hi;
+  };
+  double t0 = 0.0;
+  long k = 1;
+  SimulationStats base;  // counters of the run before a resume
+  if (resume_) {
+    if (static_cast<int>(resume_->y.size()) != ny)
+      throw RunError("cannot resume: the checkpoint has " + std::to_string(resume_->y.size()) +
+                     " state values, the model " + std::to_string(ny));
+    t0 = resume_->t;
+    y = resume_->y;
+    k = resume_->next_sample;
+    base = resume_->stats;
+    st.samples = base.samples;
+  } else {
+    emit(0.0, y);
+  }
+  auto checkpoint = [&](double t, const std::vector<double>& yv, long steps, long rejected, long evals) {
+    RestartPoint p;
+    p.t = t;
+    p.y = yv;
+    p.next_sample = k;
+    p.stats = st;
+    p.stats.steps = base.steps + steps;
+    p.stats.rejected = base.rejected + rejected;
+    p.stats.evaluations = base.evaluations + evals;
+    p.stats.t_end = t;
+    if (on_checkpoint_) on_checkpoint_(p);
+  };
   if (spec.method == "dopri5") {
     Dopri5 ode([&](double t, const std::vector<double>& yy, std::vector<double>& dy) {
       dy.resize(ny);
       rhs(t, yy.data(), dy.data());
     }, atol_, spec.accuracy, spec.max_step);
-    long k = 1;
-    double lo = 0.0;
-    for (double hi : stops) {
+    bool ckpt = false;
+    for (double lo = t0, hi = next_stop(lo, ckpt); lo < t_end; lo = hi, hi = next_stop(lo, ckpt)) {
       m_.set_load_window(lo, hi);
-      ode.reset(lo, lo == 0.0 ? y : ode.y());
+      ode.reset(lo, lo == t0 ? y : ode.y());
       ode.set_limit(hi);
       while (ode.t() < hi) {
         check_signal(ode.t());
@@ -137,16 +187,17 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
         }
         if (on_progress) on_progress(ode.t());
       }
-      lo = hi;
+      if (ckpt) checkpoint(hi, ode.y(), ode.steps(), ode.rejected(), ode.evaluations());
     }
     m_.set_load_window(-1e300, 1e300);
-    st.steps = ode.steps();
-    st.rejected = ode.rejected();
-    st.evaluations = ode.evaluations();
+    st.steps = base.steps + ode.steps();
+    st.rejected = base.rejected + ode.rejected();
+    st.evaluations = base.evaluations + ode.evaluations();
     st.t_end = ode.t();
     return st;
   }
   if (spec.method == "rkm" || spec.method == "cpodes") {
+    if (resume_) throw RunError("cannot resume a run of integrator.method " + spec.method);
     // Simbody's own integrators (its error weights, not ours: see docs/performance.md)
     std::unique_ptr<SimTK::Integrator> integ;
     if (spec.method == "rkm") integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(m_.system());
@@ -191,12 +242,11 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
     throw InputError(m_.scenario().source_file, 0, "integrator.method", e.what());
   }
   OdeSolver ode(method, prob, 0.0, y.data());
-  long k = 1;
-  double lo = 0.0;
   std::vector<double> ycur = y;
-  for (double hi : stops) {
+  bool ckpt = false;
+  for (double lo = t0, hi = next_stop(lo, ckpt); lo < t_end; lo = hi, hi = next_stop(lo, ckpt)) {
     m_.set_load_window(lo, hi);
-    if (lo > 0.0) ode.reinit(lo, ycur.data());
+    if (lo > 0.0) ode.reinit(lo, ycur.data());  // a resumed run restarts here as the whole run did
     try {
       for (; k <= n_out && k * dt_out <= hi + 1e-12; ++k) {
         check_signal(ode.time());
@@ -209,11 +259,11 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
     } catch (const std::runtime_error& e) {
       throw RunError(std::string("integrator failed: ") + e.what());
     }
-    lo = hi;
+    if (ckpt) checkpoint(hi, ycur, ode.steps(), 0, ode.rhs_evals());
   }
   m_.set_load_window(-1e300, 1e300);
-  st.steps = ode.steps();
-  st.evaluations = ode.rhs_evals();
+  st.steps = base.steps + ode.steps();
+  st.evaluations = base.evaluations + ode.rhs_evals();
   st.t_end = ode.time();
   return st;
 }
@@ -228,14 +278,59 @@ RecorderInfo recorder_info(const Scenario& sc, const std::string& model) {
   return info;
 }
 
+namespace {
+// The checkpoint of a run at `p`: the state plus what identifies the run.
+Checkpoint make_checkpoint(const Scenario& sc, const std::string& output, const RestartPoint& p) {
+  Checkpoint c;
+  c.output_file = output;
+  c.scenario_file = sc.source_file;
+  c.scenario_yaml = sc.source_text;
+  c.overrides = sc.overrides;
+  c.scenario_json = scenario_to_json(sc);
+  c.model = "full";
+  c.time = p.t;
+  c.y = p.y;
+  c.next_sample = p.next_sample;
+  c.samples = p.stats.samples;
+  c.steps = p.stats.steps;
+  c.rejected = p.stats.rejected;
+  c.evaluations = p.stats.evaluations;
+  return c;
+}
+
+RestartPoint restart_point(const Checkpoint& c) {
+  RestartPoint p;
+  p.t = c.time;
+  p.y = c.y;
+  p.next_sample = c.next_sample;
+  p.stats.samples = c.samples;
+  p.stats.steps = c.steps;
+  p.stats.rejected = c.rejected;
+  p.stats.evaluations = c.evaluations;
+  p.stats.t_end = c.time;
+  return p;
+}
+}  // namespace
+
 RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   OrbitalModel model(sc);
-  Recorder rec(opt.output_path, recorder_info(sc, "full"), sc.output.chunk);
+  const std::string ckpt_path = checkpoint_path(opt.output_path);
+  std::unique_ptr<Recorder> rec_ptr =
+      opt.resume ? std::make_unique<Recorder>(opt.output_path, Recorder::Resume{opt.resume->samples}, sc.output.chunk)
+                 : std::make_unique<Recorder>(opt.output_path, recorder_info(sc, "full"), sc.output.chunk);
+  Recorder& rec = *rec_ptr;
+  if (!opt.resume) std::remove(ckpt_path.c_str());  // a stale checkpoint of an earlier run of this file
   rec.set_attribute("/", "specific_force_mode", sc.output.specific_force);
   rec.set_attribute("/", "equilibrium_residual", model.equilibrium().residual);
   OutputWriter out(model, rec);
   Simulator sim(model);
+  if (opt.resume) sim.resume_from(restart_point(*opt.resume));
+  if (sc.output.checkpoint_interval > 0.0)
+    sim.set_checkpoints(sc.output.checkpoint_interval, [&](const RestartPoint& p) {
+      rec.flush();  // every sample up to the checkpoint is in the file before the checkpoint says so
+      write_checkpoint(ckpt_path, make_checkpoint(sc, opt.output_path, p));
+    });
   RunResult res;
   int last_pct = -1;
   auto progress = [&](double t) {
@@ -247,8 +342,16 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
       std::fflush(stderr);
     }
   };
+  long delivered = 0;
+  auto on_sample = [&](const SimTK::State& s) {
+    if (opt.stop_after_samples >= 0 && delivered >= opt.stop_after_samples)
+      throw RunError("interrupted (injected stop after " + std::to_string(delivered) + " samples) at t = " +
+                     std::to_string(s.getTime()) + " s");
+    out.write(s);
+    ++delivered;
+  };
   try {
-    res.stats = sim.run(sc.duration, 1.0 / sc.output.rate, [&](const SimTK::State& s) { out.write(s); }, progress);
+    res.stats = sim.run(sc.duration, 1.0 / sc.output.rate, on_sample, progress);
   } catch (const std::exception& e) {
     if (opt.progress) std::fprintf(stderr, "\n");
     rec.finish(false, std::string("incomplete: ") + e.what());
@@ -261,7 +364,41 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
                " steps";
   rec.set_attribute("/", "integrator_steps", static_cast<double>(res.stats.steps));
   rec.finish(true, res.status);
+  std::remove(ckpt_path.c_str());  // the run is whole: nothing left to resume
   return res;
+}
+
+ResumePlan prepare_resume(const std::string& output_file, const std::optional<Scenario>& given) {
+  const std::string ckpt_path = checkpoint_path(output_file);
+  if (!h5_exists(output_file, "/time"))
+    throw InputError(output_file, 0, "", "cannot resume: not an arisim run output (no /time dataset, or no such file)");
+  if (h5_read_number_attribute(output_file, "/", "complete").value_or(0) == 1.0)
+    throw InputError(output_file, 0, "", "cannot resume: the run is already complete");
+  if (!h5_exists(ckpt_path, "/state/y"))
+    throw InputError(ckpt_path, 0, "",
+                     "cannot resume " + output_file + ": no checkpoint (run with output.checkpoint_interval or "
+                     "--checkpoint-interval to write one)");
+  ResumePlan plan{read_checkpoint(ckpt_path), Scenario{}};
+  const Checkpoint& c = plan.checkpoint;
+  if (c.model != "full") throw InputError(ckpt_path, 0, "model", "cannot resume a run of model '" + c.model + "'");
+  // the output must be the run of this checkpoint
+  if (h5_read_string_attribute(output_file, "/", "scenario_json") != c.scenario_json)
+    throw InputError(output_file, 0, "scenario_json",
+                     "cannot resume: the file was written by another scenario than its checkpoint " + ckpt_path);
+  if (given) {
+    if (scenario_to_json(*given) != c.scenario_json)
+      throw InputError(given->source_file, 0, "",
+                       "cannot resume " + output_file + ": it was run from another scenario (or other --set values); " +
+                           "give the same scenario and --set values, or none to use the ones stored in " + ckpt_path);
+    plan.scenario = *given;
+  } else {
+    plan.scenario = load_scenario_text(c.scenario_yaml, c.scenario_file, c.overrides);
+    if (scenario_to_json(plan.scenario) != c.scenario_json)  // e.g. a CSV data file changed since
+      throw InputError(c.scenario_file, 0, "",
+                       "cannot resume " + output_file + ": the scenario no longer resolves as it did when the run "
+                       "started (a data file it reads changed?)");
+  }
+  return plan;
 }
 
 }  // namespace arisim

@@ -32,6 +32,15 @@ class Recorder {
  public:
   // Creates (truncates) `path`.  Throws RunError naming the path when it cannot.
   Recorder(const std::string& path, const RecorderInfo& info, int chunk_rows = 1024);
+  // Reopens a file this recorder wrote, to continue a run from a checkpoint:
+  // each series then declared with add_series must already exist with the same
+  // width, and is cut back to `rows` rows (what was written after the
+  // checkpoint is dropped).  The root gets complete = 0 and status "running"
+  // again.  Throws RunError naming the path when the file does not fit.
+  struct Resume {
+    long rows = 0;
+  };
+  Recorder(const std::string& path, Resume at, int chunk_rows = 1024);
   ~Recorder();  // flushes what is buffered; leaves complete = 0 unless finish(true) ran
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;

@@ -12,7 +12,7 @@
 //   terms{tidal_gravity, centripetal, coriolis, tangential, gravity_gradient_torque,
 //         gravity_gradient_force, rotational_coupling, external_forces}
 //   integrator{method, accuracy, length_scale, angle_scale, time_scale, max_step}
-//   output{rate, chunk, specific_force}
+//   output{rate, chunk, specific_force, checkpoint_interval}
 //   station{mode, mass, inertia, attitude, attitude_control{kp, kd}, external_force}
 //   racks[{name, mass, inertia, position, attitude, external_force, initial_offset,
 //          initial_rotation, initial_velocity, initial_angular_velocity}]

@@ -72,6 +72,9 @@ struct OutputSpec {
   // output.specific_force: "consistent" (f = contact force / mass; a term that is
   // off is off in f too) or "kinematic" (f = a_inertial - g with every term).
   std::string specific_force = "consistent";
+  // output.checkpoint_interval [s]: write OUTPUT.ckpt this often so that
+  // `arisim run --resume OUTPUT` can continue an interrupted run (0: none).
+  double checkpoint_interval = 0.0;
 };
 
 // YAML: station:

@@ -7,8 +7,11 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "arisim/io/checkpoint.hpp"
 #include "arisim/io/recorder.hpp"
 #include "arisim/model/orbital_model.hpp"
 
@@ -23,6 +26,14 @@ struct SimulationStats {
   double t_end = 0.0;
 };
 
+// Where a run stands at a restart of its integrator: enough to continue it.
+struct RestartPoint {
+  double t = 0.0;
+  std::vector<double> y;  // Simbody Y at t
+  long next_sample = 1;   // k of the next output time k * dt_out
+  SimulationStats stats;  // counters up to t (samples delivered, steps, ...)
+};
+
 class Simulator {
  public:
   explicit Simulator(const OrbitalModel& model);
@@ -32,16 +43,31 @@ class Simulator {
   SimulationStats run(double t_end, double dt_out, const std::function<void(const SimTK::State&)>& on_sample,
                       const std::function<void(double)>& on_progress = {});
   const std::vector<double>& absolute_tolerances() const { return atol_; }
+  // Checkpoints: the integrator stops and restarts at interval, 2 interval, ...
+  // (< t_end) in every run given the same interval, so that a run resumed from
+  // one matches a run that was never interrupted; on_checkpoint gets the state
+  // there, after the samples up to it were delivered.  dopri5 and the SUNDIALS
+  // methods only (InputError otherwise).
+  void set_checkpoints(double interval, std::function<void(const RestartPoint&)> on_checkpoint);
+  // Starts run() from a checkpoint instead of the model's initial state.
+  void resume_from(RestartPoint p) { resume_ = std::move(p); }
 
  private:
   void check_finite(const SimTK::State& s) const;
   const OrbitalModel& m_;
   std::vector<double> atol_;
+  double checkpoint_interval_ = 0.0;
+  std::function<void(const RestartPoint&)> on_checkpoint_;
+  std::optional<RestartPoint> resume_;
 };
 
 struct RunOptions {
   std::string output_path = "arisim_out.h5";
   bool progress = false;
+  // Continue the run of this checkpoint (see prepare_resume) in output_path.
+  const Checkpoint* resume = nullptr;
+  // Fault injection for tests: stop as a signal would, after this many samples.
+  long stop_after_samples = -1;
 };
 
 struct RunResult {
@@ -58,6 +84,18 @@ RecorderInfo recorder_info(const Scenario& sc, const std::string& model);
 // The whole job of `arisim run`: build the model, integrate, record to HDF5.
 // On failure the file keeps every sample written so far, flagged incomplete,
 // and the error is rethrown.
+// With sc.output.checkpoint_interval > 0 it keeps OUTPUT.ckpt (io/checkpoint.hpp)
+// up to date, and removes it when the run completes.
 RunResult run_to_file(const Scenario& sc, const RunOptions& opt);
+
+// For `arisim run --resume FILE`: reads FILE.ckpt and the scenario it was made
+// from.  With `given` (a scenario named on the command line), that scenario
+// must resolve to the same one.  InputError naming the file when the
+// checkpoint is missing or belongs to another scenario or output.
+struct ResumePlan {
+  Checkpoint checkpoint;
+  Scenario scenario;
+};
+ResumePlan prepare_resume(const std::string& output_file, const std::optional<Scenario>& given);
 
 }  // namespace arisim

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang, ASan + UBSan) in build-fuzz/ and runs them.
+#   scripts/fuzz.sh [SECONDS_SCENARIO [SECONDS_CSV]]    (defaults 300 and 300)
+# Seeds: fuzz/corpus/<target>/ (kept in the repo, minimised) plus the shipped
+# scenarios and tests/bad_inputs.  New inputs go to build-fuzz/corpus/<target>;
+# at the end they are merged (-merge=1) back into fuzz/corpus/<target>.
+# Crashes are written as build-fuzz/crash-* / timeout-* / leak-*.
+# Needs: clang (clang++-14) and libclang-rt-14-dev (libFuzzer, sanitizer runtimes).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+T_SCEN=${1:-300}
+T_CSV=${2:-300}
+CXX=${CXX_FUZZ:-clang++}
+cmake -S . -B build-fuzz -DARISIM_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER="$CXX" \
+  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  >/dev/null
+cmake --build build-fuzz -j2 --target fuzz_scenario fuzz_csv
+
+# leaks: yaml-cpp and our code are checked too (detect_leaks on by default)
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+run_target() {  # target seconds seed-dirs...
+  local t=$1 secs=$2; shift 2
+  [ "$secs" -gt 0 ] || return 0  # 0: skip (libFuzzer would take 0 as "no limit")
+  local work=build-fuzz/corpus/$t
+  mkdir -p "$work" "fuzz/corpus/$t"
+  (cd build-fuzz && ./fuzz/$t -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+     -dict=../fuzz/$t.dict "../$work" "../fuzz/corpus/$t" "$@" 2>&1 | tee "fuzz_$t.log" | grep -E "^(#|stat::|==|SUMMARY|INFO: seed)" | grep -vE "^#[0-9]+\s+(NEW|REDUCE|pulse)" || true)
+  # keep a minimised corpus in the repo: the inputs that add coverage beyond the
+  # seeds (which are in the repo anyway), at most 2 KB each
+  local merged; merged=$(mktemp -d)
+  (cd build-fuzz && ./fuzz/$t -merge=1 "$merged" "$@" "../fuzz/corpus/$t" "../$work" >/dev/null 2>&1)
+  for f in $(cd build-fuzz && find "$@" -type f); do rm -f "$merged/$(sha1sum "build-fuzz/$f" | cut -c1-40)"; done
+  find "$merged" -type f -size +2k -delete
+  rm -rf "fuzz/corpus/$t" && mv "$merged" "fuzz/corpus/$t"
+  echo "$t: corpus $(ls fuzz/corpus/$t | wc -l) files, $(cat fuzz/corpus/$t/* | wc -c) bytes"
+}
+run_target fuzz_scenario "$T_SCEN" ../fuzz/seeds/fuzz_scenario ../scenarios ../tests/bad_inputs
+run_target fuzz_csv "$T_CSV" ../fuzz/seeds/fuzz_csv ../tests/bad_inputs/csv
+if ls build-fuzz/crash-* build-fuzz/timeout-* build-fuzz/leak-* build-fuzz/oom-* >/dev/null 2>&1; then
+  echo "FINDINGS:"; ls build-fuzz/crash-* build-fuzz/timeout-* build-fuzz/leak-* build-fuzz/oom-* 2>/dev/null
+  exit 1
+fi

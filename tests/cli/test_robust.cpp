@@ -1,0 +1,252 @@
+// Robustness through the binary (issue 7): a full disk in the middle of a run,
+// checkpoint and resume to the same bytes as an uninterrupted run, and
+// `arisim terms` giving the same result whatever --jobs.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "arisim/error.hpp"
+#include "arisim/io/checkpoint.hpp"
+#include "arisim/io/recorder.hpp"
+#include "arisim/scenario/loader.hpp"
+#include "arisim/sim/simulation.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kBin = std::string(ARISIM_BINARY_DIR) + "/arisim";
+const std::string kSrc = ARISIM_SOURCE_DIR;
+
+struct Result {
+  int status;
+  std::string out;
+};
+
+std::string tmp(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("arisim_robust_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return (d / name).string();
+}
+
+std::string slurp(const std::string& f) {
+  std::ifstream in(f);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs build/arisim with `args` (no shell), stdout and stderr to a log;
+// before exec, `in_child` runs in the child (e.g. setrlimit).
+Result run_binary(const std::vector<std::string>& args, const std::function<void()>& in_child = {},
+                  const std::string& stdout_file = "") {
+  const std::string log = tmp("log_" + std::to_string(::getpid()) + ".txt");
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int fo = stdout_file.empty() ? fd : ::open(stdout_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fo, 1);
+    ::dup2(fd, 2);
+    if (in_child) in_child();
+    std::vector<char*> argv{const_cast<char*>(kBin.c_str())};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(kBin.c_str(), argv.data());
+    ::_exit(127);
+  }
+  int rc = 0;
+  ::waitpid(pid, &rc, 0);
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(log)};
+}
+
+// Every dataset of an HDF5 file, by path (groups walked recursively).
+std::vector<std::string> datasets(const std::string& file, const std::string& group = "/") {
+  std::vector<std::string> out;
+  for (const auto& name : arisim::h5_list_group(file, group)) {
+    const std::string p = (group == "/" ? "" : group) + "/" + name;
+    try {
+      for (const auto& d : datasets(file, p)) out.push_back(d);
+    } catch (const arisim::InputError&) {  // not a group: a dataset
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+// Bit-for-bit equality of two matrices (NaN == NaN when the bits agree).
+bool same_bits(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
+}
+}  // namespace
+
+// ------------------------------------------------------------------ disk full
+
+// The output file may not grow past 256 KiB (RLIMIT_FSIZE in the child; SIGXFSZ
+// ignored, so the write fails with EFBIG as on a full disk).  The run stops
+// with status 2 and a message naming the file; the file stays readable (no
+// "truncated file"), flagged incomplete with the reason, and holds every
+// sample up to the last chunk written, in order.
+TEST(Robust, FullDiskMidRunStopsCleanlyAndKeepsTheSamples) {
+  const std::string out = tmp("full.h5");
+  const rlim_t limit = 256 * 1024;
+  const Result r = run_binary({"run", kSrc + "/scenarios/baseline_passive.yaml", "--duration", "1e5", "--no-progress",
+                               "--set", "output.chunk=256", "-o", out},
+                              [&] {
+                                std::signal(SIGXFSZ, SIG_IGN);
+                                const rlimit rl{limit, limit};
+                                ::setrlimit(RLIMIT_FSIZE, &rl);
+                              });
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(out), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("File too large"), std::string::npos) << r.out;  // EFBIG, named
+  ASSERT_TRUE(fs::exists(out));
+  EXPECT_LE(fs::file_size(out), limit);
+  EXPECT_EQ(arisim::h5_read_number_attribute(out, "/", "complete").value_or(-1), 0.0);
+  const Eigen::MatrixXd t = arisim::h5_read_matrix(out, "/time");
+  // the samples, t = k / rate, every row written (space is reserved before
+  // each write, so no torn tail of fill values)
+  const long valid = t.rows();
+  for (long i = 0; i < valid; ++i) ASSERT_EQ(t(i, 0), static_cast<double>(i) * (1.0 / 100.0)) << i;
+  EXPECT_NE(arisim::h5_read_string_attribute(out, "/", "status").find("File too large"), std::string::npos);
+  EXPECT_GE(valid, 256);  // at least one chunk made it
+  // the other series hold whole chunks too (the one being written when the
+  // space ran out may lack the last chunk /time has)
+  const Eigen::MatrixXd x = arisim::h5_read_matrix(out, "/rack/position");
+  EXPECT_GE(x.rows(), valid - 256);
+  EXPECT_EQ(x.rows() % 256, 0);
+  EXPECT_TRUE(x.allFinite());
+}
+
+// ------------------------------------------------------------------ resume
+
+namespace {
+// One run of baseline_aris (controller states in Y) for each integrator family.
+struct ResumeCase {
+  const char* method;
+};
+class ResumeTest : public ::testing::TestWithParam<ResumeCase> {};
+}  // namespace
+
+// A run with checkpoints every 2 s, stopped after 70 samples (t = 3.45 s) as a
+// signal would stop it, then `arisim run --resume`, gives the same datasets bit
+// for bit as the same run never interrupted.
+TEST_P(ResumeTest, ResumedRunIsBitIdenticalToAnUninterruptedOne) {
+  const std::string method = GetParam().method;
+  const std::string scen = kSrc + "/scenarios/baseline_aris.yaml";
+  const std::vector<std::string> sets = {"duration=6 s", "output.rate=20 Hz", "output.checkpoint_interval=2 s",
+                                         "integrator.method=" + method};
+  const std::string whole = tmp("whole_" + method + ".h5"), part = tmp("part_" + method + ".h5");
+  std::vector<std::string> args = {"run", scen, "--no-progress", "-o", whole};
+  for (const auto& s : sets) args.insert(args.end(), {"--set", s});
+  const Result w = run_binary(args);
+  ASSERT_EQ(w.status, 0) << w.out;
+  EXPECT_FALSE(fs::exists(arisim::checkpoint_path(whole)));  // a complete run leaves no checkpoint
+
+  // interrupted run (in process, so that the stop lands at a known sample)
+  const arisim::Scenario sc = arisim::load_scenario(scen, sets);
+  arisim::RunOptions opt;
+  opt.output_path = part;
+  opt.stop_after_samples = 70;
+  EXPECT_THROW(arisim::run_to_file(sc, opt), arisim::RunError);
+  EXPECT_EQ(arisim::h5_read_number_attribute(part, "/", "complete").value_or(-1), 0.0);
+  EXPECT_EQ(arisim::h5_read_matrix(part, "/time").rows(), 70);
+  const arisim::Checkpoint ck = arisim::read_checkpoint(arisim::checkpoint_path(part));
+  EXPECT_EQ(ck.time, 2.0);
+  EXPECT_EQ(ck.samples, 41);  // t = 0, 0.05, ..., 2.0
+  EXPECT_EQ(ck.next_sample, 41);
+
+  // another scenario is refused, and the file is left as it was
+  const Result bad = run_binary({"run", kSrc + "/scenarios/baseline_passive.yaml", "--resume", part, "--no-progress"});
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find(part), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("another scenario"), std::string::npos) << bad.out;
+  EXPECT_EQ(arisim::h5_read_matrix(part, "/time").rows(), 70);
+
+  const Result res = run_binary({"run", "--resume", part, "--no-progress"});
+  ASSERT_EQ(res.status, 0) << res.out;
+  EXPECT_EQ(arisim::h5_read_number_attribute(part, "/", "complete").value_or(-1), 1.0);
+  EXPECT_FALSE(fs::exists(arisim::checkpoint_path(part)));
+  const auto names = datasets(whole);
+  ASSERT_GE(names.size(), 10u);
+  EXPECT_EQ(names, datasets(part));
+  for (const auto& d : names) {
+    const Eigen::MatrixXd a = arisim::h5_read_matrix(whole, d), b = arisim::h5_read_matrix(part, d);
+    EXPECT_EQ(a.rows(), 121) << d;
+    EXPECT_TRUE(same_bits(a, b)) << d << ": max |diff| " << (a - b).cwiseAbs().maxCoeff();
+  }
+  EXPECT_EQ(arisim::h5_read_string_attribute(whole, "/", "integrator_steps"),
+            arisim::h5_read_string_attribute(part, "/", "integrator_steps"));
+  // a complete file is not resumed
+  const Result again = run_binary({"run", "--resume", part, "--no-progress"});
+  EXPECT_EQ(again.status, 2) << again.out;
+  EXPECT_NE(again.out.find("complete"), std::string::npos) << again.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, ResumeTest, ::testing::Values(ResumeCase{"dopri5"}, ResumeCase{"cvode_bdf"}),
+                         [](const auto& info) { return std::string(info.param.method); });
+
+// The checkpoints must be part of every run with the interval, or the resumed
+// run would not match: a run with checkpoints at 2 s differs from one without
+// only by the integrator restarts (same samples to well within the tolerance).
+TEST(Robust, CheckpointsOnlyRestartTheIntegrator) {
+  const std::string scen = kSrc + "/scenarios/baseline_aris.yaml";
+  const std::string a = tmp("plain.h5"), b = tmp("ckpt.h5");
+  const Result ra = run_binary({"run", scen, "--no-progress", "--duration", "6", "--set", "output.rate=20 Hz", "-o", a});
+  const Result rb = run_binary({"run", scen, "--no-progress", "--duration", "6", "--set", "output.rate=20 Hz",
+                                "--checkpoint-interval", "2", "-o", b});
+  ASSERT_EQ(ra.status, 0) << ra.out;
+  ASSERT_EQ(rb.status, 0) << rb.out;
+  const Eigen::MatrixXd xa = arisim::h5_read_matrix(a, "/rack/position"), xb = arisim::h5_read_matrix(b, "/rack/position");
+  ASSERT_EQ(xa.rows(), xb.rows());
+  // rack excursions are ~1e-4..1e-3 m; the integrator's length scale is 1e-3 m x accuracy 1e-9
+  EXPECT_LT((xa - xb).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_NE(arisim::h5_read_string_attribute(b, "/", "scenario_json").find("\"checkpoint_interval\": 2"),
+            std::string::npos);
+}
+
+// A checkpoint interval needs an integrator that can restart from a state.
+TEST(Robust, CheckpointWithSimbodyIntegratorIsBadInput) {
+  const Result r = run_binary({"run", kSrc + "/scenarios/baseline_passive.yaml", "--no-progress", "--duration", "1",
+                               "--set", "integrator.method=rkm", "--checkpoint-interval", "0.5", "-o", tmp("rkm.h5")});
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("output.checkpoint_interval"), std::string::npos) << r.out;
+}
+
+// ------------------------------------------------------------------ terms --jobs
+
+// The term study's runs are independent; whatever the number of threads, the
+// table (stdout JSON and the HDF5 file) is the same to the bit.
+TEST(Robust, TermsGivesIdenticalResultsForAnyJobs) {
+  std::vector<std::string> js, tables;
+  for (const char* jobs : {"1", "2"}) {
+    const std::string h5 = tmp(std::string("terms_") + jobs + ".h5"), json = tmp(std::string("terms_") + jobs + ".json");
+    fs::remove(h5);
+    const Result r = run_binary({"terms", kSrc + "/scenarios/baseline_passive.yaml", "--duration", "4", "--set",
+                                 "output.rate=20 Hz", "--jobs", jobs, "--json", "-o", h5},
+                                {}, json);
+    ASSERT_EQ(r.status, 0) << r.out;
+    js.push_back(slurp(json));
+    tables.push_back(h5);
+  }
+  EXPECT_GT(js[0].size(), 100u);
+  EXPECT_EQ(js[0], js[1]);
+  const auto names = datasets(tables[0]);
+  ASSERT_FALSE(names.empty());
+  EXPECT_EQ(names, datasets(tables[1]));
+  for (const auto& d : names)
+    EXPECT_TRUE(same_bits(arisim::h5_read_matrix(tables[0], d), arisim::h5_read_matrix(tables[1], d))) << d;
+}
