@@ -199,6 +199,57 @@ TEST_P(ResumeTest, ResumedRunIsBitIdenticalToAnUninterruptedOne) {
 INSTANTIATE_TEST_SUITE_P(Methods, ResumeTest, ::testing::Values(ResumeCase{"dopri5"}, ResumeCase{"cvode_bdf"}),
                          [](const auto& info) { return std::string(info.param.method); });
 
+// The same through the binary and a real signal: `arisim run` with
+// checkpoints is stopped by SIGTERM once its first checkpoint exists, then
+// resumed; the result matches the uninterrupted run bit for bit.
+TEST(Robust, SigtermThenResumeMatchesTheUninterruptedRun) {
+  const std::string scen = kSrc + "/scenarios/baseline_passive.yaml";
+  const std::vector<std::string> common = {"--no-progress", "--duration", "60", "--checkpoint-interval", "5"};
+  const std::string whole = tmp("sig_whole.h5"), part = tmp("sig_part.h5");
+  std::vector<std::string> a = {"run", scen, "-o", whole};
+  a.insert(a.end(), common.begin(), common.end());
+  ASSERT_EQ(run_binary(a).status, 0);
+
+  std::vector<std::string> b = {"run", scen, "-o", part};
+  b.insert(b.end(), common.begin(), common.end());
+  fs::remove(arisim::checkpoint_path(part));
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open("/dev/null", O_WRONLY);
+    ::dup2(fd, 1);
+    ::dup2(fd, 2);
+    std::vector<char*> argv{const_cast<char*>(kBin.c_str())};
+    for (const auto& x : b) argv.push_back(const_cast<char*>(x.c_str()));
+    argv.push_back(nullptr);
+    ::execv(kBin.c_str(), argv.data());
+    ::_exit(127);
+  }
+  int rc = 0;
+  bool exited = false;
+  for (int i = 0; i < 20000 && !fs::exists(arisim::checkpoint_path(part)); ++i) {
+    if (::waitpid(pid, &rc, WNOHANG) == pid) {
+      exited = true;
+      break;
+    }
+    ::usleep(1000);
+  }
+  if (!exited) {
+    ::kill(pid, SIGTERM);
+    ::waitpid(pid, &rc, 0);
+  }
+  if (WIFEXITED(rc) && WEXITSTATUS(rc) == 0) GTEST_SKIP() << "the run finished before the signal (machine too fast)";
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_EQ(arisim::h5_read_number_attribute(part, "/", "complete").value_or(-1), 0.0);
+  EXPECT_NE(arisim::h5_read_string_attribute(part, "/", "status").find("signal"), std::string::npos);
+
+  const Result res = run_binary({"run", scen, "--resume", part, "--no-progress", "--duration", "60",
+                                 "--checkpoint-interval", "5"});  // the same scenario named again: accepted
+  ASSERT_EQ(res.status, 0) << res.out;
+  for (const auto& d : datasets(whole))
+    EXPECT_TRUE(same_bits(arisim::h5_read_matrix(whole, d), arisim::h5_read_matrix(part, d))) << d;
+}
+
 // The checkpoints must be part of every run with the interval, or the resumed
 // run would not match: a run with checkpoints at 2 s differs from one without
 // only by the integrator restarts (same samples to well within the tolerance).
