@@ -17,9 +17,10 @@
 //    recorder reserves the space with posix_fallocate: HDF5's allocated end
 //    (H5Fget_eoa) + the bytes about to be written + kReserveMargin for the
 //    metadata that goes with them.  When that fails the recorder stops
-//    writing (RunError naming the file and the OS error) and the file stays
-//    as of its last flush: readable, complete = 0, every sample up to the
-//    last chunk written.
+//    writing (RunError naming the file and the OS error); finish() then cuts
+//    every series to the rows all of them hold and, if 16 KiB still fit,
+//    records the status.  The file stays readable, complete = 0, with every
+//    sample up to the last chunk all series wrote.
 //  * HDF5's automatic error printing is silenced; failures become RunError
 //    (InputError for missing objects in the readers) naming the file, what
 //    failed and the innermost HDF5 message.
@@ -33,6 +34,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 
 #include <cstdio>
@@ -370,8 +372,7 @@ struct Recorder::Impl {
     if (err == 0) return;
     if (!full.empty()) throw RunError(full);
     full = path + ": " + what + ": no space (" + std::strerror(err) + ", errno " + std::to_string(err) +
-           "); the file keeps every row written up to its last flush" +
-           (series.empty() ? std::string() : " (" + std::to_string(series.front().written) + " rows of " + series.front().path + ")");
+           "); the file keeps the samples written before, in every series";
     throw RunError(full);
   }
 
@@ -450,6 +451,20 @@ struct Recorder::Impl {
     series.back().dset = dset.release();
     flush_file();
     return static_cast<int>(series.size()) - 1;
+  }
+
+  // Cuts every series to the rows all of them hold (a shrink rewrites
+  // metadata in place; used once the disk is full), drops the buffers.
+  void cut_to_common_rows() {
+    long common = -1;
+    for (const auto& s : series) common = common < 0 ? s.written : std::min(common, s.written);
+    for (auto& s : series) {
+      s.nbuf = 0;
+      if (s.written == common) continue;
+      hsize_t dims[2] = {static_cast<hsize_t>(common), static_cast<hsize_t>(s.width)};
+      check(H5Dset_extent(s.dset, dims), path, "cannot cut '" + s.path + "' to the rows every series holds");
+      s.written = common;
+    }
   }
 
   // Closes every id; returns false when the final close failed.
@@ -628,7 +643,10 @@ void Recorder::finish(bool complete, const std::string& status) {
   try {
     // on a full disk, only when the status still fits (else it stays "running", complete = 0)
     const bool disk_full = !m.full.empty();
-    if (disk_full) m.reserve(status.size(), "cannot write the status", 16 * 1024, true);
+    if (disk_full) {
+      m.reserve(status.size(), "cannot write the status", 16 * 1024, true);
+      m.cut_to_common_rows();  // the series written before the failure may hold one chunk more
+    }
     Handle root = make(H5Gopen2(m.file, "/", H5P_DEFAULT), H5Gclose, m.path, "cannot open root group");
     write_string_attribute(root.get(), "status", status, m.path, "/");
     write_int_attribute(root.get(), "complete", complete ? 1 : 0, m.path, "/");

@@ -98,8 +98,8 @@ bool same_bits(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 // The output file may not grow past 256 KiB (RLIMIT_FSIZE in the child; SIGXFSZ
 // ignored, so the write fails with EFBIG as on a full disk).  The run stops
 // with status 2 and a message naming the file; the file stays readable (no
-// "truncated file"), flagged incomplete with the reason, and holds every
-// sample up to the last chunk written, in order.
+// "truncated file"), flagged incomplete with the reason, and every series
+// holds the same samples, up to the last chunk all of them wrote, in order.
 TEST(Robust, FullDiskMidRunStopsCleanlyAndKeepsTheSamples) {
   const std::string out = tmp("full.h5");
   const rlim_t limit = 256 * 1024;
@@ -123,12 +123,12 @@ TEST(Robust, FullDiskMidRunStopsCleanlyAndKeepsTheSamples) {
   for (long i = 0; i < valid; ++i) ASSERT_EQ(t(i, 0), static_cast<double>(i) * (1.0 / 100.0)) << i;
   EXPECT_NE(arisim::h5_read_string_attribute(out, "/", "status").find("File too large"), std::string::npos);
   EXPECT_GE(valid, 256);  // at least one chunk made it
-  // the other series hold whole chunks too (the one being written when the
-  // space ran out may lack the last chunk /time has)
-  const Eigen::MatrixXd x = arisim::h5_read_matrix(out, "/rack/position");
-  EXPECT_GE(x.rows(), valid - 256);
-  EXPECT_EQ(x.rows() % 256, 0);
-  EXPECT_TRUE(x.allFinite());
+  // every series is cut to the same rows, all of them numbers
+  for (const auto& d : datasets(out)) {
+    const Eigen::MatrixXd x = arisim::h5_read_matrix(out, d);
+    EXPECT_EQ(x.rows(), valid) << d;
+    EXPECT_TRUE(x.allFinite()) << d;
+  }
 }
 
 // ------------------------------------------------------------------ resume
