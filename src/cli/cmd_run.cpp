@@ -55,8 +55,11 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
   return [a]() {
     std::vector<std::string> sets = a->sets;
     if (a->duration >= 0) sets.push_back("duration=" + std::to_string(a->duration));
-    if (a->checkpoint_interval >= 0)
-      sets.push_back("output.checkpoint_interval=" + std::to_string(a->checkpoint_interval) + " s");
+    if (a->checkpoint_interval >= 0) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.17g s", a->checkpoint_interval);
+      sets.push_back(std::string("output.checkpoint_interval=") + buf);
+    }
     RunOptions opt;
     std::optional<ResumePlan> plan;
     if (!a->resume.empty()) {
@@ -65,6 +68,8 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
         throw InputError("", 0, "--output", "--resume continues FILE itself; do not name another output");
       std::optional<Scenario> given;
       if (!a->scenario.empty()) given = load_scenario(a->scenario, sets);
+      else if (!sets.empty())
+        throw InputError("", 0, "--resume", "--set, --duration or --checkpoint-interval need the scenario named too");
       plan = prepare_resume(a->resume, given);
       opt.resume = &plan->checkpoint;
       opt.output_path = a->resume;
