@@ -6,6 +6,7 @@
 #include "arisim/elements/stiffness.hpp"
 #include "arisim/elements/umbilical.hpp"
 #include "arisim/error.hpp"
+#include "arisim/model/aris_force.hpp"
 #include "arisim/model/convert.hpp"
 #include "arisim/orbit/terms.hpp"
 #include "json_util.hpp"
@@ -82,6 +83,10 @@ Scenario linearization_scenario(const Scenario& sc, bool prescribe_free_station,
     rk.initial_angular_velocity.setZero();
   }
   if (offs) note("rack initial offsets/velocities ignored (linearised at the equilibrium)");
+  if (r.aris && !r.aris->initial_states.empty()) {
+    note("aris.initial_states ignored (the controller is linearised at rest)");
+    r.aris->initial_states.clear();
+  }
   if (sc.station.mode == "free" && prescribe_free_station) {
     r.station.mode = "prescribed";
     note("the scenario's station is free; it is prescribed (held at its TEA, driven by the station inputs) for this analysis");
@@ -140,17 +145,25 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
   out.n_mech = n;
   out.rigid_map = Eigen::MatrixXd::Zero(n, 6);
   out.station_states = station_prescribed;
-  const int ns = 2 * n + (station_prescribed ? 12 : 0);
+  // controller states (ARIS on): after the mechanical and station states
+  const ArisForceImpl* aris = model.aris();
+  const int nc = aris ? aris->num_states() : 0;
+  const int c0 = 2 * n + (station_prescribed ? 12 : 0);
+  out.controller_states = nc;
+  out.controller_start = c0;
+  const int ns = c0 + nc;
   const int nu_in = 9, ny = 12;
   for (int i = 0; i < nb; ++i)
     for (int k = 0; k < 6; ++k) out.dofs.push_back(bodies[fb[i]].name + "." + kDofSuffix[k]);
 
   SimTK::State s0 = model.initial_state();
   system.realize(s0, SimTK::Stage::Acceleration);
+  const int zy0 = aris ? aris->y_start(s0) : 0;  // first controller state in Y = [q; u; z]
 
+  // xd = [x'; x''; xc'] (2 n + nc): the mechanical rows, then the controller's
   auto eval = [&](SimTK::State& s, Eigen::VectorXd& xd, Eigen::VectorXd& y) {
     system.realize(s, SimTK::Stage::Acceleration);  // not realize_acceleration: no re-prescribing
-    xd.resize(2 * n);
+    xd.resize(2 * n + nc);
     for (int i = 0; i < nb; ++i) {
       const auto& mb = bodies[fb[i]].term.mobod;
       for (int k = 0; k < 6; ++k) {
@@ -158,13 +171,24 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
         xd[n + 6 * i + k] = mb.getOneUDot(s, mob_index(k));
       }
     }
+    if (nc) {
+      const SimTK::Vector& yd = s.getYDot();
+      for (int i = 0; i < nc; ++i) xd[2 * n + i] = yd[zy0 + i];
+    }
     y = full_outputs(model, out.rack_body, s);
+  };
+  // the difference of two evaluations into column `col` of A and C
+  auto store = [&](int col, const Eigen::VectorXd& xp, const Eigen::VectorXd& yp, const Eigen::VectorXd& xm,
+                   const Eigen::VectorXd& ym, double h) {
+    out.ss.A.block(0, col, 2 * n, 1) = (xp.head(2 * n) - xm.head(2 * n)) / (2.0 * h);
+    if (nc) out.ss.A.block(c0, col, nc, 1) = (xp.tail(nc) - xm.tail(nc)) / (2.0 * h);
+    out.ss.C.col(col) = (yp - ym) / (2.0 * h);
   };
   {
     Eigen::VectorXd xd, y;
     SimTK::State s = s0;
     eval(s, xd, y);
-    out.equilibrium_residual = xd.cwiseAbs().maxCoeff();
+    out.equilibrium_residual = xd.head(2 * n).cwiseAbs().maxCoeff();
   }
 
   StateSpace& ss = out.ss;
@@ -253,8 +277,26 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
       }
       eval(s, sgn > 0 ? xp : xm, sgn > 0 ? yp : ym);
     }
-    ss.A.block(0, v.column, 2 * n, 1) = (xp - xm) / (2.0 * v.h);
-    ss.C.col(v.column) = (yp - ym) / (2.0 * v.h);
+    store(v.column, xp, yp, xm, ym, v.h);
+  }
+  // controller columns: the system is linear in xc (forces C_u xc, xc' = A xc +
+  // B a6(force)), so the difference is exact up to roundoff at any step; the
+  // step moves the actuator forces by ~1 N (state_atol(1): 1 N / largest gain)
+  if (nc) {
+    const std::vector<double> unit = aris->state_atol(1.0);
+    const Eigen::VectorXd xc0 = aris->states(s0);
+    for (int i = 0; i < nc; ++i) {
+      const double h = sc_h * unit[i];
+      Eigen::VectorXd xp, yp, xm, ym;
+      for (int sgn : {+1, -1}) {
+        SimTK::State s = s0;
+        Eigen::VectorXd xc = xc0;
+        xc[i] += sgn * h;
+        aris->set_states(s, xc);
+        eval(s, sgn > 0 ? xp : xm, sgn > 0 ? yp : ym);
+      }
+      store(c0 + i, xp, yp, xm, ym, h);
+    }
   }
   out.rigid_map = T;
   if (station_prescribed) {
@@ -322,6 +364,11 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
     }
   }
 
+  // the controller's inputs: a6 = outputs 0-5 (its specific force and angular
+  // acceleration, the same terms), whose direct dependence on the inputs is D;
+  // zrel does not depend on the inputs directly
+  if (nc) ss.B.middleRows(c0, nc) = aris->setup().controller.ss.B.leftCols(6) * ss.D.topRows(6);
+
   ss.inputs = input_names();
   ss.outputs = output_names();
   const std::string zx = station_prescribed ? "z." : "x.", zv = station_prescribed ? "zdot." : "xdot.";
@@ -333,6 +380,7 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
     for (int k = 0; k < 6; ++k) ss.states.push_back(std::string("y.station.") + kDofSuffix[k]);
     for (int k = 0; k < 6; ++k) ss.states.push_back(std::string("ydot.station.") + kDofSuffix[k]);
   }
+  for (int i = 0; i < nc; ++i) ss.states.push_back("aris.xc." + std::to_string(i));
   return out;
 }
 
@@ -466,6 +514,9 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
         rk.initial_angular_velocity = xd.segment<3>(6 * i + 3);
         ++i;
       }
+      if (lin.controller_states)
+        rs.aris->initial_states.assign(s0.data() + lin.controller_start,
+                                       s0.data() + lin.controller_start + lin.controller_states);
     }
     const int spp = std::max(8, so.samples_per_period);
     const int n_settle = static_cast<int>(std::ceil(so.settle_time / T - 1e-9));

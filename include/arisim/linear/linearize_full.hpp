@@ -27,6 +27,14 @@
 //      [translation of the station CM (station axes); 1-2-3 angles] reordered
 //      translation first, and its qdot.  The station acceleration input is
 //      integrated twice (y'' = Ty u), as in the thesis model's augmented form.
+//   xc (ARIS on: the 74 states of the controller force element,
+//      model/aris_force.hpp, in its order), after [x; x'] and [y; y'].  The
+//      whole closed loop: its columns and the xc' rows are central differences
+//      of the Simbody derivative like the others (the element's z-dots), with
+//      a step of ~1 N of actuator force (exact: the model is linear in xc); the
+//      xc' rows of B are B_c,a D_a (the controller sees the CM specific force
+//      and angular acceleration, outputs 0-5, whose direct input dependence is
+//      D_a).  Any aris.initial_states are ignored (linearised at rest).
 //   A column of A and C is a central difference of [qdot; udot] and of the
 //   outputs in one state (perturbing the State directly and realizing without
 //   re-prescribing the station), with steps length_step [m], angle_step [rad],
@@ -95,6 +103,8 @@ struct FullLinearModel {
   StateSpace ss;                     // A, B, C, D as described above
   int n_mech = 0;                    // 6 per free body; states [0, 2 n_mech) are [x; x']
   bool station_states = false;       // states [2 n_mech, 2 n_mech + 12) are [y; y']
+  int controller_states = 0;         // ARIS on: the controller's states (74) ...
+  int controller_start = 0;          // ... are states [controller_start, controller_start + controller_states)
   Eigen::MatrixXd rigid_map;         // T (n_mech x 6): x = z + T y (zero without station states)
   std::vector<std::string> dofs;     // n_mech names, "rack.x" ... "rack.rx"
   std::string rack;                  // the rack of the rack.* signals
