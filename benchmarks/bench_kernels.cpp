@@ -8,6 +8,9 @@
 //   BM_RecorderChunk       1024 rows x 3 columns appended + flush (one HDF5 chunk)
 //   BM_Terms_*             the orbital-term pure functions (orbit/terms.hpp)
 //   BM_FrameState          ReferenceOrbit::at (Kepler solve)
+//   BM_ArisDerivative      one derivative evaluation of baseline_aris (controller included)
+//   BM_ControllerUpdate    one ARIS controller update (xc' and the actuator forces)
+//   BM_LinearizedZohStep   one exact ZOH step of the linearised baseline_aris
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -16,8 +19,10 @@
 #include <string>
 
 #include "arisim/io/recorder.hpp"
+#include "arisim/linear/discretize.hpp"
 #include "arisim/linear/freqresp.hpp"
 #include "arisim/linear/linearize_full.hpp"
+#include "arisim/model/aris_force.hpp"
 #include "arisim/model/orbital_model.hpp"
 #include "arisim/orbit/terms.hpp"
 #include "arisim/scenario/loader.hpp"
@@ -169,6 +174,63 @@ void BM_FrameState(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_FrameState);
+
+// --- the ARIS closed loop (baseline_aris)
+const OrbitalModel& aris_model() {
+  static const Scenario sc = load_scenario(ARISIM_SOURCE_DIR "/scenarios/baseline_aris.yaml");
+  static const OrbitalModel m(sc);
+  return m;
+}
+
+// One derivative evaluation of baseline_aris: the Simbody model with the
+// controller force element (74 states, xc' in realizeAcceleration).
+void BM_ArisDerivative(benchmark::State& state) {
+  const OrbitalModel& m = aris_model();
+  SimTK::State s = m.initial_state();
+  double t = 0.0;
+  for (auto _ : state) {
+    t += 1e-3;
+    s.setTime(t);
+    m.realize_acceleration(s);
+    benchmark::DoNotOptimize(s.getYDot()[0]);
+  }
+  state.counters["ny"] = s.getNY();
+}
+BENCHMARK(BM_ArisDerivative);
+
+// One controller update as the force element does it: xc' = A xc + B [a6; zrel]
+// (74 x 74 and 74 x 12, dense) and the actuator forces u = C_u xc + D_uz zrel.
+void BM_ControllerUpdate(benchmark::State& state) {
+  const aris::Lti& c = aris_model().aris()->setup().controller.ss;
+  const Eigen::VectorXd xc = Eigen::VectorXd::Random(c.states());
+  const Eigen::VectorXd in = Eigen::VectorXd::Random(12);
+  Eigen::VectorXd xd(c.states()), u(8);
+  for (auto _ : state) {
+    xd.noalias() = c.A * xc + c.B * in;
+    u.noalias() = c.C.topRows(8) * xc + c.D.block(0, 6, 8, 6) * in.tail(6);
+    benchmark::DoNotOptimize(xd.data());
+    benchmark::DoNotOptimize(u.data());
+  }
+  state.counters["states"] = c.states();
+}
+BENCHMARK(BM_ControllerUpdate);
+
+// One exact (ZOH) step of the linearised baseline_aris (98 states, 6 inputs):
+// what `arisim run --model linearized` spends per output sample on the state.
+void BM_LinearizedZohStep(benchmark::State& state) {
+  static const Scenario sc = load_scenario(ARISIM_SOURCE_DIR "/scenarios/baseline_aris.yaml");
+  static const linear::FullLinearModel lm = linear::linearize_full(sc);
+  static const linear::DiscreteLti d = linear::zoh(lm.ss.A, lm.ss.B.leftCols(6), 0.01);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(lm.ss.A.rows()), xn(x.size());
+  const Eigen::VectorXd u = Eigen::VectorXd::Random(6) * 1e-6;
+  for (auto _ : state) {
+    xn.noalias() = d.Ad * x + d.Bd * u;
+    x.swap(xn);
+    benchmark::DoNotOptimize(x.data());
+  }
+  state.counters["states"] = static_cast<double>(x.size());
+}
+BENCHMARK(BM_LinearizedZohStep);
 
 }  // namespace
 

@@ -236,6 +236,49 @@ if [[ -n "${WALL[diag_maxstep1]:-}" && -n "${WALL[ref]:-}" ]]; then
 fi
 echo
 
+# ---------------------------------------------------------------- 3c. ARIS, linear models, one orbit
+# baseline_aris 100 s (every orbital term on, 100 Hz output): the full model
+# with the scenario's integrator and with ARIS_METHODS; the exact-discretised
+# linear models (--model linearized: the full model linearised, controller
+# included; --model thesis) on the same scenario and output grid; and the
+# one-orbit scenario at 1 and 2 orbits (wall time and peak RSS).
+ARIS_METHODS="${ARIS_METHODS:-arkode_imex cvode_bdf}"
+ARIS_ACC="${ARIS_ACC:-1e-9}"
+echo "## baseline_aris 100 s (all orbital terms on, 100 Hz output) and the exact-discretised linear models"
+timed aris_ref "$SC/baseline_aris.yaml" --integrator dopri5 --set integrator.accuracy=1e-12
+timed aris_default "$SC/baseline_aris.yaml"
+for m in $ARIS_METHODS; do timed "aris_$m" "$SC/baseline_aris.yaml" --integrator "$m" --set integrator.accuracy=$ARIS_ACC; done
+timed aris_lin "$SC/baseline_aris.yaml" --model linearized
+timed aris_thesis "$SC/baseline_aris.yaml" --model thesis
+printf "$row_fmt" "run" "sim [s]" "wall [s]" "RTF wall" "cpu [s]" "RTF cpu" "steps" "RSS [MB]"
+print_row aris_ref "full, dopri5 @ 1e-12 (reference)"
+print_row aris_default "full, scenario default"
+for m in $ARIS_METHODS; do print_row "aris_$m" "full, $m @ $ARIS_ACC"; done
+print_row aris_lin "linearized (ZOH at 0.01 s)"
+print_row aris_thesis "thesis + linear ARIS (ZOH)"
+if [[ -n "${WALL[aris_ref]:-}" ]]; then
+  for t in aris_default $(for m in $ARIS_METHODS; do echo "aris_$m"; done) aris_lin aris_thesis; do
+    [[ -n "${WALL[$t]:-}" ]] && echo "  $t: max |f - f_ref| = $(maxdiff_ug "$WORK/aris_ref.h5" "$WORK/$t.h5") ug"
+  done
+fi
+echo "ratios (this run):"
+echo "  wall(full default)/wall(linearized) = $(ratio "${WALL[aris_default]:-}" "${WALL[aris_lin]:-}")   cpu: $(ratio "${CPU[aris_default]:-}" "${CPU[aris_lin]:-}")   (target <= 10)"
+for m in $ARIS_METHODS; do
+  echo "  wall(full $m)/wall(linearized) = $(ratio "${WALL[aris_$m]:-}" "${WALL[aris_lin]:-}")   cpu: $(ratio "${CPU[aris_$m]:-}" "${CPU[aris_lin]:-}")"
+done
+echo "  wall(full default)/wall(thesis) = $(ratio "${WALL[aris_default]:-}" "${WALL[aris_thesis]:-}")"
+echo "  (target: baseline_aris 100 s >= 500x real time at an error < 1e-4 ug)"
+echo
+echo "## one_orbit_quasi_steady: 1 and 2 orbits (duration independence of memory)"
+timed orbit1 "$SC/one_orbit_quasi_steady.yaml"
+timed orbit2 "$SC/one_orbit_quasi_steady.yaml" --duration 11108
+printf "$row_fmt" "run" "sim [s]" "wall [s]" "RTF wall" "cpu [s]" "RTF cpu" "steps" "RSS [MB]"
+print_row orbit1 "one orbit (5554 s)"
+print_row orbit2 "two orbits (11108 s)"
+echo "  RSS(2 orbits)/RSS(1 orbit) = $(ratio "${RSS[orbit2]:-}" "${RSS[orbit1]:-}")   wall: $(ratio "${WALL[orbit2]:-}" "${WALL[orbit1]:-}")"
+echo "  (targets: one orbit < 30 s wall, peak RSS < 200 MB and independent of duration)"
+echo
+
 # ---------------------------------------------------------------- 4. kernels
 if [[ $KERNELS == 1 ]]; then
   echo "## Kernel micro-benchmarks (bench_kernels)"

@@ -27,6 +27,8 @@ struct RunArgs {
   std::vector<std::string> sets;
   double duration = -1.0;
   std::string model = "full";
+  std::string integrator;           // empty: the scenario's integrator.method
+  std::string linear_stepping = "foh";
   bool no_progress = false;
 };
 
@@ -41,19 +43,33 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
       ->take_all();
   app.add_option("--duration", a->duration, "run length in seconds (overrides the scenario's duration)");
   app.add_option("--model", a->model,
-                 "model to run: full (nonlinear orbital multibody, default) or thesis (the thesis's linear Eq. 73)")
-      ->check(CLI::IsMember({"full", "thesis"}));
+                 "model to run: full (nonlinear orbital multibody, default), thesis (the thesis's linear Eq. 73) or\n"
+                 "linearized (the full model linearised about its equilibrium, ARIS controller included)")
+      ->check(CLI::IsMember({"full", "thesis", "linearized"}));
+  app.add_option("--integrator", a->integrator,
+                 "integrator of the full model (same as --set integrator.method=...): dopri5, rkm, cpodes,\n"
+                 "cvode_bdf, cvode_adams, arkode_erk, arkode_dirk, arkode_imex");
+  app.add_option("--linear-stepping", a->linear_stepping,
+                 "thesis/linearized models: foh (exact discretisation at the output interval, input linear\n"
+                 "between samples; default), zoh (input held at the interval's midpoint) or dopri5")
+      ->check(CLI::IsMember({"foh", "zoh", "dopri5"}));
   app.add_flag("--no-progress", a->no_progress, "no progress bar on stderr");
   return [a]() {
     if (a->scenario.empty()) a->scenario = default_scenario();
     std::vector<std::string> sets = a->sets;
     if (a->duration >= 0) sets.push_back("duration=" + std::to_string(a->duration));
+    if (!a->integrator.empty()) sets.push_back("integrator.method=" + a->integrator);
     Scenario sc = load_scenario(a->scenario, sets);
     RunOptions opt;
     opt.output_path = a->output.empty() ? (sc.name.empty() ? "arisim_out" : sc.name) + ".h5" : a->output;
     opt.progress = !a->no_progress && isatty(STDERR_FILENO);
     install_stop_signal_handlers();
-    const RunResult r = a->model == "thesis" ? run_thesis_to_file(sc, opt) : run_to_file(sc, opt);
+    const LinearStepping ls = a->linear_stepping == "dopri5" ? LinearStepping::Dopri5
+                              : a->linear_stepping == "zoh"  ? LinearStepping::Zoh
+                                                             : LinearStepping::Foh;
+    const RunResult r = a->model == "thesis"       ? run_thesis_to_file(sc, opt, ls)
+                        : a->model == "linearized" ? run_linearized_to_file(sc, opt, ls)
+                                                   : run_to_file(sc, opt);
     std::printf("wrote %s: %ld samples over %.3f s simulated, %ld steps, %.3f s wall (%.0fx real time)\n",
                 opt.output_path.c_str(), r.stats.samples, r.stats.t_end, r.stats.steps, r.wall_seconds,
                 r.stats.t_end / std::max(r.wall_seconds, 1e-9));

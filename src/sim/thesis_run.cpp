@@ -10,6 +10,8 @@
 #include "arisim/error.hpp"
 #include "arisim/integrate/dopri5.hpp"
 #include "arisim/io/recorder.hpp"
+#include "arisim/linear/discretize.hpp"
+#include "arisim/linear/linearize_full.hpp"
 #include "arisim/linear/thesis_model.hpp"
 #include "arisim/model/aris_force.hpp"
 #include "arisim/model/convert.hpp"
@@ -54,28 +56,75 @@ std::vector<OnboardForce> rack_forces(const Scenario& sc) {
   }
   return out;
 }
-}  // namespace
 
-RunResult run_thesis_to_file(const Scenario& sc, const RunOptions& opt) {
-  const auto t0 = std::chrono::steady_clock::now();
-  if (sc.racks.empty()) throw InputError(sc.source_file, 0, "racks", "the thesis model needs a rack");
-  // the quasi-steady specific force at equilibrium (the thesis's constants), from the full model's geometry
-  OrbitalModel full(sc);
+// x' = A x + B u(t), y = C x + D u(t): one linear model in the time domain,
+// whatever its origin, with what the recorder needs to write the full model's
+// datasets.  Outputs o_a.. index [accel(3), angaccel(3), relative position(3),
+// relative rotation(3)] in y.
+struct LinearSystem {
+  Eigen::MatrixXd A, B, C, D;
+  std::function<Eigen::VectorXd(double)> input;
+  Eigen::VectorXd x0;
+  int o_a = 0, o_w = 3, o_p = 6, o_r = 9;
+  Vec3 f_dc = Vec3::Zero();       // quasi-steady CM specific force (rack axes)
+  std::vector<Vec3> point_dc;     // per recorded point: its quasi-steady specific force minus f_dc
+  std::vector<Vec3> point_pos;    // per recorded point: position from the CM (rack axes)
+  std::vector<double> breakpoints;  // times where an input jumps (steps and impulses)
+  std::string model;              // "thesis" | "linearized"
+  std::string label;              // in the dataset descriptions
+};
+
+// The quasi-steady specific force of the equilibrium (the thesis's constants,
+// Eqs. 74-80) at r_R from the rack CM (rack axes), from the full model's geometry.
+struct QuasiSteady {
+  Mat3 R_LR;
+  Vec3 p_eq;
+  FrameState fs0;
+  TermSwitches on;
+  Mat3 I_L;
+  double mass;
+  Vec3 at(const Vec3& r_R) const {
+    Vec3 f = -orbital_acceleration(p_eq + R_LR * r_R, Vec3::Zero(), fs0, on);
+    if (r_R.isZero() && on.gravity_gradient_force) f -= gravity_gradient_force(I_L, p_eq, fs0) / mass;
+    return Vec3(R_LR.transpose() * f);
+  }
+};
+
+QuasiSteady quasi_steady(const Scenario& sc, const OrbitalModel& full) {
   const int rb = full.body_index(sc.racks[0].name);
   const TermBody& tb = full.bodies()[rb].term;
   const SimTK::Transform X_GF = tb.mobod.getDefaultInboardFrame();
-  const Mat3 R_LR = to_eigen(X_GF.R().asMat33());
-  const Vec3 p_eq = to_eigen(X_GF.p());
-  const FrameState fs0 = full.orbit().at(0.0);
-  const TermSwitches on = specific_force_terms(sc);
-  auto dc_at = [&](const Vec3& r_R) {
-    Vec3 f = -orbital_acceleration(p_eq + R_LR * r_R, Vec3::Zero(), fs0, on);
-    if (r_R.isZero() && on.gravity_gradient_force)
-      f -= gravity_gradient_force(R_LR * tb.inertia_B * R_LR.transpose(), p_eq, fs0) / tb.mass;
-    return Vec3(R_LR.transpose() * f);
-  };
-  const Vec3 f_dc = dc_at(Vec3::Zero());
+  QuasiSteady q;
+  q.R_LR = to_eigen(X_GF.R().asMat33());
+  q.p_eq = to_eigen(X_GF.p());
+  q.fs0 = full.orbit().at(0.0);
+  q.on = specific_force_terms(sc);
+  q.I_L = q.R_LR * tb.inertia_B * q.R_LR.transpose();
+  q.mass = tb.mass;
+  return q;
+}
 
+void add_points(const Scenario& sc, const QuasiSteady& q, LinearSystem& ls) {
+  ls.f_dc = q.at(Vec3::Zero());
+  for (const auto& p : sc.points) {
+    if (p.body != sc.racks[0].name) continue;
+    ls.point_pos.push_back(p.position);
+    ls.point_dc.push_back(q.at(p.position) - ls.f_dc);
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// The thesis model (Eq. 73), or with ARIS on the thesis plant closed by the
+// linear ARIS controller (aris/controller.hpp).
+LinearSystem thesis_system(const Scenario& sc, const OrbitalModel& full) {
+  LinearSystem ls;
+  ls.model = "thesis";
+  ls.label = "thesis model (Eq. 73)";
+  add_points(sc, quasi_steady(sc, full), ls);
+  ls.breakpoints = full.load_breakpoints(sc.duration);
   // the linear model: station rotation about the station CM, as the full model moves it
   linear::ThesisOptions lo;
   lo.specific_force = sc.output.specific_force;
@@ -84,20 +133,12 @@ RunResult run_thesis_to_file(const Scenario& sc, const RunOptions& opt) {
   const std::vector<OnboardForce> forces = rack_forces(sc);
   lo.force_point = forces.empty() ? Vec3::Zero() : forces[0].point;
   const linear::ThesisModel tm = linear::build_thesis_model(sc, 0, lo);
-  const StationMotion motion(sc.station_motion);
+  const auto motion = std::make_shared<const StationMotion>(sc.station_motion);
   const Vec3 arm = -*lo.angaccel_center;  // rack CM from the station CM, rack axes
 
-  // The linear system x' = A x + B u, y = C x + D u, whatever its origin: the
-  // passive thesis model, or with ARIS on the thesis plant closed by the
-  // linear ARIS controller (aris/controller.hpp).  Outputs o_a.. index
-  // [accel(3), angaccel(3), relative position(3), relative rotation(3)].
-  Eigen::MatrixXd A, B, C, D;
-  std::function<Eigen::VectorXd(double)> input;
-  int o_a, o_w, o_p, o_r;
-  std::vector<double> x;
   // station interface motion at t, in rack axes at the rack CM
-  auto interface = [&](double t, Vec3& pos, Vec3& rot, Vec3& vel, Vec3& w, Vec3& acc, Vec3& alpha) {
-    const Kinematics3 tr = motion.translation(t), ro = motion.rotation(t);
+  auto interface = [motion, R_SR, arm](double t, Vec3& pos, Vec3& rot, Vec3& vel, Vec3& w, Vec3& acc, Vec3& alpha) {
+    const Kinematics3 tr = motion->translation(t), ro = motion->rotation(t);
     rot = R_SR.transpose() * ro.x;
     w = R_SR.transpose() * ro.v;
     alpha = R_SR.transpose() * ro.a;
@@ -114,12 +155,12 @@ RunResult run_thesis_to_file(const Scenario& sc, const RunOptions& opt) {
                                                             setup.geometry.spec, setup.controller.spec);
     // loop inputs: 0-5 y'' at the rack CM (rack axes), 6-8 a force at the CM, 9-14 a CM wrench;
     // outputs: 0-5 x'' (= contact force / m), 6-11 z; states [z; z'; controller]
-    A = cl.loop.A;
-    B = cl.loop.B;
-    C = cl.loop.C.topRows(12);
-    D = cl.loop.D.topRows(12);
-    o_a = 0, o_w = 3, o_p = 6, o_r = 9;
-    input = [&, forces](double t) {
+    ls.A = cl.loop.A;
+    ls.B = cl.loop.B;
+    ls.C = cl.loop.C.topRows(12);
+    ls.D = cl.loop.D.topRows(12);
+    ls.o_a = 0, ls.o_w = 3, ls.o_p = 6, ls.o_r = 9;
+    ls.input = [interface, forces](double t) {
       Vec3 p, r, v, w, acc, alpha;
       interface(t, p, r, v, w, acc, alpha);
       Eigen::VectorXd u = Eigen::VectorXd::Zero(15);
@@ -132,135 +173,282 @@ RunResult run_thesis_to_file(const Scenario& sc, const RunOptions& opt) {
       }
       return u;
     };
-    x.assign(A.rows(), 0.0);
-    for (int j = 0; j < 3; ++j) {
-      x[j] = -y_pos[j];
-      x[3 + j] = -y_rot[j];
-      x[6 + j] = -y_vel[j];
-      x[9 + j] = -y_w[j];
-    }
-  } else {
-    // the model's input is a force at one point: one set of force columns per force point
-    const int i_sa = linear::parse_input_name("station.accel.x"), i_sw = linear::parse_input_name("station.angaccel.x");
-    const int i_f = linear::parse_input_name("rack.force.x");
-    const int nf = static_cast<int>(forces.size()), n = static_cast<int>(tm.ss.A.rows());
-    A = tm.ss.A;
-    B.resize(n, 6 + 3 * nf);
-    D.resize(tm.ss.D.rows(), 6 + 3 * nf);
-    B.leftCols(3) = tm.ss.B.middleCols(i_sa, 3);
-    B.middleCols(3, 3) = tm.ss.B.middleCols(i_sw, 3);
-    D.leftCols(3) = tm.ss.D.middleCols(i_sa, 3);
-    D.middleCols(3, 3) = tm.ss.D.middleCols(i_sw, 3);
-    for (int k = 0; k < nf; ++k) {
-      linear::ThesisOptions lf = lo;
-      lf.force_point = forces[k].point;
-      const linear::ThesisModel m = linear::build_thesis_model(sc, 0, lf);
-      B.middleCols(6 + 3 * k, 3) = m.ss.B.middleCols(i_f, 3);
-      D.middleCols(6 + 3 * k, 3) = m.ss.D.middleCols(i_f, 3);
-    }
-    C = tm.ss.C;
-    o_a = linear::parse_output_name("rack.accel.x"), o_w = linear::parse_output_name("rack.angaccel.x");
-    o_p = linear::parse_output_name("rack.pos.x"), o_r = linear::parse_output_name("rack.rot.x");
-    input = [&, forces, nf](double t) {
-      Eigen::VectorXd u(6 + 3 * nf);
-      u.segment<3>(0) = motion.translation(t).a;
-      u.segment<3>(3) = motion.rotation(t).a;
-      for (int k = 0; k < nf; ++k) u.segment<3>(6 + 3 * k) = forces[k].force(t);
-      return u;
-    };
-    // initial state: the rack at rest in LVLH at equilibrium, as the full model
-    // starts it, while the station may already move (z = x - y, so z(0) = -y(0))
-    x.assign(n, 0.0);
-    const std::map<std::string, Vec3> init = {{"y.pos", y_pos}, {"y.rot", y_rot}, {"y.vel", y_vel}, {"y.angvel", y_w},
-                                              {"z.pos", -y_pos}, {"z.rot", -y_rot}, {"z.vel", -y_vel},
-                                              {"z.angvel", -y_w}};
-    for (int i = 0; i < n; ++i) {
-      const std::string& name = tm.ss.states[i];
-      const auto it = init.find(name.substr(0, name.rfind('.')));
-      if (it != init.end()) x[i] = it->second[name.back() - 'x'];
-    }
+    ls.x0 = Eigen::VectorXd::Zero(ls.A.rows());
+    ls.x0.segment<3>(0) = -y_pos;
+    ls.x0.segment<3>(3) = -y_rot;
+    ls.x0.segment<3>(6) = -y_vel;
+    ls.x0.segment<3>(9) = -y_w;
+    return ls;
   }
-  const int n = static_cast<int>(A.rows());
-  auto rhs = [&](double t, const std::vector<double>& xs, std::vector<double>& dx) {
-    Eigen::Map<const Eigen::VectorXd> xv(xs.data(), n);
-    const Eigen::VectorXd d = A * xv + B * input(t);
-    dx.assign(d.data(), d.data() + n);
+  // the model's input is a force at one point: one set of force columns per force point
+  const int i_sa = linear::parse_input_name("station.accel.x"), i_sw = linear::parse_input_name("station.angaccel.x");
+  const int i_f = linear::parse_input_name("rack.force.x");
+  const int nf = static_cast<int>(forces.size()), n = static_cast<int>(tm.ss.A.rows());
+  ls.A = tm.ss.A;
+  ls.B.resize(n, 6 + 3 * nf);
+  ls.D.resize(tm.ss.D.rows(), 6 + 3 * nf);
+  ls.B.leftCols(3) = tm.ss.B.middleCols(i_sa, 3);
+  ls.B.middleCols(3, 3) = tm.ss.B.middleCols(i_sw, 3);
+  ls.D.leftCols(3) = tm.ss.D.middleCols(i_sa, 3);
+  ls.D.middleCols(3, 3) = tm.ss.D.middleCols(i_sw, 3);
+  for (int k = 0; k < nf; ++k) {
+    linear::ThesisOptions lf = lo;
+    lf.force_point = forces[k].point;
+    const linear::ThesisModel m = linear::build_thesis_model(sc, 0, lf);
+    ls.B.middleCols(6 + 3 * k, 3) = m.ss.B.middleCols(i_f, 3);
+    ls.D.middleCols(6 + 3 * k, 3) = m.ss.D.middleCols(i_f, 3);
+  }
+  ls.C = tm.ss.C;
+  ls.o_a = linear::parse_output_name("rack.accel.x"), ls.o_w = linear::parse_output_name("rack.angaccel.x");
+  ls.o_p = linear::parse_output_name("rack.pos.x"), ls.o_r = linear::parse_output_name("rack.rot.x");
+  ls.input = [motion, forces, nf](double t) {
+    Eigen::VectorXd u(6 + 3 * nf);
+    u.segment<3>(0) = motion->translation(t).a;
+    u.segment<3>(3) = motion->rotation(t).a;
+    for (int k = 0; k < nf; ++k) u.segment<3>(6 + 3 * k) = forces[k].force(t);
+    return u;
   };
-  auto outputs = [&](double t, const std::vector<double>& xs) {
-    Eigen::Map<const Eigen::VectorXd> xv(xs.data(), n);
-    return Eigen::VectorXd(C * xv + D * input(t));
-  };
-  // tolerances: positions on length_scale, velocities on length_scale / time_scale
-  // (the controller's states, with ARIS, on the position scale)
-  const auto& is = sc.integrator;
-  std::vector<double> atol(n, is.accuracy * is.length_scale);
-  for (int i = 6; i < std::min(n, 12); ++i) atol[i] /= is.time_scale;
+  // initial state: the rack at rest in LVLH at equilibrium, as the full model
+  // starts it, while the station may already move (z = x - y, so z(0) = -y(0))
+  ls.x0 = Eigen::VectorXd::Zero(n);
+  const std::map<std::string, Vec3> init = {{"y.pos", y_pos}, {"y.rot", y_rot}, {"y.vel", y_vel}, {"y.angvel", y_w},
+                                            {"z.pos", -y_pos}, {"z.rot", -y_rot}, {"z.vel", -y_vel},
+                                            {"z.angvel", -y_w}};
+  for (int i = 0; i < n; ++i) {
+    const std::string& name = tm.ss.states[i];
+    const auto it = init.find(name.substr(0, name.rfind('.')));
+    if (it != init.end()) ls.x0[i] = it->second[name.back() - 'x'];
+  }
+  return ls;
+}
 
-  Recorder rec(opt.output_path, recorder_info(sc, "thesis"), sc.output.chunk);
+// The full Simbody model linearised about its quiet equilibrium (linear/
+// linearize_full.hpp; with ARIS on, the controller's states included), driven
+// by the station motion (station CM translation and rotation about the station
+// CM, station axes) and every onboard force on the first rack at its own point.
+LinearSystem linearized_system(const Scenario& sc, const OrbitalModel& full) {
+  LinearSystem ls;
+  ls.model = "linearized";
+  ls.label = "full model linearised about the equilibrium";
+  add_points(sc, quasi_steady(sc, full), ls);
+  ls.breakpoints = full.load_breakpoints(sc.duration);
+  const RackSpec& rack = sc.racks[0];
+  const Mat3 R_SR = to_eigen(rotation_123(rack.attitude).asMat33());
+  linear::FullLinearOptions lo;
+  lo.angaccel_center = Vec3(-R_SR.transpose() * rack.position);  // about the station CM (r_c = 0)
+  lo.prescribe_free_station = false;
+  const std::vector<OnboardForce> forces = rack_forces(sc);
+  if (!forces.empty()) lo.force_point = forces[0].point;
+  const linear::FullLinearModel lin = linear::linearize_full(sc, lo);
+  const int nf = static_cast<int>(forces.size()), n = static_cast<int>(lin.ss.A.rows());
+  ls.A = lin.ss.A;
+  ls.C = lin.ss.C;
+  ls.B.resize(n, 6 + 3 * nf);
+  ls.D.resize(lin.ss.D.rows(), 6 + 3 * nf);
+  ls.B.leftCols(6) = lin.ss.B.leftCols(6);
+  ls.D.leftCols(6) = lin.ss.D.leftCols(6);
+  const int i_f = linear::parse_input_name("rack.force.x");
+  for (int k = 0; k < nf; ++k) {
+    linear::FullLinearModel lk;
+    const linear::FullLinearModel* m = &lin;
+    if (k > 0 && (forces[k].point - forces[0].point).norm() > 0.0) {
+      linear::FullLinearOptions lf = lo;
+      lf.force_point = forces[k].point;
+      lk = linear::linearize_full(sc, lf);
+      m = &lk;
+    }
+    ls.B.middleCols(6 + 3 * k, 3) = m->ss.B.middleCols(i_f, 3);
+    ls.D.middleCols(6 + 3 * k, 3) = m->ss.D.middleCols(i_f, 3);
+  }
+  ls.o_a = linear::parse_output_name("rack.accel.x"), ls.o_w = linear::parse_output_name("rack.angaccel.x");
+  ls.o_p = linear::parse_output_name("rack.pos.x"), ls.o_r = linear::parse_output_name("rack.rot.x");
+  const auto motion = std::make_shared<const StationMotion>(sc.station_motion);
+  // (a free station: the same accelerations, which the linearisation applies as
+  // m a and I alpha, as the model's Control does)
+  ls.input = [motion, forces, nf](double t) {
+    Eigen::VectorXd u(6 + 3 * nf);
+    u.segment<3>(0) = motion->translation(t).a;
+    u.segment<3>(3) = motion->rotation(t).a;
+    for (int k = 0; k < nf; ++k) u.segment<3>(6 + 3 * k) = forces[k].force(t);
+    return u;
+  };
+  // initial state: racks at rest in LVLH at equilibrium while the station may
+  // already move: y = station pose, z = x - T y = -T y (likewise velocities)
+  ls.x0 = Eigen::VectorXd::Zero(n);
+  if (lin.station_states) {
+    const Kinematics3 tr = motion->translation(0.0), ro = motion->rotation(0.0);
+    Eigen::Matrix<double, 6, 1> y, yd;
+    y << tr.x, ro.x;
+    yd << tr.v, ro.v;
+    const int nm = lin.n_mech;
+    ls.x0.segment<6>(2 * nm) = y;
+    ls.x0.segment<6>(2 * nm + 6) = yd;
+    ls.x0.head(nm) = -lin.rigid_map * y;
+    ls.x0.segment(nm, nm) = -lin.rigid_map * yd;
+  }
+  if (lin.controller_states && sc.aris && !sc.aris->initial_states.empty())
+    for (int i = 0; i < lin.controller_states; ++i) ls.x0[lin.controller_start + i] = sc.aris->initial_states[i];
+  return ls;
+}
+
+// Exact stepping: x advanced over each output interval by the matrix
+// exponential (linear/discretize.hpp).  First-order hold (default): the input
+// linear between its values at the interval's ends; zero-order hold: held at
+// its value at the interval's midpoint.  An interval with an input jump inside
+// (steps, impulses) is split there and each piece discretised on the fly, with
+// the one-sided values at the jump, so piecewise-constant loads are exact.
+class ExactStepper {
+ public:
+  ExactStepper(const LinearSystem& ls, double dt, bool first_order)
+      : ls_(ls), dt_(dt), foh_(first_order), d_(discretize(dt)) {}
+  long pieces() const { return pieces_; }
+  // x(t0) -> x(t0 + dt)
+  void step(double t0, Eigen::VectorXd& x) {
+    const double t1 = t0 + dt_;
+    double a = t0;
+    for (double b : ls_.breakpoints) {
+      if (b <= a + 1e-9 * dt_ || b >= t1 - 1e-9 * dt_) continue;
+      piece(a, b, x);
+      a = b;
+    }
+    piece(a, t1, x);
+  }
+
+ private:
+  linear::DiscreteLti discretize(double h) const { return foh_ ? linear::foh(ls_.A, ls_.B, h) : linear::zoh(ls_.A, ls_.B, h); }
+  void piece(double a, double b, Eigen::VectorXd& x) {
+    ++pieces_;
+    const bool whole = std::abs((b - a) - dt_) <= 1e-9 * dt_;
+    const linear::DiscreteLti local = whole ? linear::DiscreteLti{} : discretize(b - a);
+    const linear::DiscreteLti& d = whole ? d_ : local;
+    if (!foh_) {
+      x = d.Ad * x + d.Bd * ls_.input(0.5 * (a + b));
+      return;
+    }
+    const double eps = 1e-9 * dt_;  // one-sided values inside the piece
+    x = d.Ad * x + d.Bd * ls_.input(a + eps) + d.Bd1 * ls_.input(b - eps);
+  }
+  const LinearSystem& ls_;
+  double dt_;
+  bool foh_;
+  linear::DiscreteLti d_;
+  long pieces_ = 0;
+};
+
+RunResult run_linear_to_file(const Scenario& sc, const LinearSystem& ls, const RunOptions& opt,
+                             LinearStepping stepping, std::chrono::steady_clock::time_point t0) {
+  const int n = static_cast<int>(ls.A.rows());
+  auto outputs = [&](double t, const Eigen::VectorXd& x) { return Eigen::VectorXd(ls.C * x + ls.D * ls.input(t)); };
+
+  Recorder rec(opt.output_path, recorder_info(sc, ls.model), sc.output.chunk);
   rec.set_attribute("/", "specific_force_mode", sc.output.specific_force);
+  rec.set_attribute("/", "linear_stepping", std::string(linear_stepping_name(stepping)));
   const std::string g = "/" + sc.racks[0].name;
   const int id_t = rec.add_series("/time", 1, "s", "", "simulation time since the start of the run");
   const int id_f = rec.add_series(g + "/specific_force_cm", 3, "m/s^2", "body",
-                                  "specific force at the CM, thesis model (Eq. 73) + quasi-steady constants");
-  const int id_w = rec.add_series(g + "/angular_acceleration", 3, "rad/s^2", "body", "angular acceleration, thesis model");
+                                  "specific force at the CM, " + ls.label + " + quasi-steady constants");
+  const int id_w = rec.add_series(g + "/angular_acceleration", 3, "rad/s^2", "body", "angular acceleration, " + ls.label);
   const int id_p = rec.add_series(g + "/relative_position", 3, "m", "body",
-                                  "CM displacement relative to the station interface, thesis model");
+                                  "CM displacement relative to the station interface, " + ls.label);
   const int id_r = rec.add_series(g + "/relative_rotation", 3, "rad", "body", "small rotation relative to the station");
-  std::vector<std::pair<int, Vec3>> pts;
-  std::vector<Vec3> pts_dc;
+  std::vector<int> pts;
   for (const auto& p : sc.points) {
     if (p.body != sc.racks[0].name) continue;
-    pts.push_back({rec.add_series("/points/" + p.name + "/specific_force", 3, "m/s^2", "body:" + p.body,
-                                  "specific force at the point, thesis model: f_CM + alpha x r"),
-                   p.position});
-    pts_dc.push_back(dc_at(p.position) - f_dc);
+    pts.push_back(rec.add_series("/points/" + p.name + "/specific_force", 3, "m/s^2", "body:" + p.body,
+                                 "specific force at the point, " + ls.label + ": f_CM + alpha x r"));
   }
-  auto write = [&](double t, const std::vector<double>& x) {
+  auto write = [&](double t, const Eigen::VectorXd& x) {
     const Eigen::VectorXd y = outputs(t, x);
-    const Vec3 f = Vec3(y.segment<3>(o_a)) + f_dc, w = y.segment<3>(o_w);
+    const Vec3 f = Vec3(y.segment<3>(ls.o_a)) + ls.f_dc, w = y.segment<3>(ls.o_w);
     rec.append(id_t, &t);
     rec.append(id_f, f.data());
     rec.append(id_w, w.data());
-    const Vec3 pz = y.segment<3>(o_p), rz = y.segment<3>(o_r);
+    const Vec3 pz = y.segment<3>(ls.o_p), rz = y.segment<3>(ls.o_r);
     rec.append(id_p, pz.data());
     rec.append(id_r, rz.data());
     for (size_t k = 0; k < pts.size(); ++k) {
-      const Vec3 fp = f + w.cross(pts[k].second) + pts_dc[k];
-      rec.append(pts[k].first, fp.data());
+      const Vec3 fp = f + w.cross(ls.point_pos[k]) + ls.point_dc[k];
+      rec.append(pts[k], fp.data());
     }
   };
-  Dopri5 ode(rhs, atol, is.accuracy, is.max_step);
-  std::vector<double> xi;
-  ode.reset(0.0, x);
-  ode.set_limit(sc.duration);
   const double dt = 1.0 / sc.output.rate;
   const long n_out = static_cast<long>(std::floor(sc.duration / dt + 1e-9));
+  auto check_signal = [](double t) {
+    if (g_stop_signal.load()) throw RunError("interrupted by signal at t = " + std::to_string(t) + " s");
+  };
   RunResult res;
   try {
-    write(0.0, x);
-    long k = 1;
-    while (k <= n_out) {
-      if (g_stop_signal.load()) throw RunError("interrupted by signal at t = " + std::to_string(ode.t()) + " s");
-      ode.step();
-      while (k <= n_out && k * dt <= ode.t() + 1e-12) {
-        ode.interpolate(k * dt, xi);
-        write(k * dt, xi);
-        ++k;
+    write(0.0, ls.x0);
+    if (stepping != LinearStepping::Dopri5) {
+      ExactStepper stepper(ls, dt, stepping == LinearStepping::Foh);
+      Eigen::VectorXd x = ls.x0;
+      for (long k = 1; k <= n_out; ++k) {
+        check_signal((k - 1) * dt);
+        stepper.step((k - 1) * dt, x);
+        write(k * dt, x);
       }
+      res.stats.steps = stepper.pieces();
+      res.stats.evaluations = stepper.pieces();
+      res.stats.t_end = n_out * dt;
+    } else {
+      auto rhs = [&](double t, const std::vector<double>& xs, std::vector<double>& dx) {
+        Eigen::Map<const Eigen::VectorXd> xv(xs.data(), n);
+        const Eigen::VectorXd d = ls.A * xv + ls.B * ls.input(t);
+        dx.assign(d.data(), d.data() + n);
+      };
+      // tolerances: positions on length_scale, velocities on length_scale / time_scale
+      // (the controller's states, with ARIS, on the position scale)
+      const auto& is = sc.integrator;
+      std::vector<double> atol(n, is.accuracy * is.length_scale);
+      for (int i = 6; i < std::min(n, 12); ++i) atol[i] /= is.time_scale;
+      Dopri5 ode(rhs, atol, is.accuracy, is.max_step);
+      std::vector<double> xi, x(ls.x0.data(), ls.x0.data() + n);
+      ode.reset(0.0, x);
+      ode.set_limit(sc.duration);
+      long k = 1;
+      while (k <= n_out) {
+        check_signal(ode.t());
+        ode.step();
+        while (k <= n_out && k * dt <= ode.t() + 1e-12) {
+          ode.interpolate(k * dt, xi);
+          write(k * dt, Eigen::Map<const Eigen::VectorXd>(xi.data(), n));
+          ++k;
+        }
+      }
+      res.stats.steps = ode.steps();
+      res.stats.evaluations = ode.evaluations();
+      res.stats.t_end = ode.t();
     }
     res.stats.samples = n_out + 1;
-    res.stats.steps = ode.steps();
-    res.stats.evaluations = ode.evaluations();
-    res.stats.t_end = ode.t();
   } catch (const std::exception& e) {
     rec.finish(false, std::string("incomplete: ") + e.what());
     throw;
   }
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.complete = true;
-  res.status = "complete: thesis model, " + std::to_string(res.stats.samples) + " samples";
+  res.status = "complete: " + ls.model + " model, " + std::to_string(res.stats.samples) + " samples";
   rec.finish(true, res.status);
   return res;
+}
+
+}  // namespace
+
+const char* linear_stepping_name(LinearStepping s) {
+  return s == LinearStepping::Foh ? "foh" : s == LinearStepping::Zoh ? "zoh" : "dopri5";
+}
+
+RunResult run_thesis_to_file(const Scenario& sc, const RunOptions& opt, LinearStepping stepping) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (sc.racks.empty()) throw InputError(sc.source_file, 0, "racks", "the thesis model needs a rack");
+  const OrbitalModel full(sc);
+  return run_linear_to_file(sc, thesis_system(sc, full), opt, stepping, t0);
+}
+
+RunResult run_linearized_to_file(const Scenario& sc, const RunOptions& opt, LinearStepping stepping) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (sc.racks.empty()) throw InputError(sc.source_file, 0, "racks", "the linearised model needs a rack");
+  const OrbitalModel full(sc);
+  return run_linear_to_file(sc, linearized_system(sc, full), opt, stepping, t0);
 }
 
 }  // namespace arisim
