@@ -6,6 +6,7 @@
 # usage: benchmarks/run_benchmarks.sh [--quick] [--kernels]
 #   --quick     one repetition per run (default REPEAT=3, best wall kept)
 #   --kernels   also build and run bench_kernels (Google Benchmark)
+#   --aris-only only the section on baseline_aris, the linear models and one orbit
 # environment:
 #   ARISIM_BIN  the arisim binary (default: $BUILD_DIR/arisim)
 #   BUILD_DIR   build folder used when the binary must be built (default: build)
@@ -28,10 +29,12 @@ JOBS="${JOBS:-2}"
 REPEAT="${REPEAT:-3}"
 PY="${PY:-/usr/bin/python3}"
 KERNELS=0
+ARIS_ONLY=0
 for a in "$@"; do
   case "$a" in
     --quick) REPEAT=1 ;;
     --kernels) KERNELS=1 ;;
+    --aris-only) ARIS_ONLY=1 ;;
     -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
     *) echo "unknown argument: $a" >&2; exit 2 ;;
   esac
@@ -113,7 +116,6 @@ print("%.3e" % (np.max(np.abs(fa - fb)) / 9.80665e-6))
 EOF
 }
 
-declare -A WALL CPU STEPS RSS SIM
 row_fmt="%-34s %9s %9s %9s %8s %9s %8s %9s\n"
 print_row() {  # TAG LABEL
   local tag="$1" label="$2"
@@ -131,6 +133,9 @@ timed() {  # TAG SCENARIO args...
   fi
 }
 
+declare -A WALL CPU STEPS RSS SIM
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN {if (a == "" || b == "") print "n/a"; else printf "%.3f", a / b}'; }
+if [[ $ARIS_ONLY == 0 ]]; then
 # ---------------------------------------------------------------- 1. whole runs
 echo "## Whole runs (default settings of each scenario; all orbital terms on)"
 timed base100 "$SC/baseline_passive.yaml" --duration 100
@@ -147,7 +152,6 @@ print_row rotating "rotating_disturber"
 print_row station "station_disturber"
 print_row drift "free_drift (one orbit)"
 echo
-ratio() { awk -v a="$1" -v b="$2" 'BEGIN {if (a == "" || b == "") print "n/a"; else printf "%.3f", a / b}'; }
 echo "ratios (this run):"
 echo "  RSS(200 s)/RSS(50 s)   = $(ratio "${RSS[base200]:-}" "${RSS[base50]:-}")   (flat memory: ~1)"
 echo "  RSS(200 s)/RSS(100 s)  = $(ratio "${RSS[base200]:-}" "${RSS[base100]:-}")"
@@ -236,37 +240,37 @@ if [[ -n "${WALL[diag_maxstep1]:-}" && -n "${WALL[ref]:-}" ]]; then
 fi
 echo
 
+fi  # ARIS_ONLY
+
 # ---------------------------------------------------------------- 3c. ARIS, linear models, one orbit
 # baseline_aris 100 s (every orbital term on, 100 Hz output): the full model
 # with the scenario's integrator and with ARIS_METHODS; the exact-discretised
 # linear models (--model linearized: the full model linearised, controller
 # included; --model thesis) on the same scenario and output grid; and the
 # one-orbit scenario at 1 and 2 orbits (wall time and peak RSS).
-ARIS_METHODS="${ARIS_METHODS:-arkode_imex cvode_bdf}"
-ARIS_ACC="${ARIS_ACC:-1e-9}"
+ARIS_RUNS="${ARIS_RUNS:-cvode_bdf:1e-7 cvode_bdf:1e-9 dopri5:1e-7}"   # method:accuracy
+atag() { echo "aris_${1%%:*}_${1##*:}"; }
 echo "## baseline_aris 100 s (all orbital terms on, 100 Hz output) and the exact-discretised linear models"
 timed aris_ref "$SC/baseline_aris.yaml" --integrator dopri5 --set integrator.accuracy=1e-12
 timed aris_default "$SC/baseline_aris.yaml"
-for m in $ARIS_METHODS; do timed "aris_$m" "$SC/baseline_aris.yaml" --integrator "$m" --set integrator.accuracy=$ARIS_ACC; done
+for r in $ARIS_RUNS; do timed "$(atag "$r")" "$SC/baseline_aris.yaml" --integrator "${r%%:*}" --set integrator.accuracy="${r##*:}"; done
 timed aris_lin "$SC/baseline_aris.yaml" --model linearized
 timed aris_thesis "$SC/baseline_aris.yaml" --model thesis
 printf "$row_fmt" "run" "sim [s]" "wall [s]" "RTF wall" "cpu [s]" "RTF cpu" "steps" "RSS [MB]"
 print_row aris_ref "full, dopri5 @ 1e-12 (reference)"
 print_row aris_default "full, scenario default"
-for m in $ARIS_METHODS; do print_row "aris_$m" "full, $m @ $ARIS_ACC"; done
-print_row aris_lin "linearized (ZOH at 0.01 s)"
-print_row aris_thesis "thesis + linear ARIS (ZOH)"
+for r in $ARIS_RUNS; do print_row "$(atag "$r")" "full, ${r%%:*} @ ${r##*:}"; done
+print_row aris_lin "linearized (FOH at 0.01 s)"
+print_row aris_thesis "thesis + linear ARIS (FOH)"
 if [[ -n "${WALL[aris_ref]:-}" ]]; then
-  for t in aris_default $(for m in $ARIS_METHODS; do echo "aris_$m"; done) aris_lin aris_thesis; do
+  for t in aris_default $(for r in $ARIS_RUNS; do atag "$r"; done) aris_lin aris_thesis; do
     [[ -n "${WALL[$t]:-}" ]] && echo "  $t: max |f - f_ref| = $(maxdiff_ug "$WORK/aris_ref.h5" "$WORK/$t.h5") ug"
   done
 fi
 echo "ratios (this run):"
-echo "  wall(full default)/wall(linearized) = $(ratio "${WALL[aris_default]:-}" "${WALL[aris_lin]:-}")   cpu: $(ratio "${CPU[aris_default]:-}" "${CPU[aris_lin]:-}")   (target <= 10)"
-for m in $ARIS_METHODS; do
-  echo "  wall(full $m)/wall(linearized) = $(ratio "${WALL[aris_$m]:-}" "${WALL[aris_lin]:-}")   cpu: $(ratio "${CPU[aris_$m]:-}" "${CPU[aris_lin]:-}")"
+for t in aris_default $(for r in $ARIS_RUNS; do atag "$r"; done); do
+  echo "  wall($t)/wall(linearized) = $(ratio "${WALL[$t]:-}" "${WALL[aris_lin]:-}")   cpu: $(ratio "${CPU[$t]:-}" "${CPU[aris_lin]:-}")   (target <= 10)"
 done
-echo "  wall(full default)/wall(thesis) = $(ratio "${WALL[aris_default]:-}" "${WALL[aris_thesis]:-}")"
 echo "  (target: baseline_aris 100 s >= 500x real time at an error < 1e-4 ug)"
 echo
 echo "## one_orbit_quasi_steady: 1 and 2 orbits (duration independence of memory)"

@@ -27,12 +27,12 @@ def main():
     out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(root, "docs", "figures", f"work_precision_{scen}.png")
     fig, ax = plt.subplots(figsize=(7, 5))
     for m in dict.fromkeys(r["method"] for r in ok):
-        pts = sorted((float(r["wall_s"]), max(float(r["error_ug"]), 1e-12), r["accuracy"]) for r in ok if r["method"] == m)
+        pts = sorted((float(r["cpu_s"]), max(float(r["error_ug"]), 1e-12), r["accuracy"]) for r in ok if r["method"] == m)
         ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=m)
         for w, e, a in pts:
             ax.annotate(a, (w, e), fontsize=6, alpha=0.6, xytext=(2, 2), textcoords="offset points")
     ax.axhline(1e-4, color="k", ls="--", lw=0.8, label="1e-4 ug")
-    ax.set_xlabel("wall time [s] (arisim run, whole job)")
+    ax.set_xlabel("cpu time [s] (user + sys of the whole arisim run; steadier than wall on a shared machine)")
     ax.set_ylabel("max |f_rack_cm - f_ref| [ug]")
     ax.set_title(f"work-precision, {scen} (labels: integrator.accuracy)")
     ax.grid(True, which="both", alpha=0.3)
