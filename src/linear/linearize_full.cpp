@@ -189,6 +189,7 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
     SimTK::State s = s0;
     eval(s, xd, y);
     out.equilibrium_residual = xd.head(2 * n).cwiseAbs().maxCoeff();
+    out.equilibrium_outputs = y;
   }
 
   StateSpace& ss = out.ss;

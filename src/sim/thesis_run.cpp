@@ -240,6 +240,10 @@ LinearSystem linearized_system(const Scenario& sc, const OrbitalModel& full) {
   const std::vector<OnboardForce> forces = rack_forces(sc);
   if (!forces.empty()) lo.force_point = forces[0].point;
   const linear::FullLinearModel lin = linear::linearize_full(sc, lo);
+  // the CM specific force at the linearisation point (0 for a rack without
+  // umbilicals, whose contact force vanishes), not the held-rack constants;
+  // the points keep their quasi-steady difference from the CM
+  ls.f_dc = lin.equilibrium_outputs.head<3>();
   const int nf = static_cast<int>(forces.size()), n = static_cast<int>(lin.ss.A.rows());
   ls.A = lin.ss.A;
   ls.C = lin.ss.C;
@@ -285,6 +289,15 @@ LinearSystem linearized_system(const Scenario& sc, const OrbitalModel& full) {
     ls.x0.segment<6>(2 * nm + 6) = yd;
     ls.x0.head(nm) = -lin.rigid_map * y;
     ls.x0.segment(nm, nm) = -lin.rigid_map * yd;
+  }
+  // the racks' initial offsets and velocities (equilibrium axes, as the full model applies them)
+  for (size_t i = 0; i < sc.racks.size() && 6 * static_cast<int>(i) < lin.n_mech; ++i) {
+    const RackSpec& rk = sc.racks[i];
+    const int nm = lin.n_mech, j = 6 * static_cast<int>(i);
+    ls.x0.segment<3>(j) += rk.initial_offset;
+    ls.x0.segment<3>(j + 3) += rk.initial_rotation;
+    ls.x0.segment<3>(nm + j) += rk.initial_velocity;
+    ls.x0.segment<3>(nm + j + 3) += rk.initial_angular_velocity;
   }
   if (lin.controller_states && sc.aris && !sc.aris->initial_states.empty())
     for (int i = 0; i < lin.controller_states; ++i) ls.x0[lin.controller_start + i] = sc.aris->initial_states[i];

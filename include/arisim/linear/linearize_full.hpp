@@ -114,6 +114,7 @@ struct FullLinearModel {
   bool station_was_free = false;     // the scenario's station is free
   bool station_prescribed_for_analysis = false;  // ... and was prescribed here
   double equilibrium_residual = 0.0; // largest |udot| at the linearisation point
+  Eigen::VectorXd equilibrium_outputs;  // the 12 outputs at the linearisation point (SI)
   std::vector<std::string> notes;    // what was changed for the analysis (for the CLI to print)
   Scenario scenario;                 // the scenario that was linearised
 };
