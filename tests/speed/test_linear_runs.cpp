@@ -176,3 +176,22 @@ TEST(LinearizedRun, WithEveryTermOn) {
   std::printf("baseline_aris, every term on, station sine, 20 s: response %.4g ug, |linearized - full| %.3e ug\n", sw, e);
   EXPECT_LT(e, 0.5 * sw);
 }
+
+// A rack without umbilicals (free_drift: one orbit, initial velocity): no
+// contact force, so the specific force is 0 in both models, and the
+// linearised model starts from the scenario's initial velocity.
+TEST(LinearizedRun, FreeRackMatchesFullModel) {
+  const Scenario s = shipped("free_drift");
+  const Eigen::MatrixXd full = run_full_f(s, "arisim_free_full.h5");
+  const Eigen::MatrixXd lin = run_f(run_linearized_to_file, s, LinearStepping::Foh, "arisim_free_lin.h5");
+  ASSERT_EQ(full.rows(), lin.rows());
+  const double e = diff_ug(full, lin);
+  std::printf("free_drift, one orbit: |linearized - full| %.3e ug\n", e);
+  EXPECT_LT(e, 1e-6);
+  RunOptions o;
+  o.output_path = tmp("arisim_free_lin_pos.h5");
+  run_linearized_to_file(s, o, LinearStepping::Foh);
+  const Eigen::MatrixXd p = h5_read_matrix(o.output_path, "/rack/relative_position");
+  // 1 mm/s along x for ~one orbit: the rack has moved (orbital dynamics bend the drift)
+  EXPECT_GT(p.cwiseAbs().maxCoeff(), 0.1);
+}
