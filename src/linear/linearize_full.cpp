@@ -147,7 +147,13 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
   out.station_states = station_prescribed;
   // controller states (ARIS on): after the mechanical and station states
   const ArisForceImpl* aris = model.aris();
-  const int nc = aris ? aris->num_states() : 0;
+  if (aris && aris->sampled())
+    throw InputError(sc.source_file, 0, "aris",
+                     "the full linearisation needs a continuous, noise-free controller (no "
+                     "aris.controller.sample_rate, no accelerometer noise); the scenario has one of them");
+  // continuous controller: its z are the controller states only (ss = ss_axes
+  // with w8 = Twtom Txtow a6, so the direct rows below use ss's a6 columns)
+  const int nc = aris ? aris->controller_states() : 0;
   const int c0 = 2 * n + (station_prescribed ? 12 : 0);
   out.controller_states = nc;
   out.controller_start = c0;

@@ -7,6 +7,7 @@
 
 #include "arisim/aris/controller.hpp"
 #include "arisim/disturbance/station_motion.hpp"
+#include "arisim/elements/stiffness.hpp"
 #include "arisim/error.hpp"
 #include "arisim/integrate/dopri5.hpp"
 #include "arisim/io/recorder.hpp"
@@ -151,8 +152,11 @@ LinearSystem thesis_system(const Scenario& sc, const OrbitalModel& full) {
   if (sc.aris && sc.aris->enabled) {
     const ArisSetup setup = build_aris_setup(sc);
     const double zeta = sc.umbilicals.empty() || !sc.umbilicals[0].damping_ratio ? 0.015 : *sc.umbilicals[0].damping_ratio;
-    const aris::ArisClosedLoop cl = aris::build_closed_loop(setup.M, setup.K_umb, zeta, Vec3::Zero(),
-                                                            setup.geometry.spec, setup.controller.spec);
+    // the plant stiffness is the controller's (setup.K: the umbilicals, plus K_act when
+    // aris.passive_stiffness is on), damped from it as in the thesis (Appendix D)
+    const aris::ArisClosedLoop cl = aris::close_aris_loop(setup.M, setup.K_umb, setup.K,
+                                                          modal_damping(setup.M, setup.K, zeta), Vec3::Zero(),
+                                                          setup.geometry, setup.controller);
     // loop inputs: 0-5 y'' at the rack CM (rack axes), 6-8 a force at the CM, 9-14 a CM wrench;
     // outputs: 0-5 x'' (= contact force / m), 6-11 z; states [z; z'; controller]
     ls.A = cl.loop.A;
