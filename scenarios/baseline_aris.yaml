@@ -14,6 +14,14 @@ orbit:
   altitude: 400 km          # circular orbit, ~6.78e6 m radius, n ~ 1.1e-3 rad/s (Sec. 4.1)
   eccentricity: 0           # circular (the equilibrium assumes a circular orbit, Sec. 4.1)
 
+# The closed loop is stiff (filter poles near 250 rad/s) and slow: CVODE BDF is the
+# cheapest integrator at a given error here (docs/performance.md, work-precision study;
+# on baseline_aris 100 s at 1e-8: 3.0e-6 ug from a 1e-11 reference, 543 steps against
+# dopri5's 7650, 0.58 s against 2.2 s).
+integrator:
+  method: cvode_bdf
+  accuracy: 1e-8
+
 output:
   rate: 100 Hz              # resolves the 0.07-0.5 Hz resonances and the 20 Hz damping knee (Sec. 8.2)
 

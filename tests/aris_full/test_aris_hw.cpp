@@ -273,8 +273,15 @@ std::vector<Vec3> rack_force_series(const Scenario& s, double dt) {
 TEST(ArisSensors, HeadsAndCmAgreeWithTheOrbitalTermsOff) {
   // the 0.1 ug, 0.1 Hz station sine of the shipped scenario, 20 s, every orbital term off:
   // the heads read the rigid-body transfer of the CM's acceleration (Txtow), up to w x (w x r)
-  Scenario h = load("baseline_aris.yaml", {"duration=20", "aris.sensors.accelerometers.location=heads"});
-  Scenario c = load("baseline_aris.yaml", {"duration=20", "aris.sensors.accelerometers.location=cm"});
+  // (a tight explicit integration, so that the comparison sees the sensors, not the tolerance)
+  const std::vector<std::string> tight = {"duration=20", "integrator.method=dopri5", "integrator.accuracy=1e-9"};
+  auto with = [&](const char* loc) {
+    std::vector<std::string> o = tight;
+    o.push_back(std::string("aris.sensors.accelerometers.location=") + loc);
+    return o;
+  };
+  Scenario h = load("baseline_aris.yaml", with("heads"));
+  Scenario c = load("baseline_aris.yaml", with("cm"));
   all_terms(h, false);
   all_terms(c, false);
   const std::vector<Vec3> fh = rack_force_series(h, 0.05), fc = rack_force_series(c, 0.05);
