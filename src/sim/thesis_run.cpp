@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <memory>
 
 #include "arisim/aris/controller.hpp"
 #include "arisim/disturbance/station_motion.hpp"
@@ -74,6 +75,26 @@ struct LinearSystem {
   std::string model;              // "thesis" | "linearized"
   std::string label;              // in the dataset descriptions
 };
+
+// The input of the thesis and linearised models at t: [station acceleration (3);
+// station angular acceleration (3); each onboard force (3)], their input order.
+std::function<Eigen::VectorXd(double)> motion_and_force_input(std::shared_ptr<const StationMotion> motion,
+                                                             std::vector<OnboardForce> forces) {
+  return [motion = std::move(motion), forces = std::move(forces)](double t) {
+    const int nf = static_cast<int>(forces.size());
+    Eigen::VectorXd u(6 + 3 * nf);
+    u.segment<3>(0) = motion->translation(t).a;
+    u.segment<3>(3) = motion->rotation(t).a;
+    for (int k = 0; k < nf; ++k) u.segment<3>(6 + 3 * k) = forces[k].force(t);
+    return u;
+  };
+}
+
+// Where the rack's outputs sit in the linear models' output vector (their names).
+void set_rack_outputs(LinearSystem& ls) {
+  ls.o_a = linear::parse_output_name("rack.accel.x"), ls.o_w = linear::parse_output_name("rack.angaccel.x");
+  ls.o_p = linear::parse_output_name("rack.pos.x"), ls.o_r = linear::parse_output_name("rack.rot.x");
+}
 
 // The quasi-steady specific force of the equilibrium (the thesis's constants,
 // Eqs. 74-80) at r_R from the rack CM (rack axes), from the full model's geometry.
@@ -203,15 +224,8 @@ LinearSystem thesis_system(const Scenario& sc, const OrbitalModel& full) {
     ls.D.middleCols(6 + 3 * k, 3) = m.ss.D.middleCols(i_f, 3);
   }
   ls.C = tm.ss.C;
-  ls.o_a = linear::parse_output_name("rack.accel.x"), ls.o_w = linear::parse_output_name("rack.angaccel.x");
-  ls.o_p = linear::parse_output_name("rack.pos.x"), ls.o_r = linear::parse_output_name("rack.rot.x");
-  ls.input = [motion, forces, nf](double t) {
-    Eigen::VectorXd u(6 + 3 * nf);
-    u.segment<3>(0) = motion->translation(t).a;
-    u.segment<3>(3) = motion->rotation(t).a;
-    for (int k = 0; k < nf; ++k) u.segment<3>(6 + 3 * k) = forces[k].force(t);
-    return u;
-  };
+  set_rack_outputs(ls);
+  ls.input = motion_and_force_input(motion, forces);
   // initial state: the rack at rest in LVLH at equilibrium, as the full model
   // starts it, while the station may already move (z = x - y, so z(0) = -y(0))
   ls.x0 = Eigen::VectorXd::Zero(n);
@@ -268,18 +282,11 @@ LinearSystem linearized_system(const Scenario& sc, const OrbitalModel& full) {
     ls.B.middleCols(6 + 3 * k, 3) = m->ss.B.middleCols(i_f, 3);
     ls.D.middleCols(6 + 3 * k, 3) = m->ss.D.middleCols(i_f, 3);
   }
-  ls.o_a = linear::parse_output_name("rack.accel.x"), ls.o_w = linear::parse_output_name("rack.angaccel.x");
-  ls.o_p = linear::parse_output_name("rack.pos.x"), ls.o_r = linear::parse_output_name("rack.rot.x");
+  set_rack_outputs(ls);
   const auto motion = std::make_shared<const StationMotion>(sc.station_motion);
   // (a free station: the same accelerations, which the linearisation applies as
   // m a and I alpha, as the model's Control does)
-  ls.input = [motion, forces, nf](double t) {
-    Eigen::VectorXd u(6 + 3 * nf);
-    u.segment<3>(0) = motion->translation(t).a;
-    u.segment<3>(3) = motion->rotation(t).a;
-    for (int k = 0; k < nf; ++k) u.segment<3>(6 + 3 * k) = forces[k].force(t);
-    return u;
-  };
+  ls.input = motion_and_force_input(motion, forces);
   // initial state: racks at rest in LVLH at equilibrium while the station may
   // already move: y = station pose, z = x - T y = -T y (likewise velocities)
   ls.x0 = Eigen::VectorXd::Zero(n);
