@@ -30,6 +30,14 @@ foreach(t ${ARISIM_SUNDIALS_COMPONENTS})
   endif()
 endforeach()
 
+# Debian's SUNDIALS 6.4 export makes sunlinsoldense_static link
+# sunmatrixdense_shared.  With --as-needed (GCC's default here) the shared
+# library is dropped, but a sanitizer link turns --as-needed off, and loading
+# libsundials_sunmatrixdense.so would bring SUNDIALS' global symbols, the ones
+# that clash with Simbody's CPodes, back into the process: link the archive.
+set_property(TARGET SUNDIALS::sunlinsoldense_static PROPERTY
+  INTERFACE_LINK_LIBRARIES "$<LINK_ONLY:-lm>;SUNDIALS::sunmatrixdense_static")
+
 file(GLOB ARISIM_SUNDIALS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(arisim_sundials SHARED ${ARISIM_SUNDIALS_SOURCES})
 target_include_directories(arisim_sundials PUBLIC ${PROJECT_SOURCE_DIR}/include)
