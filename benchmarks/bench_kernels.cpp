@@ -82,8 +82,9 @@ void BM_SampleBody(benchmark::State& state) {
   const int rack = m.body_index("rack");
   const FrameState fs = m.orbit().at(s.getTime());
   const TermSwitches on = specific_force_terms(m.scenario());
+  const RealizedSample smp(m.matter(), s);
   for (auto _ : state) {
-    BodySample o = sample_body(m, rack, s, fs, on);
+    BodySample o = sample_body(m, rack, smp, fs, on);
     benchmark::DoNotOptimize(o.specific_force_cm.data());
     benchmark::ClobberMemory();
   }
@@ -99,7 +100,8 @@ void BM_OutputWrite(benchmark::State& state) {
   {
     Recorder rec(path, RecorderInfo{"bench", "bench", "", "{}", "full"}, m.scenario().output.chunk);
     OutputWriter out(m, rec);
-    for (auto _ : state) out.write(s);
+    const RealizedSample smp(m.matter(), s);
+    for (auto _ : state) out.write(smp);
     rec.finish(true, "bench");
   }
   std::remove(path.c_str());
@@ -250,3 +252,22 @@ void BM_FullFreqResp6x6At300(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FullFreqResp6x6At300)->Unit(benchmark::kMillisecond);
+
+// Prototype: realize baseline_aris through Velocity only and get the body
+// accelerations from a known udot (what an output sample needs).
+void BM_ArisRealizeVelocity(benchmark::State& state) {
+  const OrbitalModel& m = aris_model();
+  SimTK::State s = m.initial_state();
+  SimTK::Vector udot(s.getNU(), 0.0);
+  SimTK::Vector_<SimTK::SpatialVec> A;
+  double t = 0.0;
+  for (auto _ : state) {
+    t += 1e-3;
+    s.setTime(t);
+    m.system().prescribe(s);
+    m.system().realize(s, SimTK::Stage::Velocity);
+    m.matter().calcBodyAccelerationFromUDot(s, udot, A);
+    benchmark::DoNotOptimize(A[1][0][0]);
+  }
+}
+BENCHMARK(BM_ArisRealizeVelocity);

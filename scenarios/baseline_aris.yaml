@@ -24,6 +24,10 @@ integrator:
 
 output:
   rate: 100 Hz              # resolves the 0.07-0.5 Hz resonances and the 20 Hz damping knee (Sec. 8.2)
+  # udot of each sample from CVODE's interpolant instead of a force evaluation:
+  # 4.4e-6 ug at the rack CM against a 1e-12 reference (2.96e-6 evaluated),
+  # 0.32 s instead of 0.57 s for 100 s (docs/performance.md, "Output samples").
+  accelerations: interpolated
 
 station:
   mode: prescribed          # station is a predetermined motion (mass ratio >= 500, Sec. 7.3)

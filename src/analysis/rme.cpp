@@ -252,10 +252,10 @@ std::vector<ArisDwellPoint> aris_sine_dwell(const Scenario& sc, int axis, const 
     const TermSwitches on = specific_force_terms(s);
     std::vector<double> ts, ys;
     long k = 0;
-    sim.run((k1 - 1) * dt, dt, [&](const SimTK::State& st) {
+    sim.run((k1 - 1) * dt, dt, [&](const Sample& st) {
       if (k >= k0 && k < k1) {
-        ts.push_back(st.getTime());
-        ys.push_back(sample_body(m, rack, st, m.orbit().at(st.getTime()), on).specific_force_cm[axis]);
+        ts.push_back(st.time());
+        ys.push_back(sample_body(m, rack, st, m.orbit().at(st.time()), on).specific_force_cm[axis]);
       }
       ++k;
     });

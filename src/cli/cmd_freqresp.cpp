@@ -235,7 +235,7 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
         so.fit_periods = a->periods;
         install_stop_signal_handlers();
         const auto runner = [](const OrbitalModel& m, double t_end, double dt,
-                               const std::function<void(const SimTK::State&)>& cb) {
+                               const std::function<void(const Sample&)>& cb) {
           Simulator sim(m);
           sim.run(t_end, dt, cb);
         };

@@ -137,4 +137,22 @@ void Dopri5::interpolate(double t, std::vector<double>& y) const {
   for (size_t i = 0; i < n; ++i) y[i] = r1_[i] + th * (r2_[i] + th1 * (r3_[i] + th * (r4_[i] + th1 * r5_[i])));
 }
 
+void Dopri5::interpolate_derivative(double t, std::vector<double>& dy) const {
+  const double h = t_ - t_prev_;
+  const size_t n = y_.size();
+  dy.resize(n);
+  if (h <= 0) {
+    dy = k1_;  // no step yet: the derivative at t_ (FSAL: k1 is f(t_, y_))
+    return;
+  }
+  // y(th) = r1 + th C,  C = r2 + (1-th) B,  B = r3 + th A,  A = r4 + (1-th) r5
+  const double th = (t - t_prev_) / h, th1 = 1.0 - th;
+  for (size_t i = 0; i < n; ++i) {
+    const double A = r4_[i] + th1 * r5_[i], dA = -r5_[i];
+    const double B = r3_[i] + th * A, dB = A + th * dA;
+    const double C = r2_[i] + th1 * B, dC = -B + th1 * dB;
+    dy[i] = (C + th * dC) / h;
+  }
+}
+
 }  // namespace arisim

@@ -367,8 +367,12 @@ struct Recorder::Impl {
     if (H5Fget_eoa(file, &eoa) < 0) return;
     struct stat st;
     const hsize_t want = static_cast<hsize_t>(eoa) + bytes + margin;
-    if (::fstat(fd, &st) == 0 && static_cast<hsize_t>(st.st_size) >= want) return;
-    const int err = ::posix_fallocate(fd, 0, static_cast<off_t>(want));
+    off_t from = 0;  // the file below its current size is already reserved: allocate only what is new
+    if (::fstat(fd, &st) == 0) {
+      if (static_cast<hsize_t>(st.st_size) >= want) return;
+      from = st.st_size;
+    }
+    const int err = ::posix_fallocate(fd, from, static_cast<off_t>(want) - from);
     if (err == 0) return;
     if (!full.empty()) throw RunError(full);
     full = path + ": " + what + ": no space (" + std::strerror(err) + ", errno " + std::to_string(err) +

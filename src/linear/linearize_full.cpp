@@ -94,13 +94,14 @@ Scenario linearization_scenario(const Scenario& sc, bool prescribe_free_station,
   return r;
 }
 
-Eigen::VectorXd full_outputs(const OrbitalModel& m, int rack_body, const SimTK::State& s) {
+Eigen::VectorXd full_outputs(const OrbitalModel& m, int rack_body, const Sample& smp) {
+  const SimTK::State& s = smp.state;
   const TermBody& b = m.bodies()[rack_body].term;
   const FrameState fs = m.orbit().at(s.getTime());
   Eigen::VectorXd out(12);
   // --- specific force and angular acceleration, as every recorded run has them
   const SimTK::Transform& X_GB = b.mobod.getBodyTransform(s);
-  const CmAcceleration acc = cm_acceleration(b, s, fs, specific_force_terms(m.scenario()));
+  const CmAcceleration acc = cm_acceleration(b, s, smp.acceleration(b.mobod), fs, specific_force_terms(m.scenario()));
   out.segment<3>(0) = acc.specific_force_B;
   out.segment<3>(3) = acc.angular_acceleration_B;
   // --- motion relative to the station: the station-fixed frame that coincides
@@ -181,7 +182,7 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
       const SimTK::Vector& yd = s.getYDot();
       for (int i = 0; i < nc; ++i) xd[2 * n + i] = yd[zy0 + i];
     }
-    y = full_outputs(model, out.rack_body, s);
+    y = full_outputs(model, out.rack_body, RealizedSample(model.matter(), s));
   };
   // the difference of two evaluations into column `col` of A and C
   auto store = [&](int col, const Eigen::VectorXd& xp, const Eigen::VectorXd& yp, const Eigen::VectorXd& xm,
@@ -539,9 +540,9 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
     tt.reserve(k1 - k0);
     yy.reserve(k1 - k0);
     long k = 0;
-    run(model, t_end + 0.5 * dt, dt, [&](const SimTK::State& s) {
+    run(model, t_end + 0.5 * dt, dt, [&](const Sample& s) {
       if (k >= k0 && k < k1) {
-        tt.push_back(s.getTime());
+        tt.push_back(s.time());
         yy.push_back(full_outputs(model, rb, s)[output]);
       }
       ++k;

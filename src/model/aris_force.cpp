@@ -185,14 +185,15 @@ Vec8 ArisForceImpl::axis_readings(const SimTK::State& s) const {
   const TermBody& b = model_->bodies()[rack_body_].term;
   const FrameState fs = model_->orbit().at(s.getTime());
   if (!heads_) {
-    const CmAcceleration acc = cm_acceleration(b, s, fs, f_terms_);
+    const CmAcceleration acc = cm_acceleration(b, s, b.mobod.getBodyAcceleration(s), fs, f_terms_);
     Vec6 a6;
     a6 << acc.specific_force_B, acc.angular_acceleration_B;
     return Twtom_ * (Txtow_ * a6);
   }
   const aris::ArisGeometrySpec& gs = setup_.geometry.spec;
   std::array<Vec3, aris::kHeads> f;
-  for (int h = 0; h < aris::kHeads; ++h) f[h] = point_specific_force(b, gs.head[h], s, fs, f_terms_);
+  const SimTK::SpatialVec& A_GB = b.mobod.getBodyAcceleration(s);
+  for (int h = 0; h < aris::kHeads; ++h) f[h] = point_specific_force(b, gs.head[h], s, A_GB, fs, f_terms_);
   Vec8 w;
   for (int i = 0; i < aris::kAxes; ++i) w[i] = gs.axis[i].dot(f[gs.axis_head[i]]);
   return w;

@@ -321,6 +321,29 @@ void OrbitalModel::realize_acceleration(SimTK::State& s) const {
   system_->realize(s, SimTK::Stage::Acceleration);
 }
 
+void OrbitalModel::realize_velocity(SimTK::State& s) const {
+  system_->prescribe(s);
+  system_->realize(s, SimTK::Stage::Velocity);
+}
+
+void OrbitalModel::set_prescribed_udot(const SimTK::State& s, SimTK::Vector& udot) const {
+  for (const auto& b : bodies_) {
+    const SimTK::MobilizedBody& mb = b.term.mobod;
+    const int u0 = mb.getFirstUIndex(s);
+    if (b.kind == "rotor") {  // Motion::Steady: constant speed
+      for (int j = 0; j < mb.getNumU(s); ++j) udot[u0 + j] = 0.0;
+    } else if (b.kind == "station" && b.prescribed) {  // Bushing (u = q'): q'' of StationMotionImpl
+      const double t = s.getTime();
+      const Vec3 ra = quiet_ ? Vec3::Zero() : Vec3(station_motion_->rotation(t).a);
+      const Vec3 xa = quiet_ ? Vec3::Zero() : Vec3(station_motion_->translation(t).a);
+      for (int j = 0; j < 3; ++j) {
+        udot[u0 + j] = ra[j];
+        udot[u0 + 3 + j] = xa[j];
+      }
+    }
+  }
+}
+
 // Equilibrium (thesis Sec. 4.1): the racks at rest in LVLH at their nominal
 // pose, the preloads chosen so that every free body's acceleration vanishes.
 // The accelerations are affine in the unknowns (each rack's preload wrench, the

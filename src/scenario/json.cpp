@@ -145,6 +145,7 @@ void integrator_output(Json& j, const IntegratorSpec& i, const OutputSpec& o) {
   j.integer("chunk", o.chunk);
   j.string("specific_force", o.specific_force);
   if (o.checkpoint_interval > 0) j.num("checkpoint_interval", o.checkpoint_interval);  // only when set
+  if (o.accelerations != "evaluated") j.string("accelerations", o.accelerations);      // only when set
   j.close('}');
 }
 

@@ -111,11 +111,12 @@ void read_integrator(const Ctx& c, IntegratorSpec& s) {
 }
 
 void read_output(const Ctx& c, OutputSpec& s) {
-  MapView m(c, {"rate", "chunk", "specific_force", "checkpoint_interval"});
+  MapView m(c, {"rate", "chunk", "specific_force", "checkpoint_interval", "accelerations"});
   if (auto v = m.get("rate")) s.rate = read_positive(*v, u::kFrequency);
   if (auto v = m.get("chunk")) s.chunk = static_cast<int>(read_int(*v, 1, 1 << 24));
   if (auto v = m.get("specific_force")) s.specific_force = read_choice(*v, {"consistent", "kinematic"});
   if (auto v = m.get("checkpoint_interval")) s.checkpoint_interval = read_positive(*v, u::kTime);
+  if (auto v = m.get("accelerations")) s.accelerations = read_choice(*v, {"evaluated", "interpolated"});
 }
 
 Vec3 read_gains(const Ctx& c, const u::Dimension& d) {

@@ -118,7 +118,8 @@ std::string scenario_summary(const Scenario& s) {
   for (const auto& o : s.overrides) os << "  --set " << o << "\n";
   os << "  duration " << g(s.duration) << " s, output " << g(s.output.rate) << " Hz ("
      << static_cast<long long>(std::floor(s.duration * s.output.rate + 1e-9)) + 1 << " samples), specific force "
-     << s.output.specific_force << "; integrator " << s.integrator.method << ", accuracy "
+     << s.output.specific_force << ", accelerations " << s.output.accelerations << "; integrator "
+     << s.integrator.method << ", accuracy "
      << g(s.integrator.accuracy) << ", max step " << g(s.integrator.max_step) << " s\n";
   orbit_line(os, s.orbit);
   terms_line(os, s.terms);

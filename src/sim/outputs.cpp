@@ -5,8 +5,9 @@
 
 namespace arisim {
 
-BodySample sample_body(const OrbitalModel& m, int body, const SimTK::State& s, const FrameState& fs,
+BodySample sample_body(const OrbitalModel& m, int body, const Sample& smp, const FrameState& fs,
                        const TermSwitches& on) {
+  const SimTK::State& s = smp.state;
   const TermBody& b = m.bodies()[body].term;
   const SimTK::Transform& X_GB = b.mobod.getBodyTransform(s);
   const Mat3 R_GB = to_eigen(X_GB.R().asMat33());
@@ -18,15 +19,16 @@ BodySample sample_body(const OrbitalModel& m, int body, const SimTK::State& s, c
   o.attitude << q.w(), q.x(), q.y(), q.z();
   const Vec3 w_G = to_eigen(b.mobod.getBodyAngularVelocity(s));
   o.angular_velocity = R_GB.transpose() * w_G;
-  const CmAcceleration acc = cm_acceleration(b, s, fs, on);
+  const CmAcceleration acc = cm_acceleration(b, s, smp.acceleration(b.mobod), fs, on);
   o.specific_force_cm = acc.specific_force_B;
   o.angular_acceleration = acc.angular_acceleration_B;
   return o;
 }
 
-Vec3 point_specific_force(const OrbitalModel& m, int body, const Vec3& point_B, const SimTK::State& s,
+Vec3 point_specific_force(const OrbitalModel& m, int body, const Vec3& point_B, const Sample& s,
                           const FrameState& fs, const TermSwitches& on) {
-  return point_specific_force(m.bodies()[body].term, point_B, s, fs, on);
+  const TermBody& b = m.bodies()[body].term;
+  return point_specific_force(b, point_B, s.state, s.acceleration(b.mobod), fs, on);
 }
 
 OutputWriter::OutputWriter(const OrbitalModel& model, Recorder& rec)
@@ -71,12 +73,13 @@ OutputWriter::OutputWriter(const OrbitalModel& model, Recorder& rec)
   }
 }
 
-void OutputWriter::write(const SimTK::State& s) {
+void OutputWriter::write(const Sample& smp) {
+  const SimTK::State& s = smp.state;
   const double t = s.getTime();
   const FrameState fs = m_.orbit().at(t);
   rec_.append(time_id_, &t);
   for (const auto& ids : bodies_) {
-    const BodySample o = sample_body(m_, ids.body, s, fs, f_terms_);
+    const BodySample o = sample_body(m_, ids.body, smp, fs, f_terms_);
     rec_.append(ids.pos, o.position.data());
     rec_.append(ids.vel, o.velocity.data());
     rec_.append(ids.att, o.attitude.data());
@@ -85,7 +88,7 @@ void OutputWriter::write(const SimTK::State& s) {
     rec_.append(ids.alpha, o.angular_acceleration.data());
   }
   for (const auto& p : points_) {
-    const Vec3 f = point_specific_force(m_, p.body, p.point, s, fs, f_terms_);
+    const Vec3 f = point_specific_force(m_, p.body, p.point, smp, fs, f_terms_);
     rec_.append(p.id, f.data());
   }
   for (size_t k = 0; k < elements_.size(); ++k) {

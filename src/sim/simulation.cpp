@@ -53,20 +53,31 @@ Simulator::Simulator(const OrbitalModel& model) : m_(model) {
   }
 }
 
-void Simulator::check_finite(const SimTK::State& s) const {
-  const bool have_udot = s.getSystemStage() >= SimTK::Stage::Acceleration;
+void Simulator::check_finite(const SimTK::State& s, const SimTK::Vector* udot) const {
+  if (!udot && s.getSystemStage() >= SimTK::Stage::Acceleration) udot = &s.getUDot();
+  bool all_finite = true;  // the cheap pass (every output sample); the body is looked up only on failure
+  const SimTK::Vector& Y = s.getY();
+  const double* y = &Y[0];
+  for (int i = 0; i < Y.size(); ++i) all_finite = all_finite && std::isfinite(y[i]);
+  if (udot && udot->size() > 0) {
+    const double* ud = &(*udot)[0];
+    for (int i = 0; i < udot->size(); ++i) all_finite = all_finite && std::isfinite(ud[i]);
+  }
+  if (all_finite) return;
   for (const auto& b : m_.bodies()) {
     const auto& mb = b.term.mobod;
     bool ok = true;
     for (int j = 0; j < mb.getNumQ(s); ++j) ok = ok && std::isfinite(mb.getOneQ(s, j));
+    const int u0 = mb.getFirstUIndex(s);
     for (int j = 0; j < mb.getNumU(s); ++j) {
       ok = ok && std::isfinite(mb.getOneU(s, SimTK::MobilizerUIndex(j)));
-      if (have_udot) ok = ok && std::isfinite(mb.getOneUDot(s, SimTK::MobilizerUIndex(j)));
+      if (udot) ok = ok && std::isfinite((*udot)[u0 + j]);
     }
     if (!ok)
       throw RunError("NaN or Inf in the state or acceleration of body '" + b.name + "' at t = " +
                      std::to_string(s.getTime()) + " s");
   }
+  throw RunError("NaN or Inf in the auxiliary (ARIS controller) states at t = " + std::to_string(s.getTime()) + " s");
 }
 
 void Simulator::set_checkpoints(double interval, std::function<void(const RestartPoint&)> on_checkpoint) {
@@ -74,17 +85,19 @@ void Simulator::set_checkpoints(double interval, std::function<void(const Restar
   on_checkpoint_ = std::move(on_checkpoint);
 }
 
-SimulationStats Simulator::run(double t_end, double dt_out, const std::function<void(const SimTK::State&)>& on_sample,
+SimulationStats Simulator::run(double t_end, double dt_out, const std::function<void(const Sample&)>& on_sample,
                                const std::function<void(double)>& on_progress) {
   const auto& spec = m_.scenario().integrator;
   SimTK::State s = m_.initial_state();
   const int ny = s.getNY();
-  auto load = [&](double t, const double* y) {
+  // the state at (t, y), realized through `stage` (Acceleration: the dynamics)
+  auto load = [&](double t, const double* y, SimTK::Stage stage = SimTK::Stage::Acceleration) {
     SimTK::Vector& Y = s.updY();
     for (int i = 0; i < ny; ++i) Y[i] = y[i];
     s.setTime(t);
     try {
-      m_.realize_acceleration(s);
+      if (stage == SimTK::Stage::Acceleration) m_.realize_acceleration(s);
+      else m_.realize_velocity(s);
     } catch (const RunError&) {
       throw;
     } catch (const std::exception& e) {  // Simbody's own checks (a NaN inertia, a singular mass matrix)
@@ -97,13 +110,31 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
     const SimTK::Vector& Yd = s.getYDot();
     for (int i = 0; i < ny; ++i) dy[i] = Yd[i];
   };
-  std::vector<double> y(ny), yi(ny);
+  std::vector<double> y(ny), yi(ny), dyi(ny);
   for (int i = 0; i < ny; ++i) y[i] = s.getY()[i];
   SimulationStats st;
-  auto emit = [&](double t, const std::vector<double>& yv) {
-    load(t, yv.data());
-    check_finite(s);
-    on_sample(s);
+  // An output sample (model/sample.hpp).  With output.accelerations =
+  // interpolated and the integrator's dense output of y' (dopri5, SUNDIALS)
+  // the state is realized through Velocity only and the accelerations come
+  // from the interpolated udot (the prescribed mobilizers' exact); otherwise
+  // (evaluated; t = 0; Simbody's integrators) from the dynamics evaluated at
+  // the interpolated state.
+  const int nq = s.getNQ(), nu = s.getNU();
+  SimTK::Vector udot(nu, 0.0);
+  SimTK::Vector_<SimTK::SpatialVec> A_GB;
+  const bool interpolated = m_.scenario().output.accelerations == "interpolated";
+  auto emit = [&](double t, const std::vector<double>& yv, const std::vector<double>* dyv = nullptr) {
+    if (dyv && interpolated) {
+      load(t, yv.data(), SimTK::Stage::Velocity);
+      for (int i = 0; i < nu; ++i) udot[i] = (*dyv)[nq + i];
+      m_.set_prescribed_udot(s, udot);
+    } else {
+      load(t, yv.data());
+      udot = s.getUDot();
+    }
+    check_finite(s, &udot);
+    body_accelerations(m_.matter(), s, udot, A_GB);
+    on_sample(Sample{s, A_GB});
     ++st.samples;
   };
   auto check_signal = [&](double t) {
@@ -212,7 +243,8 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
         }
         while (k <= n_out && k * dt_out <= ode.t() + 1e-12) {
           ode.interpolate(k * dt_out, yi);
-          emit(k * dt_out, yi);
+          if (interpolated) ode.interpolate_derivative(k * dt_out, dyi);
+          emit(k * dt_out, yi, &dyi);
           ++k;
         }
         if (on_progress) on_progress(ode.t());
@@ -280,11 +312,13 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
       sample_at(lo, ycur);
       ode.reinit(lo, ycur.data());
     }
+    ode.set_stop_time(hi);  // no step past the window: its loads are frozen beyond it
     try {
       for (; k <= n_out && k * dt_out <= hi + 1e-12; ++k) {
         check_signal(ode.time());
         ode.advance(k * dt_out, yi.data());
-        emit(k * dt_out, yi);
+        if (interpolated) ode.derivative(k * dt_out, dyi.data());
+        emit(k * dt_out, yi, &dyi);
         if (on_progress) on_progress(ode.time());
       }
       if (ode.time() < hi - 1e-12) ode.advance(hi, ycur.data());
@@ -298,6 +332,7 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
   st.steps = base.steps + ode.steps();
   st.evaluations = base.evaluations + ode.rhs_evals();
   st.t_end = ode.time();
+  st.integrator_counters = ode.stats();
   return st;
 }
 
@@ -376,10 +411,10 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
     }
   };
   long delivered = 0;
-  auto on_sample = [&](const SimTK::State& s) {
+  auto on_sample = [&](const Sample& s) {
     if (opt.stop_after_samples >= 0 && delivered >= opt.stop_after_samples)
       throw RunError("interrupted (injected stop after " + std::to_string(delivered) + " samples) at t = " +
-                     std::to_string(s.getTime()) + " s");
+                     std::to_string(s.time()) + " s");
     out.write(s);
     ++delivered;
   };
@@ -396,6 +431,9 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
   res.status = "complete: " + std::to_string(res.stats.samples) + " samples, " + std::to_string(res.stats.steps) +
                " steps";
   rec.set_attribute("/", "integrator_steps", static_cast<double>(res.stats.steps));
+  rec.set_attribute("/", "integrator_evaluations", static_cast<double>(res.stats.evaluations));
+  if (!res.stats.integrator_counters.empty())
+    rec.set_attribute("/", "integrator_counters", res.stats.integrator_counters);
   if (sc.aris && sc.aris->enabled) {
     // counted over the samples this process wrote (a resumed run: since the checkpoint)
     res.aris_saturated_samples = out.aris_saturated_samples();

@@ -71,6 +71,7 @@ struct OdeSolver::Impl {
   SUNContext ctx = nullptr;
   N_Vector y = nullptr;
   N_Vector atol = nullptr;
+  N_Vector dky = nullptr;  // derivative() output
   SUNMatrix A = nullptr;
   SUNLinearSolver LS = nullptr;
   void* mem = nullptr;
@@ -97,12 +98,13 @@ struct OdeSolver::Impl {
     if (LS) SUNLinSolFree(LS);
     if (A) SUNMatDestroy(A);
     if (atol) N_VDestroy(atol);
+    if (dky) N_VDestroy(dky);
     if (y) N_VDestroy(y);
     if (ctx) SUNContext_Free(&ctx);
     mem = nullptr;
     LS = nullptr;
     A = nullptr;
-    atol = y = nullptr;
+    atol = y = dky = nullptr;
   }
 
   [[noreturn]] void fail(const std::string& what, long flag) const {
@@ -168,6 +170,8 @@ struct OdeSolver::Impl {
     check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
     y = N_VNew_Serial(n, ctx);
     if (!y) fail("N_VNew_Serial", 0);
+    dky = N_VNew_Serial(n, ctx);
+    if (!dky) fail("N_VNew_Serial", 0);
     std::copy(y0, y0 + n, N_VGetArrayPointer(y));
     const bool vector_atol = prob.atol.size() > 1;
     if (vector_atol) {
@@ -328,6 +332,34 @@ void OdeSolver::advance(double tout, double* y) {
   if (flag < 0) {
     m.fail(std::string(what) + " (tout=" + fmt_double(tout) + ")", flag);
   }
+}
+
+void OdeSolver::derivative(double t, double* dy) const {
+  Impl& m = *impl_;
+  const int n = m.prob.n;
+  N_Vector d = m.dky;
+  int flag = 0;
+  const char* what = "";
+  if (is_cvode(m.method)) {
+    flag = CVodeGetDky(m.mem, t, 1, d);
+    what = "CVodeGetDky";
+  } else if (m.method == OdeMethod::ArkodeErk) {
+    flag = ERKStepGetDky(m.mem, t, 1, d);
+    what = "ERKStepGetDky";
+  } else {
+    flag = ARKStepGetDky(m.mem, t, 1, d);
+    what = "ARKStepGetDky";
+  }
+  if (flag < 0) m.fail(std::string(what) + " (t=" + fmt_double(t) + ")", flag);
+  const double* dv = N_VGetArrayPointer(d);
+  std::copy(dv, dv + n, dy);
+}
+
+void OdeSolver::set_stop_time(double t) {
+  Impl& m = *impl_;
+  if (is_cvode(m.method)) m.check(CVodeSetStopTime(m.mem, t), "CVodeSetStopTime");
+  else if (m.method == OdeMethod::ArkodeErk) m.check(ERKStepSetStopTime(m.mem, t), "ERKStepSetStopTime");
+  else m.check(ARKStepSetStopTime(m.mem, t), "ARKStepSetStopTime");
 }
 
 double OdeSolver::time() const { return impl_->t; }

@@ -40,8 +40,9 @@ RunStats run_stats(const Scenario& s) {
   bool first = true;
   double sum2 = 0.0;
   long n = 0;
-  sim.run(s.duration, 0.05, [&](const SimTK::State& st) {
-    const Vec3 f = sample_body(m, rack, st, m.orbit().at(st.getTime()), on).specific_force_cm;
+  sim.run(s.duration, 0.05, [&](const Sample& smp) {
+    const SimTK::State& st = smp.state;
+    const Vec3 f = sample_body(m, rack, smp, m.orbit().at(st.getTime()), on).specific_force_cm;
     if (first) f0 = f, first = false;
     const Vec3 d = f - f0;
     r.finite = r.finite && f.allFinite();
@@ -94,8 +95,9 @@ TEST(ArisFull, HalvingToleranceChangesSpecificForceBelow1e4MicroG) {
     const int rack = m.body_index("rack");
     const TermSwitches on = specific_force_terms(s);
     std::vector<Vec3> f;
-    sim.run(s.duration, 0.1, [&](const SimTK::State& st) {
-      f.push_back(sample_body(m, rack, st, m.orbit().at(st.getTime()), on).specific_force_cm);
+    sim.run(s.duration, 0.1, [&](const Sample& smp) {
+    const SimTK::State& st = smp.state;
+      f.push_back(sample_body(m, rack, smp, m.orbit().at(st.getTime()), on).specific_force_cm);
     });
     return f;
   };
@@ -154,10 +156,11 @@ TEST(ArisFull, SineDwellMatchesLinearClosedLoop) {
     const TermSwitches on = specific_force_terms(s);
     std::vector<double> ts, ys;
     long k = 0;
-    sim.run((k1 - 1) * dt, dt, [&](const SimTK::State& st) {
+    sim.run((k1 - 1) * dt, dt, [&](const Sample& smp) {
+    const SimTK::State& st = smp.state;
       if (k >= k0 && k < k1) {
         ts.push_back(st.getTime());
-        ys.push_back(sample_body(m, rack, st, m.orbit().at(st.getTime()), on).specific_force_cm.x());
+        ys.push_back(sample_body(m, rack, smp, m.orbit().at(st.getTime()), on).specific_force_cm.x());
       }
       ++k;
     });
@@ -199,6 +202,7 @@ TEST(ArisFull, LoaderChecksTheArisSection) {
   OrbitalModel m(f);
   Simulator sim(m);
   bool finite = true;
-  sim.run(f.duration, 0.5, [&](const SimTK::State& st) { finite = finite && m.aris()->actuator_forces(st).allFinite(); });
+  sim.run(f.duration, 0.5, [&](const Sample& smp) {
+    const SimTK::State& st = smp.state; finite = finite && m.aris()->actuator_forces(st).allFinite(); });
   EXPECT_TRUE(finite);
 }

@@ -208,8 +208,9 @@ TEST(ArisDiscrete, NonlinearRunAtOneKilohertzMatchesTheContinuousRun) {
     const int rack = m.body_index("rack");
     const TermSwitches on = specific_force_terms(s);
     std::vector<double> fx;
-    sim.run(s.duration, 0.05, [&](const SimTK::State& st) {
-      fx.push_back(sample_body(m, rack, st, m.orbit().at(st.getTime()), on).specific_force_cm.x());
+    sim.run(s.duration, 0.05, [&](const Sample& smp) {
+    const SimTK::State& st = smp.state;
+      fx.push_back(sample_body(m, rack, smp, m.orbit().at(st.getTime()), on).specific_force_cm.x());
     });
     return fx;
   };
@@ -263,8 +264,9 @@ std::vector<Vec3> rack_force_series(const Scenario& s, double dt) {
   const int rack = m.body_index("rack");
   const TermSwitches on = specific_force_terms(s);
   std::vector<Vec3> f;
-  sim.run(s.duration, dt, [&](const SimTK::State& st) {
-    f.push_back(sample_body(m, rack, st, m.orbit().at(st.getTime()), on).specific_force_cm);
+  sim.run(s.duration, dt, [&](const Sample& smp) {
+    const SimTK::State& st = smp.state;
+    f.push_back(sample_body(m, rack, smp, m.orbit().at(st.getTime()), on).specific_force_cm);
   });
   return f;
 }
@@ -404,7 +406,8 @@ TEST(ArisRme, TotalStiffnessAtTheCmIsKmuAndBothRun) {
     Simulator sim(m);
     double umax = 0.0;
     bool finite = true;
-    sim.run(s.duration, 0.05, [&](const SimTK::State& st) {
+    sim.run(s.duration, 0.05, [&](const Sample& smp) {
+    const SimTK::State& st = smp.state;
       const Vec8 u = m.aris()->actuator_forces(st);
       finite = finite && u.allFinite();
       umax = std::max(umax, u.cwiseAbs().maxCoeff());

@@ -71,7 +71,7 @@ PairDiff compare(const FreqResp& a, const FreqResp& b, const std::vector<bool>* 
 }
 
 SimRunner simulator_runner() {
-  return [](const OrbitalModel& m, double t_end, double dt, const std::function<void(const SimTK::State&)>& cb) {
+  return [](const OrbitalModel& m, double t_end, double dt, const std::function<void(const Sample&)>& cb) {
     Simulator sim(m);
     sim.run(t_end, dt, cb);
   };
@@ -91,9 +91,10 @@ TEST(FullOutputs, MatchSampleBody) {
     sc.output.specific_force = mode;
     OrbitalModel m(sc);
     const SimTK::State& s = m.initial_state();
+    const RealizedSample smp(m.matter(), s);
     const int rb = m.body_index("rack");
-    const BodySample b = sample_body(m, rb, s, m.orbit().at(s.getTime()), specific_force_terms(sc));
-    const Eigen::VectorXd o = full_outputs(m, rb, s);
+    const BodySample b = sample_body(m, rb, smp, m.orbit().at(s.getTime()), specific_force_terms(sc));
+    const Eigen::VectorXd o = full_outputs(m, rb, smp);
     EXPECT_LT((o.segment<3>(0) - b.specific_force_cm).norm(), 1e-14 * (1.0 + b.specific_force_cm.norm())) << mode;
     EXPECT_LT((o.segment<3>(3) - b.angular_acceleration).norm(), 1e-14 * (1.0 + b.angular_acceleration.norm())) << mode;
     // relative motion: the station is at rest, so pos/rot are the offsets themselves

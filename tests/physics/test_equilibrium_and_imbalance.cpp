@@ -28,8 +28,9 @@ TEST(Equilibrium, BaselineRestsForAThousandSeconds) {
     Vec3 f0 = Vec3::Zero();
     double worst = 0.0;
     bool first = true;
-    sim.run(s.duration, 1.0 / s.output.rate, [&](const SimTK::State& st) {
-      const Vec3 f = sample_body(m, rack, st, m.orbit().at(st.getTime()), on).specific_force_cm;
+    sim.run(s.duration, 1.0 / s.output.rate, [&](const Sample& smp) {
+    const SimTK::State& st = smp.state;
+      const Vec3 f = sample_body(m, rack, smp, m.orbit().at(st.getTime()), on).specific_force_cm;
       if (first) f0 = f, first = false;
       worst = std::max(worst, (f - f0).norm());
     });
@@ -63,8 +64,9 @@ TEST(Imbalance, FreeRackCmAccelerationIsMpEOmega2OverM) {
   const double M = s.racks[0].mass + d.rotor_mass + d.imbalance_mass;
   const double expect = d.imbalance_mass * d.eccentricity * d.speed * d.speed / M;
   double lo = 1e300, hi = 0;
-  sim.run(s.duration, 1e-3, [&](const SimTK::State& st) {
-    const double a = sample_body(m, rack, st, m.orbit().at(st.getTime()), s.terms).specific_force_cm.norm();
+  sim.run(s.duration, 1e-3, [&](const Sample& smp) {
+    const SimTK::State& st = smp.state;
+    const double a = sample_body(m, rack, smp, m.orbit().at(st.getTime()), s.terms).specific_force_cm.norm();
     lo = std::min(lo, a);
     hi = std::max(hi, a);
   });
@@ -112,7 +114,8 @@ TEST(Loads, ImpulseGivesItsMomentumExactly) {
     Simulator sim(m);
     const auto& mb = m.bodies()[m.body_index("rack")].term.mobod;
     double v_end = 0.0;
-    sim.run(s.duration, 1.0, [&](const SimTK::State& st) { v_end = mb.getBodyOriginVelocity(st)[1]; });
+    sim.run(s.duration, 1.0, [&](const Sample& smp) {
+    const SimTK::State& st = smp.state; v_end = mb.getBodyOriginVelocity(st)[1]; });
     const double expect = f.amplitude / s.racks[0].mass;  // the rack's y axis is LVLH y rotated by the TEA
     const SimTK::Vec3 v = mb.getBodyRotation(m.initial_state()) * SimTK::Vec3(0, expect, 0);
     EXPECT_NEAR(v_end, v[1], 1e-9 * expect) << method;
@@ -132,7 +135,7 @@ TEST(Faults, NaNInTheDynamicsNamesTheBodyAndTime) {
   OrbitalModel m(s);
   Simulator sim(m);
   try {
-    sim.run(s.duration, 0.1, [](const SimTK::State&) {});
+    sim.run(s.duration, 0.1, [](const Sample&) {});
     FAIL() << "the run should have stopped";
   } catch (const RunError& e) {
     const std::string msg = e.what();

@@ -21,10 +21,11 @@ std::vector<Vec3> rack_specific_force(const Scenario& s, double duration, double
   const int rack = m.body_index(s.racks[0].name);
   const TermSwitches on = specific_force_terms(s);
   std::vector<Vec3> out;
-  sim.run(duration, dt, [&](const SimTK::State& st) {
+  sim.run(duration, dt, [&](const Sample& smp) {
+    const SimTK::State& st = smp.state;
     const FrameState fs = m.orbit().at(st.getTime());
-    out.push_back(sample_body(m, rack, st, fs, on).specific_force_cm);
-    for (const auto& p : s.points) out.push_back(point_specific_force(m, m.body_index(p.body), p.position, st, fs, on));
+    out.push_back(sample_body(m, rack, smp, fs, on).specific_force_cm);
+    for (const auto& p : s.points) out.push_back(point_specific_force(m, m.body_index(p.body), p.position, smp, fs, on));
   });
   return out;
 }
@@ -67,4 +68,35 @@ TEST(Determinism, SameScenarioSameSamples) {
   const auto b = rack_specific_force(s, 5.0, 0.01);
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) ASSERT_TRUE(a[i] == b[i]) << "sample " << i;
+}
+
+// output.accelerations = interpolated (udot from the integrator's interpolant,
+// the state realized through Velocity only) on baseline_aris with its own
+// integrator (CVODE BDF): against a tight evaluated reference it stays below
+// 1e-4 ug at the rack CM and the science point, as the evaluated run does;
+// and it is a different computation (the samples are not identical).
+TEST(OutputAccelerations, InterpolatedStaysWithinTheTargetOnBaselineAris) {
+  Scenario s = load_scenario(std::string(ARISIM_SOURCE_DIR) + "/scenarios/baseline_aris.yaml");
+  const double duration = 20.0, dt = 1.0 / s.output.rate;
+  Scenario ref = s;
+  ref.output.accelerations = "evaluated";
+  ref.integrator.accuracy = 1e-11;
+  Scenario ev = s, ip = s;
+  ev.output.accelerations = "evaluated";
+  ip.output.accelerations = "interpolated";
+  const auto r = rack_specific_force(ref, duration, dt);
+  const auto a = rack_specific_force(ev, duration, dt);
+  const auto b = rack_specific_force(ip, duration, dt);
+  ASSERT_EQ(r.size(), b.size());
+  double e_ev = 0.0, e_ip = 0.0, d = 0.0;
+  for (size_t i = 0; i < r.size(); ++i) {
+    e_ev = std::max(e_ev, (a[i] - r[i]).norm());
+    e_ip = std::max(e_ip, (b[i] - r[i]).norm());
+    d = std::max(d, (a[i] - b[i]).norm());
+  }
+  std::printf("baseline_aris %.0f s at %g: error evaluated %.3e ug, interpolated %.3e ug (reference: evaluated, 1e-11)\n",
+              duration, s.integrator.accuracy, e_ev / kMicroG, e_ip / kMicroG);
+  EXPECT_LT(e_ip / kMicroG, 1e-4);
+  EXPECT_LT(e_ev / kMicroG, 1e-4);
+  EXPECT_GT(d, 0.0);
 }

@@ -243,7 +243,8 @@ TEST(AmplitudeUmbilical, ConservesEnergyInAFreeOscillation) {
     m.realize_acceleration(s0);
     const double e0 = energy(m, s0);
     double worst = 0.0, vmax = 0.0;
-    sim.run(60.0, 0.1, [&](const SimTK::State& st) {
+    sim.run(60.0, 0.1, [&](const Sample& smp) {
+    const SimTK::State& st = smp.state;
       worst = std::max(worst, std::abs(energy(m, st) - e0));
       vmax = std::max(vmax, m.umbilicals()[0].impl->read(st).xdot.head<3>().norm());
     });

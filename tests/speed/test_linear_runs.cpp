@@ -129,7 +129,8 @@ TEST(ThesisRun, ArisExactAgreesWithIntegrated) {
 // --model linearized against the full nonlinear model: ARIS on, every orbital
 // term off, small amplitude (a 0.05 N, 0.3 Hz sine force on the rack, the
 // station quiet).  The linearised model (integrated with DOPRI5) matches the
-// full model to ~1e-6 ug (measured 1.2e-6); the FOH stepping at 100 Hz adds
+// full model (the scenario's CVODE BDF at 1e-11, accelerations evaluated at
+// every sample) to ~1e-6 ug (measured 1.2e-6); the FOH stepping at 100 Hz adds
 // 1.3e-4 ug, ZOH 1.1e-3 ug (both second order: x4 at 50 Hz, printed).
 TEST(LinearizedRun, MatchesFullModelWithTermsOff) {
   Scenario s = terms_off(shipped("baseline_aris", {"duration=20"}));
@@ -142,6 +143,7 @@ TEST(LinearizedRun, MatchesFullModelWithTermsOff) {
   f.frequency = 0.3;
   s.forces.push_back(f);
   s.integrator.accuracy = 1e-11;
+  s.output.accelerations = "evaluated";  // the reference: the interpolant's u' would add ~1e-4 ug here
   Scenario s50 = s;
   s50.output.rate = 50.0;
   const Eigen::MatrixXd full = run_full_f(s, "arisim_lin_full.h5");

@@ -340,3 +340,24 @@ TEST(OdeSolver, MoveKeepsSolverUsable) {
   b.advance(2.0, &y);
   EXPECT_NEAR(y, std::exp(-2.0), 1e-7);
 }
+
+// derivative(t) between steps is the interpolant's slope: on x'' = -w^2 x it
+// must match the exact velocity and acceleration (-w sin wt, -w^2 cos wt) to
+// the order of the solution error, at output times that are not step ends.
+TEST(OdeSolver, DerivativeMatchesExactSlopeBetweenSteps) {
+  for (OdeMethod m : kAll) {
+    OdeSolver s(m, oscillator_problem(1e-9, 1e-11), 0.0, std::vector<double>{1.0, 0.0}.data());
+    double worst = 0.0;
+    std::vector<double> y(2), dy(2);
+    for (int k = 1; k <= 40; ++k) {
+      const double t = 0.123 * k;
+      s.advance(t, y.data());
+      s.derivative(t, dy.data());
+      worst = std::max(worst, std::abs(dy[0] - (-kOmega * std::sin(kOmega * t))));
+      worst = std::max(worst, std::abs(dy[1] - (-kOmega * kOmega * std::cos(kOmega * t))) / kOmega);
+    }
+    std::printf("%s: max slope error %.2e (w = %g)\n", arisim::ode_method_name(m).c_str(), worst, kOmega);
+    EXPECT_LT(worst, 1e-5) << arisim::ode_method_name(m);
+    EXPECT_GT(worst, 0.0) << arisim::ode_method_name(m) << ": an interpolant is not exact";
+  }
+}

@@ -19,6 +19,8 @@ class Dopri5 {
   void step();
   // Dense output on [t_prev, t_now].
   void interpolate(double t, std::vector<double>& y) const;
+  // Time derivative of the dense output (third order) at t in [t_prev, t_now].
+  void interpolate_derivative(double t, std::vector<double>& dy) const;
   double t() const { return t_; }
   double t_prev() const { return t_prev_; }
   const std::vector<double>& y() const { return y_; }

@@ -74,6 +74,10 @@ class ARISIM_SUNDIALS_API OdeSolver {
   // flag (e.g. CV_TOO_MUCH_WORK) and the time reached on failure.
   void advance(double tout, double* y);
 
+  // The interpolant's time derivative at t within the last step (after
+  // advance(); CVodeGetDky / ARKStepGetDky / ERKStepGetDky with k = 1).
+  void derivative(double t, double* dy) const;
+
   double time() const;     // time of the last result (t0 after construction)
   long steps() const;      // internal steps taken, cumulative over reinit()
   long rhs_evals() const;  // calls to the user's rhs (and rhs_explicit),
@@ -82,6 +86,11 @@ class ARISIM_SUNDIALS_API OdeSolver {
   std::string stats() const;  // one-line summary of the integrator counters
   OdeMethod method() const;
   int size() const;
+
+  // Never integrate past t (the end of a load window: beyond it the
+  // right-hand side is not the one of this segment).  Holds until reached;
+  // give it again after reinit().  CVodeSetStopTime / ARKStepSetStopTime.
+  void set_stop_time(double t);
 
   // Restarts at (t0, y0), e.g. after a discontinuity; keeps the settings.
   void reinit(double t0, const double* y0);

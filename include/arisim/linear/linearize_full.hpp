@@ -71,6 +71,7 @@
 #include "arisim/linear/freqresp.hpp"
 #include "arisim/linear/thesis_model.hpp"
 #include "arisim/model/orbital_model.hpp"
+#include "arisim/model/sample.hpp"
 #include "arisim/scenario/scenario.hpp"
 
 #include <Eigen/Dense>
@@ -128,10 +129,10 @@ Scenario linearization_scenario(const Scenario& sc, bool prescribe_free_station,
 // Throws InputError on a bad rack index.
 FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt = {});
 
-// The 12 outputs (output_names() order) of a state realized through Acceleration.
+// The 12 outputs (output_names() order) of a sample (model/sample.hpp).
 // rack_body indexes m.bodies(); the reference pose is the mobilizers' inboard
 // frames (the equilibrium), so initial offsets do not shift it.
-Eigen::VectorXd full_outputs(const OrbitalModel& m, int rack_body, const SimTK::State& s);
+Eigen::VectorXd full_outputs(const OrbitalModel& m, int rack_body, const Sample& s);
 
 // Modes of the linearised mechanical block (the [y; y'] integrators excluded):
 //   undamped_hz   sqrt(eig(Kbar)) / 2 pi, Kbar = -A_xv A_vx (= M^-1 K: the
@@ -192,7 +193,7 @@ struct SineDwellResult {
   std::vector<std::string> notes;
 };
 using SimRunner = std::function<void(const OrbitalModel& model, double t_end, double dt,
-                                     const std::function<void(const SimTK::State&)>& on_sample)>;
+                                     const std::function<void(const Sample&)>& on_sample)>;
 SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std::vector<double>& freqs_hz,
                            const FullLinearOptions& lo, const SineOptions& so, const SimRunner& run);
 

@@ -71,6 +71,11 @@ class OrbitalModel {
   // Prepares s for evaluation at its (t, q, u): sets prescribed q and u,
   // realizes through Acceleration.
   void realize_acceleration(SimTK::State& s) const;
+  // The same through Velocity only (what an output sample needs besides udot).
+  void realize_velocity(SimTK::State& s) const;
+  // Overwrites the entries of the prescribed mobilizers (the prescribed station,
+  // the constant-speed rotors) in udot with their exact prescribed values at s's time.
+  void set_prescribed_udot(const SimTK::State& s, SimTK::Vector& udot) const;
 
   // Times at which a load jumps (steps, impulse edges), in (0, t_end), sorted.
   // The integrators stop and restart there.

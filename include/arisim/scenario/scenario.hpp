@@ -77,6 +77,13 @@ struct OutputSpec {
   // output.checkpoint_interval [s]: write OUTPUT.ckpt this often so that
   // `arisim run --resume OUTPUT` can continue an interrupted run (0: none).
   double checkpoint_interval = 0.0;
+  // output.accelerations: where an output sample's accelerations (udot) come from.
+  // "evaluated": the dynamics evaluated at the interpolated state (one force
+  // and forward-dynamics evaluation per sample); "interpolated": the
+  // integrator's own interpolant of u' (dopri5, SUNDIALS; Simbody's
+  // integrators always evaluate), about 3x cheaper per sample, its accuracy
+  // that of the interpolant (docs/performance.md).
+  std::string accelerations = "evaluated";
 };
 
 // YAML: station:

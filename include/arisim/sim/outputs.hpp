@@ -1,4 +1,5 @@
-// What a run records, computed from a state realized through Acceleration.
+// What a run records, computed from a Sample (model/sample.hpp: a state
+// realized through Velocity and every body's acceleration).
 //
 // Specific force (what an accelerometer reads) at a point P of a body:
 //   f_P = a_P,inertial - g(P) = a_P,rel - orbital_acceleration(p_P, v_P)
@@ -16,6 +17,7 @@
 
 #include "arisim/io/recorder.hpp"
 #include "arisim/model/orbital_model.hpp"
+#include "arisim/model/sample.hpp"
 
 namespace arisim {
 
@@ -27,17 +29,17 @@ struct BodySample {
   Vec3 angular_acceleration;        // inertial, body axes [rad/s^2]
 };
 
-BodySample sample_body(const OrbitalModel& m, int body, const SimTK::State& s, const FrameState& fs,
+BodySample sample_body(const OrbitalModel& m, int body, const Sample& s, const FrameState& fs,
                        const TermSwitches& f_terms);
 // Specific force at a point of a body (body axes from its CM), body axes.
-Vec3 point_specific_force(const OrbitalModel& m, int body, const Vec3& point_B, const SimTK::State& s,
+Vec3 point_specific_force(const OrbitalModel& m, int body, const Vec3& point_B, const Sample& s,
                           const FrameState& fs, const TermSwitches& f_terms);
 
 // Declares the datasets of a run on a recorder and appends one sample row per call.
 class OutputWriter {
  public:
   OutputWriter(const OrbitalModel& model, Recorder& rec);
-  void write(const SimTK::State& s);
+  void write(const Sample& s);
   // Recorded samples in which at least one ARIS actuator command exceeded its
   // force limit (-1 without an ARIS controller).
   long aris_saturated_samples() const { return aris_force_ < 0 ? -1 : saturated_; }

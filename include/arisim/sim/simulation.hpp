@@ -1,6 +1,6 @@
-// Runs a model in time: integrates the Simbody state y = [q; u] relative to
+// Runs a model in time: integrates the Simbody state y = [q; u; z] relative to
 // the orbiting frame with error weights set per state scale, and hands a
-// realized state to a callback at every output time.
+// Sample (state and accelerations) to a callback at every output time.
 #pragma once
 
 #include <Simbody.h>
@@ -14,6 +14,7 @@
 #include "arisim/io/checkpoint.hpp"
 #include "arisim/io/recorder.hpp"
 #include "arisim/model/orbital_model.hpp"
+#include "arisim/model/sample.hpp"
 
 namespace arisim {
 
@@ -24,6 +25,7 @@ void install_stop_signal_handlers();
 struct SimulationStats {
   long steps = 0, rejected = 0, evaluations = 0, samples = 0;
   double t_end = 0.0;
+  std::string integrator_counters;  // the integrator's own counters (SUNDIALS: Newton iterations, Jacobians, ...)
 };
 
 // Where a run stands at a restart of its integrator: enough to continue it.
@@ -38,9 +40,11 @@ class Simulator {
  public:
   explicit Simulator(const OrbitalModel& model);
   // Integrates from the model's initial state to t_end, calling on_sample at
-  // t = 0, dt, 2 dt, ... <= t_end.  Throws RunError on failure (after the
-  // samples up to then were delivered).
-  SimulationStats run(double t_end, double dt_out, const std::function<void(const SimTK::State&)>& on_sample,
+  // t = 0, dt, 2 dt, ... <= t_end with the state there and every body's
+  // acceleration (model/sample.hpp: between steps both come from the
+  // integrator's dense output, of y and of y').  Throws RunError on failure
+  // (after the samples up to then were delivered).
+  SimulationStats run(double t_end, double dt_out, const std::function<void(const Sample&)>& on_sample,
                       const std::function<void(double)>& on_progress = {});
   const std::vector<double>& absolute_tolerances() const { return atol_; }
   // Checkpoints: the integrator stops and restarts at interval, 2 interval, ...
@@ -53,7 +57,8 @@ class Simulator {
   void resume_from(RestartPoint p) { resume_ = std::move(p); }
 
  private:
-  void check_finite(const SimTK::State& s) const;
+  // RunError naming the body when q, u or udot (given, or the realized one) is not finite.
+  void check_finite(const SimTK::State& s, const SimTK::Vector* udot = nullptr) const;
   const OrbitalModel& m_;
   std::vector<double> atol_;
   double checkpoint_interval_ = 0.0;
