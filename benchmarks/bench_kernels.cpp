@@ -82,7 +82,7 @@ void BM_SampleBody(benchmark::State& state) {
   const int rack = m.body_index("rack");
   const FrameState fs = m.orbit().at(s.getTime());
   const TermSwitches on = specific_force_terms(m.scenario());
-  const RealizedSample smp(m.matter(), s);
+  const RealizedSample smp(m, s);
   for (auto _ : state) {
     BodySample o = sample_body(m, rack, smp, fs, on);
     benchmark::DoNotOptimize(o.specific_force_cm.data());
@@ -100,7 +100,7 @@ void BM_OutputWrite(benchmark::State& state) {
   {
     Recorder rec(path, RecorderInfo{"bench", "bench", "", "{}", "full"}, m.scenario().output.chunk);
     OutputWriter out(m, rec);
-    const RealizedSample smp(m.matter(), s);
+    const RealizedSample smp(m, s);
     for (auto _ : state) out.write(smp);
     rec.finish(true, "bench");
   }

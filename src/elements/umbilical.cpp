@@ -39,18 +39,21 @@ UmbilicalForceImpl::UmbilicalForceImpl(const SimTK::MobilizedBody& station, cons
     : station_(station), rack_(rack), X_SF_(X_SF), X_RM_(X_RM), p_(params) {}
 
 UmbilicalReading UmbilicalForceImpl::read(const SimTK::State& s) const {
-  const SimTK::Transform X_GF = station_.getBodyTransform(s) * X_SF_;
-  const SimTK::Transform X_GM = rack_.getBodyTransform(s) * X_RM_;
+  return read(motion_of(station_, s), motion_of(rack_, s));
+}
+
+UmbilicalReading UmbilicalForceImpl::read(const BodyMotion& st, const BodyMotion& rk) const {
+  const SimTK::Transform X_GF = st.X_GB * X_SF_;
+  const SimTK::Transform X_GM = rk.X_GB * X_RM_;
   const SimTK::Transform X_FM = ~X_GF * X_GM;
   const Mat3 R_FG = to_eigen(~X_GF.R());
   UmbilicalReading r;
   r.x.head<3>() = to_eigen(X_FM.p());
   r.x.tail<3>() = rotation_vector(to_eigen(X_FM.R()));
   // velocity of M's origin relative to the station point coincident with it
-  const SimTK::Vec3 p_SM = station_.findStationAtGroundPoint(s, X_GM.p());
-  const SimTK::Vec3 v_rel = rack_.findStationVelocityInGround(s, X_RM_.p()) -
-                            station_.findStationVelocityInGround(s, p_SM);
-  const SimTK::Vec3 w_rel = rack_.getBodyAngularVelocity(s) - station_.getBodyAngularVelocity(s);
+  const SimTK::Vec3 p_SM = st.station_at_ground_point(X_GM.p());
+  const SimTK::Vec3 v_rel = rk.station_velocity(X_RM_.p()) - st.station_velocity(p_SM);
+  const SimTK::Vec3 w_rel = rk.w() - st.w();
   r.xdot.head<3>() = R_FG * to_eigen(v_rel);
   r.xdot.tail<3>() = R_FG * to_eigen(w_rel);
 

@@ -95,21 +95,20 @@ Scenario linearization_scenario(const Scenario& sc, bool prescribe_free_station,
 }
 
 Eigen::VectorXd full_outputs(const OrbitalModel& m, int rack_body, const Sample& smp) {
-  const SimTK::State& s = smp.state;
   const TermBody& b = m.bodies()[rack_body].term;
-  const FrameState fs = m.orbit().at(s.getTime());
+  const FrameState fs = m.orbit().at(smp.time());
   Eigen::VectorXd out(12);
   // --- specific force and angular acceleration, as every recorded run has them
-  const SimTK::Transform& X_GB = b.mobod.getBodyTransform(s);
-  const CmAcceleration acc = cm_acceleration(b, s, smp.acceleration(b.mobod), fs, specific_force_terms(m.scenario()));
+  const BodyMotion& mr = smp.motion(b.mobod);
+  const CmAcceleration acc = cm_acceleration(b, mr, fs, specific_force_terms(m.scenario()));
   out.segment<3>(0) = acc.specific_force_B;
   out.segment<3>(3) = acc.angular_acceleration_B;
   // --- motion relative to the station: the station-fixed frame that coincides
   // with the rack's equilibrium frame (both mobilizers' inboard frames).
   const SimTK::MobilizedBody& st = m.bodies()[0].term.mobod;
-  const SimTK::Transform X_S0R0 = ~st.getInboardFrame(s) * b.mobod.getInboardFrame(s);
-  const SimTK::Transform X_GRref = st.getBodyTransform(s) * X_S0R0;
-  const SimTK::Transform X_rel = ~X_GRref * X_GB;
+  const SimTK::Transform X_S0R0 = ~st.getDefaultInboardFrame() * b.mobod.getDefaultInboardFrame();
+  const SimTK::Transform X_GRref = smp.motion(st).X_GB * X_S0R0;
+  const SimTK::Transform X_rel = ~X_GRref * mr.X_GB;
   out.segment<3>(6) = to_eigen(X_rel.p());
   out.segment<3>(9) = rotation_vector(to_eigen(X_rel.R().asMat33()));
   return out;
@@ -182,7 +181,7 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
       const SimTK::Vector& yd = s.getYDot();
       for (int i = 0; i < nc; ++i) xd[2 * n + i] = yd[zy0 + i];
     }
-    y = full_outputs(model, out.rack_body, RealizedSample(model.matter(), s));
+    y = full_outputs(model, out.rack_body, RealizedSample(model, s));
   };
   // the difference of two evaluations into column `col` of A and C
   auto store = [&](int col, const Eigen::VectorXd& xp, const Eigen::VectorXd& yp, const Eigen::VectorXd& xm,

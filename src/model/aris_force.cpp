@@ -133,7 +133,11 @@ void ArisForceImpl::set_states(SimTK::State& s, const Eigen::VectorXd& xc) const
 
 Vec6 ArisForceImpl::relative_pose(const SimTK::State& s) const { return reader_->read(s).x; }
 
-Vec8 ArisForceImpl::actuator_commands(const SimTK::State& s) const {
+Vec6 ArisForceImpl::relative_pose(const Sample& smp) const {
+  return reader_->read(smp.motion(station_), smp.motion(rack_)).x;
+}
+
+Vec8 ArisForceImpl::commands(const SimTK::State& s, const Vec6& zrel) const {
   const SimTK::Vector& z = s.getZ(sub_);
   Vec8 u;
   if (discrete()) {
@@ -142,7 +146,15 @@ Vec8 ArisForceImpl::actuator_commands(const SimTK::State& s) const {
   }
   Eigen::VectorXd xc(n_);
   for (int i = 0; i < n_; ++i) xc[i] = z[z0_ + i];
-  return Cu_ * xc + Du_.rightCols(6) * relative_pose(s);
+  return Cu_ * xc + Du_.rightCols(6) * zrel;
+}
+
+Vec8 ArisForceImpl::actuator_commands(const SimTK::State& s) const {
+  return commands(s, discrete() ? Vec6::Zero().eval() : relative_pose(s));
+}
+
+Vec8 ArisForceImpl::actuator_commands(const Sample& smp) const {
+  return commands(smp.raw_state(), discrete() ? Vec6::Zero().eval() : relative_pose(smp));
 }
 
 Vec8 ArisForceImpl::limit(const Vec8& u) const {
@@ -155,16 +167,17 @@ Vec8 ArisForceImpl::limit(const Vec8& u) const {
   return f;
 }
 
-Vec8 ArisForceImpl::actuator_forces(const SimTK::State& s) const { return limit(actuator_commands(s)); }
-
-int ArisForceImpl::saturated_actuators(const SimTK::State& s) const {
+int ArisForceImpl::count_saturated(const Vec8& u) const {
   if (setup_.force_limit.empty()) return 0;
-  const Vec8 u = actuator_commands(s);
   int n = 0;
   for (int j = 0; j < 8; ++j)
     if (!setup_.geometry.spec.failed[j] && std::abs(u[j]) > setup_.force_limit[j]) ++n;
   return n;
 }
+
+Vec8 ArisForceImpl::actuator_forces(const SimTK::State& s) const { return limit(actuator_commands(s)); }
+
+int ArisForceImpl::saturated_actuators(const SimTK::State& s) const { return count_saturated(actuator_commands(s)); }
 
 void ArisForceImpl::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bf,
                               SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
@@ -185,15 +198,15 @@ Vec8 ArisForceImpl::axis_readings(const SimTK::State& s) const {
   const TermBody& b = model_->bodies()[rack_body_].term;
   const FrameState fs = model_->orbit().at(s.getTime());
   if (!heads_) {
-    const CmAcceleration acc = cm_acceleration(b, s, b.mobod.getBodyAcceleration(s), fs, f_terms_);
+    const CmAcceleration acc = cm_acceleration(b, motion_with_acceleration_of(b.mobod, s), fs, f_terms_);
     Vec6 a6;
     a6 << acc.specific_force_B, acc.angular_acceleration_B;
     return Twtom_ * (Txtow_ * a6);
   }
   const aris::ArisGeometrySpec& gs = setup_.geometry.spec;
   std::array<Vec3, aris::kHeads> f;
-  const SimTK::SpatialVec& A_GB = b.mobod.getBodyAcceleration(s);
-  for (int h = 0; h < aris::kHeads; ++h) f[h] = point_specific_force(b, gs.head[h], s, A_GB, fs, f_terms_);
+  const BodyMotion m = motion_with_acceleration_of(b.mobod, s);
+  for (int h = 0; h < aris::kHeads; ++h) f[h] = point_specific_force(b, gs.head[h], m, fs, f_terms_);
   Vec8 w;
   for (int i = 0; i < aris::kAxes; ++i) w[i] = gs.axis[i].dot(f[gs.axis_head[i]]);
   return w;

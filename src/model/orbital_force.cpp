@@ -29,39 +29,26 @@ TermSwitches specific_force_terms(const Scenario& sc) {
   return sc.terms;
 }
 
-namespace {
-// Acceleration in Ground of a station (body-frame point) of a body, from the
-// body's spatial acceleration (as Simbody's findStationAccelerationInGround).
-Vec3 station_acceleration(const SimTK::MobilizedBody& mb, const SimTK::State& s, const SimTK::SpatialVec& A_GB,
-                          const SimTK::Vec3& station_B) {
-  const SimTK::Vec3 r = mb.getBodyRotation(s) * station_B;
-  const SimTK::Vec3& w = mb.getBodyAngularVelocity(s);
-  return to_eigen(A_GB[1] + A_GB[0] % r + w % (w % r));
-}
-}  // namespace
-
-CmAcceleration cm_acceleration(const TermBody& b, const SimTK::State& s, const SimTK::SpatialVec& A_GB,
-                               const FrameState& fs, const TermSwitches& on) {
+CmAcceleration cm_acceleration(const TermBody& b, const BodyMotion& m, const FrameState& fs, const TermSwitches& on) {
   const SimTK::Vec3 com(to_simtk(b.com_B));
-  const Mat3 R_GB = to_eigen(b.mobod.getBodyRotation(s).asMat33());
-  const Vec3 p = to_eigen(b.mobod.findStationLocationInGround(s, com));
-  const Vec3 v = to_eigen(b.mobod.findStationVelocityInGround(s, com));
-  const Vec3 a_rel = station_acceleration(b.mobod, s, A_GB, com);
+  const Mat3 R_GB = to_eigen(m.R().asMat33());
+  const Vec3 p = to_eigen(m.station_location(com));
+  const Vec3 v = to_eigen(m.station_velocity(com));
+  const Vec3 a_rel = to_eigen(m.station_acceleration(com));
   Vec3 f = a_rel - orbital_acceleration(p, v, fs, on);
   if (on.gravity_gradient_force) f -= gravity_gradient_force(R_GB * b.inertia_B * R_GB.transpose(), p, fs) / b.mass;
-  Vec3 alpha = to_eigen(A_GB[0]);
-  if (on.rotational_coupling) alpha += fs.omega_dot + fs.omega.cross(to_eigen(b.mobod.getBodyAngularVelocity(s)));
+  Vec3 alpha = to_eigen(m.A_GB[0]);
+  if (on.rotational_coupling) alpha += fs.omega_dot + fs.omega.cross(to_eigen(m.w()));
   return {R_GB.transpose() * f, R_GB.transpose() * alpha};
 }
 
-Vec3 point_specific_force(const TermBody& b, const Vec3& point_B, const SimTK::State& s,
-                          const SimTK::SpatialVec& A_GB, const FrameState& fs, const TermSwitches& on) {
+Vec3 point_specific_force(const TermBody& b, const Vec3& point_B, const BodyMotion& m, const FrameState& fs,
+                          const TermSwitches& on) {
   const SimTK::Vec3 pt = to_simtk(point_B);
-  const Vec3 p = to_eigen(b.mobod.findStationLocationInGround(s, pt));
-  const Vec3 v = to_eigen(b.mobod.findStationVelocityInGround(s, pt));
-  const Vec3 a = station_acceleration(b.mobod, s, A_GB, pt);
-  const Mat3 R_GB = to_eigen(b.mobod.getBodyRotation(s).asMat33());
-  return R_GB.transpose() * (a - orbital_acceleration(p, v, fs, on));
+  const Vec3 p = to_eigen(m.station_location(pt));
+  const Vec3 v = to_eigen(m.station_velocity(pt));
+  const Vec3 a = to_eigen(m.station_acceleration(pt));
+  return to_eigen(m.R().asMat33()).transpose() * (a - orbital_acceleration(p, v, fs, on));
 }
 
 void OrbitalForceImpl::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,

@@ -105,6 +105,7 @@ struct OrbitalModel::Control : SimTK::Force::Custom::Implementation {
 
 OrbitalModel::OrbitalModel(const Scenario& sc) : sc_(sc) {
   build();
+  setup_closed_form_kinematics();
   solve_equilibrium();
   if (aris_) capture_aris_bias();
   set_initial_offsets();
@@ -324,6 +325,71 @@ void OrbitalModel::realize_acceleration(SimTK::State& s) const {
 void OrbitalModel::realize_velocity(SimTK::State& s) const {
   system_->prescribe(s);
   system_->realize(s, SimTK::Stage::Velocity);
+}
+
+void OrbitalModel::setup_closed_form_kinematics() {
+  kin_.clear();
+  std::vector<KinBody> kin;
+  const SimTK::State& s = state0_;
+  for (const auto& b : bodies_) {
+    const SimTK::MobilizedBody& mb = b.term.mobod;
+    KinBody k;
+    k.mobod = mb.getMobilizedBodyIndex();
+    k.bushing = b.kind == "station" && b.prescribed;
+    const bool free = SimTK::MobilizedBody::Free::isInstanceOf(mb) && matter_->getUseEulerAngles(s);
+    const bool bushing = SimTK::MobilizedBody::Bushing::isInstanceOf(mb) && k.bushing;
+    const bool on_ground = mb.getParentMobilizedBody().getMobilizedBodyIndex() == SimTK::GroundIndex;
+    const SimTK::Transform& X_BM = mb.getDefaultOutboardFrame();
+    const bool M_is_B = X_BM.p().norm() == 0.0 && (X_BM.R().asMat33() - SimTK::Mat33(1)).norm() == 0.0;
+    if (!(free || bushing) || !on_ground || !M_is_B) return;  // e.g. a rotor (Pin on a rack): Simbody does it
+    k.q0 = mb.getFirstQIndex(s);
+    k.u0 = s.getNQ() + mb.getFirstUIndex(s);
+    k.X_GF = mb.getDefaultInboardFrame();
+    kin.push_back(k);
+  }
+  kin_ = std::move(kin);
+}
+
+// Free (Euler angles): q = [body-fixed 1-2-3 angles; p_FM], u = [w_FM; v_FM] in F.
+// Bushing: the same q, u = q'; w_FM = N^-1(q) q'_angles (N of the 1-2-3
+// sequence in the parent frame) and w_FM' = N^-1 q'' + (N^-1)' q'.
+// F is fixed in Ground and M is B, so X_GB = X_GF X_FM and V, A are R_GF times
+// the F-frame ones.
+void OrbitalModel::body_motions(double t, const double* y, const double* ydot, std::vector<BodyMotion>& out) const {
+  using SimTK::Vec3;
+  out.resize(matter_->getNumBodies());
+  out[0] = BodyMotion{};
+  for (const KinBody& k : kin_) {
+    Vec3 ang, pos, w, v, al, a;
+    if (k.bushing) {
+      Vec3 qd, qdd;
+      if (quiet_) {
+        ang = pos = qd = qdd = v = a = Vec3(0);
+      } else {
+        const Kinematics3 r = station_motion_->rotation(t), x = station_motion_->translation(t);
+        ang = to_simtk(r.x), qd = to_simtk(r.v), qdd = to_simtk(r.a);
+        pos = to_simtk(x.x), v = to_simtk(x.v), a = to_simtk(x.a);
+      }
+      const SimTK::Mat33 Ninv = SimTK::Rotation::calcNInvForBodyXYZInParentFrame(ang);
+      const SimTK::Mat33 Ndot = SimTK::Rotation::calcNDotForBodyXYZInParentFrame(ang, qd);
+      w = Ninv * qd;
+      al = Ninv * qdd - Ninv * (Ndot * (Ninv * qd));
+    } else {
+      ang = Vec3(y[k.q0], y[k.q0 + 1], y[k.q0 + 2]);
+      pos = Vec3(y[k.q0 + 3], y[k.q0 + 4], y[k.q0 + 5]);
+      w = Vec3(y[k.u0], y[k.u0 + 1], y[k.u0 + 2]);
+      v = Vec3(y[k.u0 + 3], y[k.u0 + 4], y[k.u0 + 5]);
+      al = Vec3(ydot[k.u0], ydot[k.u0 + 1], ydot[k.u0 + 2]);
+      a = Vec3(ydot[k.u0 + 3], ydot[k.u0 + 4], ydot[k.u0 + 5]);
+    }
+    const SimTK::Rotation R_FM(SimTK::BodyRotationSequence, ang[0], SimTK::XAxis, ang[1], SimTK::YAxis, ang[2],
+                               SimTK::ZAxis);
+    const SimTK::Rotation& R_GF = k.X_GF.R();
+    BodyMotion& m = out[k.mobod];
+    m.X_GB = k.X_GF * SimTK::Transform(R_FM, pos);
+    m.V_GB = SimTK::SpatialVec(R_GF * w, R_GF * v);
+    m.A_GB = SimTK::SpatialVec(R_GF * al, R_GF * a);
+  }
 }
 
 void OrbitalModel::set_prescribed_udot(const SimTK::State& s, SimTK::Vector& udot) const {

@@ -7,19 +7,17 @@ namespace arisim {
 
 BodySample sample_body(const OrbitalModel& m, int body, const Sample& smp, const FrameState& fs,
                        const TermSwitches& on) {
-  const SimTK::State& s = smp.state;
   const TermBody& b = m.bodies()[body].term;
-  const SimTK::Transform& X_GB = b.mobod.getBodyTransform(s);
-  const Mat3 R_GB = to_eigen(X_GB.R().asMat33());
+  const BodyMotion& mo = smp.motion(b.mobod);
+  const Mat3 R_GB = to_eigen(mo.R().asMat33());
   const SimTK::Vec3 com(to_simtk(b.com_B));
   BodySample o;
-  o.position = to_eigen(X_GB * com);
-  o.velocity = to_eigen(b.mobod.findStationVelocityInGround(s, com));
+  o.position = to_eigen(mo.station_location(com));
+  o.velocity = to_eigen(mo.station_velocity(com));
   const Eigen::Quaterniond q(R_GB);
   o.attitude << q.w(), q.x(), q.y(), q.z();
-  const Vec3 w_G = to_eigen(b.mobod.getBodyAngularVelocity(s));
-  o.angular_velocity = R_GB.transpose() * w_G;
-  const CmAcceleration acc = cm_acceleration(b, s, smp.acceleration(b.mobod), fs, on);
+  o.angular_velocity = R_GB.transpose() * to_eigen(mo.w());
+  const CmAcceleration acc = cm_acceleration(b, mo, fs, on);
   o.specific_force_cm = acc.specific_force_B;
   o.angular_acceleration = acc.angular_acceleration_B;
   return o;
@@ -28,7 +26,7 @@ BodySample sample_body(const OrbitalModel& m, int body, const Sample& smp, const
 Vec3 point_specific_force(const OrbitalModel& m, int body, const Vec3& point_B, const Sample& s,
                           const FrameState& fs, const TermSwitches& on) {
   const TermBody& b = m.bodies()[body].term;
-  return point_specific_force(b, point_B, s.state, s.acceleration(b.mobod), fs, on);
+  return point_specific_force(b, point_B, s.motion(b.mobod), fs, on);
 }
 
 OutputWriter::OutputWriter(const OrbitalModel& model, Recorder& rec)
@@ -74,8 +72,7 @@ OutputWriter::OutputWriter(const OrbitalModel& model, Recorder& rec)
 }
 
 void OutputWriter::write(const Sample& smp) {
-  const SimTK::State& s = smp.state;
-  const double t = s.getTime();
+  const double t = smp.time();
   const FrameState fs = m_.orbit().at(t);
   rec_.append(time_id_, &t);
   for (const auto& ids : bodies_) {
@@ -92,16 +89,18 @@ void OutputWriter::write(const Sample& smp) {
     rec_.append(p.id, f.data());
   }
   for (size_t k = 0; k < elements_.size(); ++k) {
-    const Vec6 w = m_.umbilicals()[k].impl->read(s).wrench;
+    const UmbilicalForceImpl& u = *m_.umbilicals()[k].impl;
+    const Vec6 w = u.read(smp.motion(u.station()), smp.motion(u.rack())).wrench;
     rec_.append(elements_[k], w.data());
   }
   if (aris_force_ >= 0) {
     const ArisForceImpl* a = m_.aris();
-    const Vec8 u = a->actuator_forces(s);
+    const Vec8 cmd = a->actuator_commands(smp);
+    const Vec8 u = a->limit(cmd);
     rec_.append(aris_force_, u.data());
-    if (a->saturated_actuators(s) > 0) ++saturated_;
+    if (a->count_saturated(cmd) > 0) ++saturated_;
     if (aris_states_ >= 0) {
-      const Eigen::VectorXd x = a->states(s);
+      const Eigen::VectorXd x = a->states(smp.raw_state());
       rec_.append(aris_states_, x.data());
     }
   }

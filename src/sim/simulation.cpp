@@ -53,31 +53,33 @@ Simulator::Simulator(const OrbitalModel& model) : m_(model) {
   }
 }
 
-void Simulator::check_finite(const SimTK::State& s, const SimTK::Vector* udot) const {
-  if (!udot && s.getSystemStage() >= SimTK::Stage::Acceleration) udot = &s.getUDot();
+void Simulator::check_finite(const SimTK::State& s, const double* y, const double* udot) const {
+  const int ny = s.getNY(), nu = s.getNU();
   bool all_finite = true;  // the cheap pass (every output sample); the body is looked up only on failure
-  const SimTK::Vector& Y = s.getY();
-  const double* y = &Y[0];
-  for (int i = 0; i < Y.size(); ++i) all_finite = all_finite && std::isfinite(y[i]);
-  if (udot && udot->size() > 0) {
-    const double* ud = &(*udot)[0];
-    for (int i = 0; i < udot->size(); ++i) all_finite = all_finite && std::isfinite(ud[i]);
-  }
+  for (int i = 0; i < ny; ++i) all_finite = all_finite && std::isfinite(y[i]);
+  if (udot)
+    for (int i = 0; i < nu; ++i) all_finite = all_finite && std::isfinite(udot[i]);
   if (all_finite) return;
+  const int nq = s.getNQ();
   for (const auto& b : m_.bodies()) {
     const auto& mb = b.term.mobod;
     bool ok = true;
-    for (int j = 0; j < mb.getNumQ(s); ++j) ok = ok && std::isfinite(mb.getOneQ(s, j));
-    const int u0 = mb.getFirstUIndex(s);
+    const int q0 = mb.getFirstQIndex(s), u0 = mb.getFirstUIndex(s);
+    for (int j = 0; j < mb.getNumQ(s); ++j) ok = ok && std::isfinite(y[q0 + j]);
     for (int j = 0; j < mb.getNumU(s); ++j) {
-      ok = ok && std::isfinite(mb.getOneU(s, SimTK::MobilizerUIndex(j)));
-      if (udot) ok = ok && std::isfinite((*udot)[u0 + j]);
+      ok = ok && std::isfinite(y[nq + u0 + j]);
+      if (udot) ok = ok && std::isfinite(udot[u0 + j]);
     }
     if (!ok)
       throw RunError("NaN or Inf in the state or acceleration of body '" + b.name + "' at t = " +
                      std::to_string(s.getTime()) + " s");
   }
   throw RunError("NaN or Inf in the auxiliary (ARIS controller) states at t = " + std::to_string(s.getTime()) + " s");
+}
+
+void Simulator::check_finite(const SimTK::State& s) const {
+  const bool have_udot = s.getSystemStage() >= SimTK::Stage::Acceleration && s.getNU() > 0;
+  check_finite(s, &s.getY()[0], have_udot ? &s.getUDot()[0] : nullptr);
 }
 
 void Simulator::set_checkpoints(double interval, std::function<void(const RestartPoint&)> on_checkpoint) {
@@ -114,27 +116,46 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
   for (int i = 0; i < ny; ++i) y[i] = s.getY()[i];
   SimulationStats st;
   // An output sample (model/sample.hpp).  With output.accelerations =
-  // interpolated and the integrator's dense output of y' (dopri5, SUNDIALS)
-  // the state is realized through Velocity only and the accelerations come
-  // from the interpolated udot (the prescribed mobilizers' exact); otherwise
-  // (evaluated; t = 0; Simbody's integrators) from the dynamics evaluated at
-  // the interpolated state.
+  // interpolated and the integrator's dense output of y' (dopri5, SUNDIALS),
+  // udot is the interpolant's: the motion then comes from the closed-form
+  // kinematics when the model allows (no Simbody realization at all), else
+  // from the state realized through Velocity.  Otherwise (evaluated; t = 0;
+  // Simbody's integrators) from the dynamics evaluated at the interpolated
+  // state.
   const int nq = s.getNQ(), nu = s.getNU();
   SimTK::Vector udot(nu, 0.0);
   SimTK::Vector_<SimTK::SpatialVec> A_GB;
+  std::vector<BodyMotion> motion;
   const bool interpolated = m_.scenario().output.accelerations == "interpolated";
+  const bool closed_form = interpolated && m_.closed_form_kinematics();
   auto emit = [&](double t, const std::vector<double>& yv, const std::vector<double>* dyv = nullptr) {
-    if (dyv && interpolated) {
-      load(t, yv.data(), SimTK::Stage::Velocity);
-      for (int i = 0; i < nu; ++i) udot[i] = (*dyv)[nq + i];
-      m_.set_prescribed_udot(s, udot);
+    bool realized = true;
+    if (dyv && closed_form) {
+      SimTK::Vector& Y = s.updY();
+      for (int i = 0; i < ny; ++i) Y[i] = yv[i];
+      s.setTime(t);
+      check_finite(s, yv.data(), dyv->data() + nq);
+      m_.body_motions(t, yv.data(), dyv->data(), motion);
+      realized = false;
     } else {
-      load(t, yv.data());
-      udot = s.getUDot();
+      if (dyv && interpolated) {
+        load(t, yv.data(), SimTK::Stage::Velocity);
+        for (int i = 0; i < nu; ++i) udot[i] = (*dyv)[nq + i];
+        m_.set_prescribed_udot(s, udot);
+      } else {
+        load(t, yv.data());
+        udot = s.getUDot();
+      }
+      check_finite(s, &s.getY()[0], nu > 0 ? &udot[0] : nullptr);
+      body_accelerations(m_.matter(), s, udot, A_GB);
+      const SimTK::SimbodyMatterSubsystem& matter = m_.matter();
+      motion.resize(matter.getNumBodies());
+      for (SimTK::MobilizedBodyIndex i(0); i < matter.getNumBodies(); ++i) {
+        motion[i] = motion_of(matter.getMobilizedBody(i), s);
+        motion[i].A_GB = A_GB[i];
+      }
     }
-    check_finite(s, &udot);
-    body_accelerations(m_.matter(), s, udot, A_GB);
-    on_sample(Sample{s, A_GB});
+    on_sample(Sample(m_, s, motion, realized));
     ++st.samples;
   };
   auto check_signal = [&](double t) {

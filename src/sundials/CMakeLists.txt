@@ -41,10 +41,10 @@ set_property(TARGET SUNDIALS::sunlinsoldense_static PROPERTY
 file(GLOB ARISIM_SUNDIALS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(arisim_sundials SHARED ${ARISIM_SUNDIALS_SOURCES})
 target_include_directories(arisim_sundials PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(arisim_sundials PRIVATE ${ARISIM_SUNDIALS_COMPONENTS} arisim_warnings)
+target_link_libraries(arisim_sundials PRIVATE ${ARISIM_SUNDIALS_COMPONENTS} Eigen3::Eigen arisim_warnings)
 # SUNDIALS_STATIC_DEFINE: SUNDIALS' headers then do not mark its API
 # visibility("default") inside this library.
-target_compile_definitions(arisim_sundials PRIVATE SUNDIALS_STATIC_DEFINE)
+target_compile_definitions(arisim_sundials PRIVATE SUNDIALS_STATIC_DEFINE EIGEN_NO_DEBUG)
 target_compile_options(arisim_sundials PRIVATE -fvisibility=hidden)
 target_link_options(arisim_sundials PRIVATE
   -Wl,--exclude-libs,ALL -Wl,-Bsymbolic -Wl,--no-undefined

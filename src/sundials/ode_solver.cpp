@@ -9,6 +9,8 @@
 
 #include "arisim/integrate/ode_solver.hpp"
 
+#include "fast_kernels.hpp"
+
 #include <arkode/arkode_arkstep.h>
 #include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
@@ -170,8 +172,9 @@ struct OdeSolver::Impl {
     check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
     y = N_VNew_Serial(n, ctx);
     if (!y) fail("N_VNew_Serial", 0);
-    dky = N_VNew_Serial(n, ctx);
-    if (!dky) fail("N_VNew_Serial", 0);
+    detail::use_fast_vector_ops(y);  // the solvers' vectors are clones of y and inherit it (fast_kernels.hpp)
+    dky = N_VClone(y);
+    if (!dky) fail("N_VClone", 0);
     std::copy(y0, y0 + n, N_VGetArrayPointer(y));
     const bool vector_atol = prob.atol.size() > 1;
     if (vector_atol) {
@@ -185,8 +188,8 @@ struct OdeSolver::Impl {
     if (method != OdeMethod::ArkodeErk) {
       A = SUNDenseMatrix(n, n, ctx);
       if (!A) fail("SUNDenseMatrix", 0);
-      LS = SUNLinSol_Dense(y, A, ctx);
-      if (!LS) fail("SUNLinSol_Dense", 0);
+      LS = detail::fast_dense_solver(y, A, ctx);  // dense LU, optimised (fast_kernels.hpp)
+      if (!LS) fail("fast_dense_solver", 0);
     }
 
     switch (method) {

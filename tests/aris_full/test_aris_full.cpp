@@ -41,7 +41,7 @@ RunStats run_stats(const Scenario& s) {
   double sum2 = 0.0;
   long n = 0;
   sim.run(s.duration, 0.05, [&](const Sample& smp) {
-    const SimTK::State& st = smp.state;
+    const SimTK::State& st = smp.state();
     const Vec3 f = sample_body(m, rack, smp, m.orbit().at(st.getTime()), on).specific_force_cm;
     if (first) f0 = f, first = false;
     const Vec3 d = f - f0;
@@ -96,7 +96,7 @@ TEST(ArisFull, HalvingToleranceChangesSpecificForceBelow1e4MicroG) {
     const TermSwitches on = specific_force_terms(s);
     std::vector<Vec3> f;
     sim.run(s.duration, 0.1, [&](const Sample& smp) {
-    const SimTK::State& st = smp.state;
+    const SimTK::State& st = smp.state();
       f.push_back(sample_body(m, rack, smp, m.orbit().at(st.getTime()), on).specific_force_cm);
     });
     return f;
@@ -157,7 +157,7 @@ TEST(ArisFull, SineDwellMatchesLinearClosedLoop) {
     std::vector<double> ts, ys;
     long k = 0;
     sim.run((k1 - 1) * dt, dt, [&](const Sample& smp) {
-    const SimTK::State& st = smp.state;
+    const SimTK::State& st = smp.state();
       if (k >= k0 && k < k1) {
         ts.push_back(st.getTime());
         ys.push_back(sample_body(m, rack, smp, m.orbit().at(st.getTime()), on).specific_force_cm.x());
@@ -203,6 +203,6 @@ TEST(ArisFull, LoaderChecksTheArisSection) {
   Simulator sim(m);
   bool finite = true;
   sim.run(f.duration, 0.5, [&](const Sample& smp) {
-    const SimTK::State& st = smp.state; finite = finite && m.aris()->actuator_forces(st).allFinite(); });
+    const SimTK::State& st = smp.state(); finite = finite && m.aris()->actuator_forces(st).allFinite(); });
   EXPECT_TRUE(finite);
 }

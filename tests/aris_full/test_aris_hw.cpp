@@ -209,7 +209,7 @@ TEST(ArisDiscrete, NonlinearRunAtOneKilohertzMatchesTheContinuousRun) {
     const TermSwitches on = specific_force_terms(s);
     std::vector<double> fx;
     sim.run(s.duration, 0.05, [&](const Sample& smp) {
-    const SimTK::State& st = smp.state;
+    const SimTK::State& st = smp.state();
       fx.push_back(sample_body(m, rack, smp, m.orbit().at(st.getTime()), on).specific_force_cm.x());
     });
     return fx;
@@ -265,7 +265,7 @@ std::vector<Vec3> rack_force_series(const Scenario& s, double dt) {
   const TermSwitches on = specific_force_terms(s);
   std::vector<Vec3> f;
   sim.run(s.duration, dt, [&](const Sample& smp) {
-    const SimTK::State& st = smp.state;
+    const SimTK::State& st = smp.state();
     f.push_back(sample_body(m, rack, smp, m.orbit().at(st.getTime()), on).specific_force_cm);
   });
   return f;
@@ -407,7 +407,7 @@ TEST(ArisRme, TotalStiffnessAtTheCmIsKmuAndBothRun) {
     double umax = 0.0;
     bool finite = true;
     sim.run(s.duration, 0.05, [&](const Sample& smp) {
-    const SimTK::State& st = smp.state;
+    const SimTK::State& st = smp.state();
       const Vec8 u = m.aris()->actuator_forces(st);
       finite = finite && u.allFinite();
       umax = std::max(umax, u.cwiseAbs().maxCoeff());

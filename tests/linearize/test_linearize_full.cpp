@@ -91,7 +91,7 @@ TEST(FullOutputs, MatchSampleBody) {
     sc.output.specific_force = mode;
     OrbitalModel m(sc);
     const SimTK::State& s = m.initial_state();
-    const RealizedSample smp(m.matter(), s);
+    const RealizedSample smp(m, s);
     const int rb = m.body_index("rack");
     const BodySample b = sample_body(m, rb, smp, m.orbit().at(s.getTime()), specific_force_terms(sc));
     const Eigen::VectorXd o = full_outputs(m, rb, smp);

@@ -29,7 +29,7 @@ TEST(Equilibrium, BaselineRestsForAThousandSeconds) {
     double worst = 0.0;
     bool first = true;
     sim.run(s.duration, 1.0 / s.output.rate, [&](const Sample& smp) {
-    const SimTK::State& st = smp.state;
+    const SimTK::State& st = smp.state();
       const Vec3 f = sample_body(m, rack, smp, m.orbit().at(st.getTime()), on).specific_force_cm;
       if (first) f0 = f, first = false;
       worst = std::max(worst, (f - f0).norm());
@@ -65,7 +65,7 @@ TEST(Imbalance, FreeRackCmAccelerationIsMpEOmega2OverM) {
   const double expect = d.imbalance_mass * d.eccentricity * d.speed * d.speed / M;
   double lo = 1e300, hi = 0;
   sim.run(s.duration, 1e-3, [&](const Sample& smp) {
-    const SimTK::State& st = smp.state;
+    const SimTK::State& st = smp.state();
     const double a = sample_body(m, rack, smp, m.orbit().at(st.getTime()), s.terms).specific_force_cm.norm();
     lo = std::min(lo, a);
     hi = std::max(hi, a);
@@ -115,7 +115,7 @@ TEST(Loads, ImpulseGivesItsMomentumExactly) {
     const auto& mb = m.bodies()[m.body_index("rack")].term.mobod;
     double v_end = 0.0;
     sim.run(s.duration, 1.0, [&](const Sample& smp) {
-    const SimTK::State& st = smp.state; v_end = mb.getBodyOriginVelocity(st)[1]; });
+    const SimTK::State& st = smp.state(); v_end = mb.getBodyOriginVelocity(st)[1]; });
     const double expect = f.amplitude / s.racks[0].mass;  // the rack's y axis is LVLH y rotated by the TEA
     const SimTK::Vec3 v = mb.getBodyRotation(m.initial_state()) * SimTK::Vec3(0, expect, 0);
     EXPECT_NEAR(v_end, v[1], 1e-9 * expect) << method;

@@ -22,7 +22,7 @@ std::vector<Vec3> rack_specific_force(const Scenario& s, double duration, double
   const TermSwitches on = specific_force_terms(s);
   std::vector<Vec3> out;
   sim.run(duration, dt, [&](const Sample& smp) {
-    const SimTK::State& st = smp.state;
+    const SimTK::State& st = smp.state();
     const FrameState fs = m.orbit().at(st.getTime());
     out.push_back(sample_body(m, rack, smp, fs, on).specific_force_cm);
     for (const auto& p : s.points) out.push_back(point_specific_force(m, m.body_index(p.body), p.position, smp, fs, on));

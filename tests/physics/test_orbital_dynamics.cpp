@@ -79,7 +79,7 @@ TEST(Jacobi, ConservedOverOneOrbitWithUmbilical) {
   ASSERT_GT(e_osc, 1e-4);
   double worst = 0.0;
   sim.run(period, 10.0, [&](const Sample& smp) {
-    const SimTK::State& st = smp.state; worst = std::max(worst, std::abs(jacobi(m, st) - h0)); });
+    const SimTK::State& st = smp.state(); worst = std::max(worst, std::abs(jacobi(m, st) - h0)); });
   std::printf("Jacobi: oscillation energy %.6e J, max |h - h0| = %.3e J, relative %.3e over %.0f s\n", e_osc, worst,
               worst / e_osc, period);
   EXPECT_LT(worst / e_osc, 1e-10);
@@ -111,7 +111,7 @@ TEST(CW, FreeDriftMatchesClohessyWiltshire) {
   Simulator sim(m);
   double worst = 0.0, rho_max = 0.0;
   sim.run(m.orbit().period(), 20.0, [&](const Sample& smp) {
-    const SimTK::State& st = smp.state;
+    const SimTK::State& st = smp.state();
     const Vec3 p = to_eigen(mb.getBodyOriginLocation(st));
     worst = std::max(worst, (p - cw(st.getTime())).norm());
     rho_max = std::max(rho_max, p.norm());
@@ -143,7 +143,7 @@ TEST(Libration, PitchFrequencyMatchesGravityGradientTheory) {
   std::vector<double> crossings;
   double prev_t = 0, prev = 1e-3;
   sim.run(3.2 * T, 2.0, [&](const Sample& smp) {
-    const SimTK::State& st = smp.state;
+    const SimTK::State& st = smp.state();
     const double pitch = mb.getOneQ(st, 1);
     if (st.getTime() > 0 && (prev > 0) != (pitch > 0))
       crossings.push_back(prev_t + (st.getTime() - prev_t) * prev / (prev - pitch));

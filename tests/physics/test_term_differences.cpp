@@ -25,8 +25,8 @@ TEST(TermDifference, CoriolisOffChangesSpecificForceByTwoOmegaCrossV) {
   b.realize_acceleration(sb);
   const int r = a.body_index("rack");
   const FrameState fs = a.orbit().at(0.0);
-  const BodySample ba = sample_body(a, r, RealizedSample(a.matter(), sa), fs, TermSwitches{}),
-                   bb = sample_body(b, r, RealizedSample(b.matter(), sb), fs, TermSwitches{});
+  const BodySample ba = sample_body(a, r, RealizedSample(a, sa), fs, TermSwitches{}),
+                   bb = sample_body(b, r, RealizedSample(b, sb), fs, TermSwitches{});
   const Vec3 v_L = ba.velocity;
   const double expect = 2.0 * fs.omega.cross(v_L).norm();
   const double got = (ba.specific_force_cm - bb.specific_force_cm).norm();

@@ -244,7 +244,7 @@ TEST(AmplitudeUmbilical, ConservesEnergyInAFreeOscillation) {
     const double e0 = energy(m, s0);
     double worst = 0.0, vmax = 0.0;
     sim.run(60.0, 0.1, [&](const Sample& smp) {
-    const SimTK::State& st = smp.state;
+    const SimTK::State& st = smp.state();
       worst = std::max(worst, std::abs(energy(m, st) - e0));
       vmax = std::max(vmax, m.umbilicals()[0].impl->read(st).xdot.head<3>().norm());
     });

@@ -24,6 +24,8 @@
 
 #include <Simbody.h>
 
+#include "arisim/model/sample.hpp"
+
 #include <string>
 
 #include "arisim/elements/amplitude_stiffness.hpp"
@@ -68,6 +70,11 @@ class UmbilicalForceImpl : public SimTK::Force::Custom::Implementation {
                  SimTK::Vector_<SimTK::Vec3>& particleForces, SimTK::Vector& mobilityForces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
   UmbilicalReading read(const SimTK::State& s) const;
+  // The same from the two bodies' motion (model/sample.hpp): the element's law
+  // is a function of the station's and the rack's pose and velocity only.
+  UmbilicalReading read(const BodyMotion& station, const BodyMotion& rack) const;
+  const SimTK::MobilizedBody& station() const { return station_; }
+  const SimTK::MobilizedBody& rack() const { return rack_; }
 
  private:
   SimTK::MobilizedBody station_, rack_;

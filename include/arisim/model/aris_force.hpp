@@ -88,6 +88,13 @@ class ArisForceImpl : public SimTK::Force::Custom::Implementation {
   Vec8 actuator_forces(const SimTK::State& s) const;    // what the actuators push (limited)
   int saturated_actuators(const SimTK::State& s) const; // commands beyond their limit
   Vec6 relative_pose(const SimTK::State& s) const;      // zrel
+  // The same from a Sample (its z and the two bodies' motion; no realization).
+  Vec6 relative_pose(const Sample& smp) const;
+  Vec8 actuator_commands(const Sample& smp) const;
+  // The force limit applied to commands (a failed actuator: 0), and how many
+  // working actuators' commands exceed their limit.
+  Vec8 limit(const Vec8& commands) const;
+  int count_saturated(const Vec8& commands) const;
   // True specific force along the 8 sensing axes (no sensor errors), at the
   // heads or via Txtow from the CM (aris.sensors.accelerometers.location).
   // Needs Acceleration.
@@ -110,7 +117,7 @@ class ArisForceImpl : public SimTK::Force::Custom::Implementation {
 
  private:
   Vec8 noise(long k) const;
-  Vec8 limit(const Vec8& u) const;
+  Vec8 commands(const SimTK::State& s, const Vec6& zrel) const;  // z from s (no stage needed)
   const OrbitalModel* model_;
   int rack_body_;
   SimTK::SubsystemIndex sub_;

@@ -35,25 +35,21 @@ TermWrench orbital_wrench(const TermBody& b, const SimTK::State& s, const FrameS
 TermSwitches specific_force_terms(const Scenario& sc);
 
 // What an accelerometer at a body's CM reads, and the body's angular
-// acceleration, both in body axes, from a state realized through Velocity and
-// the body's spatial acceleration A_GB in Ground (model/sample.hpp; see
-// sim/outputs.hpp for the definition and its modes):
+// acceleration, both in body axes, from the body's motion (model/sample.hpp;
+// see sim/outputs.hpp for the definition and its modes):
 //   f = a_rel - orbital_acceleration(p, v) - F_gg / m,
 //   alpha = w_dot_rel (+ w_L' + w_L x w when rotational_coupling is on).
 struct CmAcceleration {
   Vec3 specific_force_B = Vec3::Zero();
   Vec3 angular_acceleration_B = Vec3::Zero();
 };
-CmAcceleration cm_acceleration(const TermBody& b, const SimTK::State& s, const SimTK::SpatialVec& A_GB,
-                               const FrameState& fs, const TermSwitches& on);
+CmAcceleration cm_acceleration(const TermBody& b, const BodyMotion& m, const FrameState& fs, const TermSwitches& on);
 
 // What an accelerometer at a point of a body reads (the point in body axes
-// from the body origin; result in body axes), from a state realized through
-// Velocity and the body's spatial acceleration A_GB:
-//   f_P = R_GB^T (a_P,rel - orbital_acceleration(p_P, v_P)),
-//   a_P,rel = a_B + alpha x r + w x (w x r),  r = R_GB point_B.
-Vec3 point_specific_force(const TermBody& b, const Vec3& point_B, const SimTK::State& s,
-                          const SimTK::SpatialVec& A_GB, const FrameState& fs, const TermSwitches& on);
+// from the body origin; result in body axes), from the body's motion:
+//   f_P = R_GB^T (a_P,rel - orbital_acceleration(p_P, v_P)).
+Vec3 point_specific_force(const TermBody& b, const Vec3& point_B, const BodyMotion& m, const FrameState& fs,
+                          const TermSwitches& on);
 
 class OrbitalForceImpl : public SimTK::Force::Custom::Implementation {
  public:

@@ -12,6 +12,8 @@
 
 #include <Simbody.h>
 
+#include "arisim/model/sample.hpp"
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -76,6 +78,14 @@ class OrbitalModel {
   // Overwrites the entries of the prescribed mobilizers (the prescribed station,
   // the constant-speed rotors) in udot with their exact prescribed values at s's time.
   void set_prescribed_udot(const SimTK::State& s, SimTK::Vector& udot) const;
+  // Closed-form kinematics (model/sample.hpp): true when every body is a Free
+  // (Euler angles) or prescribed-Bushing child of Ground with its body frame
+  // on the mobilizer frame, so that body_motions() applies.
+  bool closed_form_kinematics() const { return !kin_.empty(); }
+  // Every body's motion (per MobilizedBodyIndex) at time t from Y = [q; u; z]
+  // and its derivative, without Simbody; the prescribed station's from its
+  // prescribed motion.  Only when closed_form_kinematics().
+  void body_motions(double t, const double* y, const double* ydot, std::vector<BodyMotion>& out) const;
 
   // Times at which a load jumps (steps, impulse edges), in (0, t_end), sorted.
   // The integrators stop and restart there.
@@ -114,6 +124,14 @@ class OrbitalModel {
   struct Control;
   std::unique_ptr<Control> control_;
   ArisForceImpl* aris_ = nullptr;  // owned by its Force::Custom
+  struct KinBody {
+    int mobod = 0;           // MobilizedBodyIndex
+    bool bushing = false;    // the prescribed station; else Free with Euler angles
+    int q0 = 0, u0 = 0;      // first q and first u in Y (u0 counted from Y's start)
+    SimTK::Transform X_GF;   // inboard frame (fixed in Ground)
+  };
+  std::vector<KinBody> kin_;  // empty: no closed form (e.g. a rotor on a rack)
+  void setup_closed_form_kinematics();
 };
 
 }  // namespace arisim

@@ -57,8 +57,11 @@ class Simulator {
   void resume_from(RestartPoint p) { resume_ = std::move(p); }
 
  private:
-  // RunError naming the body when q, u or udot (given, or the realized one) is not finite.
-  void check_finite(const SimTK::State& s, const SimTK::Vector* udot = nullptr) const;
+  // RunError naming the body when q, u or udot is not finite: y = Y (ny
+  // values), udot (nu values, or null); s for the indices and the time.
+  void check_finite(const SimTK::State& s, const double* y, const double* udot) const;
+  // ... of s itself (udot when realized through Acceleration).
+  void check_finite(const SimTK::State& s) const;
   const OrbitalModel& m_;
   std::vector<double> atol_;
   double checkpoint_interval_ = 0.0;
