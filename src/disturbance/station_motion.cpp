@@ -83,18 +83,24 @@ Kinematics3 StationMotion::csv_at(double t) const {
   return k;
 }
 
+void StationMotion::evaluate(double t) const {
+  if (cached_ && t == cached_t_) return;
+  Kinematics3 x = csv_at(t), r;
+  for (const auto& s : sines_) add_sine(s.rotation ? r : x, s.axis, s.amplitude, s.omega, s.phase, t);
+  cached_translation_ = x;
+  cached_rotation_ = r;
+  cached_t_ = t;
+  cached_ = true;
+}
+
 Kinematics3 StationMotion::translation(double t) const {
-  Kinematics3 k = csv_at(t);
-  for (const auto& s : sines_)
-    if (!s.rotation) add_sine(k, s.axis, s.amplitude, s.omega, s.phase, t);
-  return k;
+  evaluate(t);
+  return cached_translation_;
 }
 
 Kinematics3 StationMotion::rotation(double t) const {
-  Kinematics3 k;
-  for (const auto& s : sines_)
-    if (s.rotation) add_sine(k, s.axis, s.amplitude, s.omega, s.phase, t);
-  return k;
+  evaluate(t);
+  return cached_rotation_;
 }
 
 }  // namespace arisim

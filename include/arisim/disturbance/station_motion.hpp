@@ -23,6 +23,9 @@ struct Kinematics3 {
   Vec3 x = Vec3::Zero(), v = Vec3::Zero(), a = Vec3::Zero();
 };
 
+// One evaluation sums every sine (a PSD record has hundreds), and Simbody asks
+// for the motion several times per state (q, q', q''): the last time's
+// result is kept, so an object must not be shared between threads.
 class StationMotion {
  public:
   explicit StationMotion(const StationMotionSpec& spec);
@@ -41,6 +44,10 @@ class StationMotion {
   std::vector<Vec3> csv_a_, csv_v_, csv_x_;
   void add_csv(const CsvSeriesSpec& csv);
   Kinematics3 csv_at(double t) const;
+  void evaluate(double t) const;  // fills the cache at t
+  mutable double cached_t_ = 0.0;
+  mutable bool cached_ = false;
+  mutable Kinematics3 cached_translation_, cached_rotation_;
 };
 
 }  // namespace arisim
