@@ -11,6 +11,9 @@
 //   BM_ArisDerivative      one derivative evaluation of baseline_aris (controller included)
 //   BM_ControllerUpdate    one ARIS controller update (xc' and the actuator forces)
 //   BM_LinearizedZohStep   one exact ZOH step of the linearised baseline_aris
+//   BM_ArisRealizeVelocity a baseline_aris sample's motion from Simbody (realize
+//                          through Velocity, accelerations from a known udot)
+//   BM_ArisClosedFormSample the same in closed form (OrbitalModel::body_motions)
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -253,8 +256,10 @@ void BM_FullFreqResp6x6At300(benchmark::State& state) {
 }
 BENCHMARK(BM_FullFreqResp6x6At300)->Unit(benchmark::kMillisecond);
 
-// Prototype: realize baseline_aris through Velocity only and get the body
-// accelerations from a known udot (what an output sample needs).
+// An output sample of baseline_aris with output.accelerations = interpolated,
+// two ways: Simbody realized through Velocity plus the body accelerations from
+// a known udot (what a model without a closed form needs), and the closed-form
+// kinematics (OrbitalModel::body_motions, no Simbody at all).
 void BM_ArisRealizeVelocity(benchmark::State& state) {
   const OrbitalModel& m = aris_model();
   SimTK::State s = m.initial_state();
@@ -264,10 +269,24 @@ void BM_ArisRealizeVelocity(benchmark::State& state) {
   for (auto _ : state) {
     t += 1e-3;
     s.setTime(t);
-    m.system().prescribe(s);
-    m.system().realize(s, SimTK::Stage::Velocity);
-    m.matter().calcBodyAccelerationFromUDot(s, udot, A);
+    m.realize_velocity(s);
+    body_accelerations(m.matter(), s, udot, A);
     benchmark::DoNotOptimize(A[1][0][0]);
   }
 }
 BENCHMARK(BM_ArisRealizeVelocity);
+
+void BM_ArisClosedFormSample(benchmark::State& state) {
+  const OrbitalModel& m = aris_model();
+  const SimTK::State& s0 = m.initial_state();
+  std::vector<double> y(s0.getNY()), yd(s0.getNY(), 1e-6);
+  for (int i = 0; i < s0.getNY(); ++i) y[i] = s0.getY()[i];
+  std::vector<BodyMotion> motion;
+  double t = 0.0;
+  for (auto _ : state) {
+    t += 1e-3;
+    m.body_motions(t, y.data(), yd.data(), motion);
+    benchmark::DoNotOptimize(motion[1].A_GB[0][0]);
+  }
+}
+BENCHMARK(BM_ArisClosedFormSample);

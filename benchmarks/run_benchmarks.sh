@@ -251,7 +251,7 @@ fi  # ARIS_ONLY
 ARIS_RUNS="${ARIS_RUNS:-cvode_bdf:1e-7 cvode_bdf:1e-9 dopri5:1e-7}"   # method:accuracy
 atag() { echo "aris_${1%%:*}_${1##*:}"; }
 echo "## baseline_aris 100 s (all orbital terms on, 100 Hz output) and the exact-discretised linear models"
-timed aris_ref "$SC/baseline_aris.yaml" --integrator dopri5 --set integrator.accuracy=1e-12
+timed aris_ref "$SC/baseline_aris.yaml" --integrator dopri5 --set integrator.accuracy=1e-12 --set output.accelerations=evaluated
 timed aris_default "$SC/baseline_aris.yaml"
 for r in $ARIS_RUNS; do timed "$(atag "$r")" "$SC/baseline_aris.yaml" --integrator "${r%%:*}" --set integrator.accuracy="${r##*:}"; done
 timed aris_lin "$SC/baseline_aris.yaml" --model linearized
@@ -262,9 +262,20 @@ print_row aris_default "full, scenario default"
 for r in $ARIS_RUNS; do print_row "$(atag "$r")" "full, ${r%%:*} @ ${r##*:}"; done
 print_row aris_lin "linearized (FOH at 0.01 s)"
 print_row aris_thesis "thesis + linear ARIS (FOH)"
+declare -A ERR
 if [[ -n "${WALL[aris_ref]:-}" ]]; then
   for t in aris_default $(for r in $ARIS_RUNS; do atag "$r"; done) aris_lin aris_thesis; do
-    [[ -n "${WALL[$t]:-}" ]] && echo "  $t: max |f - f_ref| = $(maxdiff_ug "$WORK/aris_ref.h5" "$WORK/$t.h5") ug"
+    [[ -n "${WALL[$t]:-}" ]] || continue
+    ERR[$t]=$(maxdiff_ug "$WORK/aris_ref.h5" "$WORK/$t.h5")
+    echo "  $t: max |f - f_ref| = ${ERR[$t]} ug"
+  done
+fi
+if [[ -n "${WALL[aris_default]:-}" && -n "${ERR[aris_default]:-}" ]]; then
+  rtf=$(awk -v s="${SIM[aris_default]}" -v w="${WALL[aris_default]}" 'BEGIN {printf "%.0f", s / w}')
+  rtfc=$(awk -v s="${SIM[aris_default]}" -v w="${CPU[aris_default]}" 'BEGIN {printf "%.0f", (w > 0 ? s / w : 0)}')
+  for need in 200 500; do
+    v=$(awk -v r="$rtf" -v e="${ERR[aris_default]}" -v n="$need" 'BEGIN {print (r >= n && e < 1e-4 ? "MET" : "NOT MET")}')
+    echo "  issue target, baseline_aris 100 s (scenario settings) >= ${need}x real time at < 1e-4 ug: wall ${rtf}x (cpu ${rtfc}x), ${ERR[aris_default]} ug -> $v"
   done
 fi
 echo "ratios (this run):"

@@ -16,6 +16,10 @@
 #               to show how far the reference itself can be trusted
 #   DURATION    run length [s] (default: the scenario's)
 #   TIMEOUT     seconds per run (default 120): a slower run is reported as timeout
+#   REF_SET     extra --set for the two reference runs (default
+#               output.accelerations=evaluated: the reference samples
+#               evaluate the dynamics whatever the scenario's setting)
+#   SET         extra --set for every other run (default none: the scenario's own)
 #   PY          Python with h5py (default /usr/bin/python3)
 # The machine may be shared: the ratios between rows of one run are the
 # meaningful numbers; the load average is printed at the start and the end.
@@ -29,6 +33,8 @@ TOLS="${TOLS:-1e-6 1e-7 1e-8 1e-9 1e-10}"
 REF="${REF:-dopri5:1e-12}"
 REF2="${REF2:-cvode_bdf:1e-12}"
 TIMEOUT="${TIMEOUT:-120}"
+REF_SET="${REF_SET:-output.accelerations=evaluated}"
+SET="${SET:-}"
 mkdir -p "$WORK"
 SCENARIOS=("$@")
 ((${#SCENARIOS[@]})) || SCENARIOS=(baseline_aris)
@@ -39,10 +45,13 @@ echo "# work-precision  $(date -u +%Y-%m-%dT%H:%M:%SZ)  commit $(git -C "$ROOT" 
 echo "# load average at start: $(cut -d' ' -f1-3 /proc/loadavg); outputs in $WORK"
 
 # run TAG SCENARIO METHOD ACCURACY -> prints "wall cpu steps" or "fail"/"timeout"
+# (an optional 5th argument: one more key=value for --set)
 run() {
   local tag="$1" sc="$2" m="$3" acc="$4" log="$WORK/$1.log" tf="$WORK/$1.time"
+  local extra=()
+  [[ -n "${5:-}" ]] && extra=(--set "$5")
   timeout "$TIMEOUT" /usr/bin/time -v -o "$tf" "$ARISIM_BIN" run "$sc" -o "$WORK/$tag.h5" --no-progress \
-    --integrator "$m" --set integrator.accuracy="$acc" "${dur_args[@]}" >"$log" 2>&1
+    --integrator "$m" --set integrator.accuracy="$acc" "${extra[@]}" "${dur_args[@]}" >"$log" 2>&1
   local rc=$?
   if ((rc == 124)); then echo timeout; return; fi
   if ((rc != 0)); then echo fail; return; fi
@@ -70,11 +79,11 @@ for s in "${SCENARIOS[@]}"; do
   csv="$WORK/work_precision_$s.csv"
   echo "scenario,method,accuracy,wall_s,cpu_s,steps,error_ug" >"$csv"
   echo
-  echo "## $s: error = max |f_rack_cm - f_ref| [ug], reference ${REF/:/ @ }"
-  r=$(run "${s}_ref" "$sc" "${REF%%:*}" "${REF##*:}")
+  echo "## $s: error = max |f_rack_cm - f_ref| [ug], reference ${REF/:/ @ } (--set $REF_SET)${SET:+, every run --set $SET}"
+  r=$(run "${s}_ref" "$sc" "${REF%%:*}" "${REF##*:}" "$REF_SET")
   [[ "$r" == fail || "$r" == timeout ]] && { echo "reference run failed ($r)"; continue; }
   echo "reference: wall/cpu/steps = $r"
-  r2=$(run "${s}_ref2" "$sc" "${REF2%%:*}" "${REF2##*:}")
+  r2=$(run "${s}_ref2" "$sc" "${REF2%%:*}" "${REF2##*:}" "$REF_SET")
   if [[ "$r2" != fail && "$r2" != timeout ]]; then
     echo "second reference ${REF2/:/ @ }: wall/cpu/steps = $r2, differs from the reference by $(maxdiff_ug "$WORK/${s}_ref.h5" "$WORK/${s}_ref2.h5") ug"
   else
@@ -84,7 +93,7 @@ for s in "${SCENARIOS[@]}"; do
   for m in $METHODS; do
     for acc in $TOLS; do
       tag="${s}_${m}_${acc}"
-      r=$(run "$tag" "$sc" "$m" "$acc")
+      r=$(run "$tag" "$sc" "$m" "$acc" "$SET")
       if [[ "$r" == fail || "$r" == timeout ]]; then
         printf "%-12s %9s  %s (%s)\n" "$m" "$acc" "$r" "$(grep -v '^\s*$' "$WORK/$tag.log" | tail -1 | cut -c1-100)"
         echo "$s,$m,$acc,,,,$r" >>"$csv"
