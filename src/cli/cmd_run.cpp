@@ -100,6 +100,14 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
         throw InputError(sc.source_file, 0, "aris",
                          st.message + "; refusing to run (pass --allow-unstable to run anyway)");
       if (!st.stable) std::fprintf(stderr, "arisim: warning: %s (running: --allow-unstable)\n", st.message.c_str());
+      const bool sampled = sc.aris->controller.sample_rate > 0 || sc.aris->accelerometers.noise_density > 0;
+      const std::string& m = sc.integrator.method;
+      if (a->model == "full" && sampled && m != "dopri5" && m != "arkode_erk")
+        std::fprintf(stderr,
+                     "arisim: note: a sampled ARIS controller (or held sensor noise) restarts the integrator at "
+                     "every sample instant, and each restart of %s recomputes its Jacobian; dopri5 is much faster "
+                     "here (--integrator dopri5; docs/aris.md)\n",
+                     m.c_str());
     }
     if (!plan) opt.output_path = a->output.empty() ? (sc.name.empty() ? "arisim_out" : sc.name) + ".h5" : a->output;
     opt.progress = !a->no_progress && isatty(STDERR_FILENO);

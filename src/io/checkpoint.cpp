@@ -19,12 +19,13 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   std::remove(tmp.c_str());
   Eigen::MatrixXd y(static_cast<Eigen::Index>(c.y.size()), 1);
   for (size_t i = 0; i < c.y.size(); ++i) y(static_cast<Eigen::Index>(i), 0) = c.y[i];
-  Eigen::MatrixXd counters(1, 6);
+  Eigen::MatrixXd counters(1, 7);
   counters << c.time, static_cast<double>(c.next_sample), static_cast<double>(c.samples),
-      static_cast<double>(c.steps), static_cast<double>(c.rejected), static_cast<double>(c.evaluations);
+      static_cast<double>(c.steps), static_cast<double>(c.rejected), static_cast<double>(c.evaluations),
+      static_cast<double>(c.aris_saturated);
   h5_write_matrix(tmp, "/state/y", y, "SI", "Simbody Y", "the state Y = [q; u; z] at the checkpoint time");
-  h5_write_matrix(tmp, "/state/counters", counters, "s, -, -, -, -, -", "",
-                  "time, next_sample, samples, steps, rejected, evaluations");
+  h5_write_matrix(tmp, "/state/counters", counters, "s, -, -, -, -, -, -", "",
+                  "time, next_sample, samples, steps, rejected, evaluations, aris_saturated");
   for (const auto& [name, value] :
        std::vector<std::pair<std::string, std::string>>{{"output_file", c.output_file},
                                                         {"scenario_file", c.scenario_file},
@@ -46,7 +47,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   Checkpoint c;
   const Eigen::MatrixXd y = h5_read_matrix(path, "/state/y");
   const Eigen::MatrixXd n = h5_read_matrix(path, "/state/counters");
-  if (y.cols() != 1 || n.rows() != 1 || n.cols() != 6 || !n.allFinite() || !y.allFinite())
+  if (y.cols() != 1 || n.rows() != 1 || (n.cols() != 6 && n.cols() != 7) || !n.allFinite() || !y.allFinite())
     throw InputError(path, 0, "/state", "malformed checkpoint");
   c.y.assign(y.data(), y.data() + y.rows());
   c.time = n(0, 0);
@@ -55,6 +56,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   c.steps = std::lround(n(0, 3));
   c.rejected = std::lround(n(0, 4));
   c.evaluations = std::lround(n(0, 5));
+  c.aris_saturated = n.cols() > 6 ? std::lround(n(0, 6)) : 0;
   c.output_file = h5_read_string_attribute(path, "/", "output_file");
   c.scenario_file = h5_read_string_attribute(path, "/", "scenario_file");
   c.scenario_yaml = h5_read_string_attribute(path, "/", "scenario_yaml");

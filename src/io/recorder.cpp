@@ -354,6 +354,7 @@ struct Recorder::Impl {
   bool finished = false;
   long resume_rows = -1;  // >= 0: reopened to continue from a checkpoint (Recorder(path, Resume))
   int fd = -1;             // the same file, for posix_fallocate (see the design notes)
+  hsize_t reserved_end = 0;  // [0, reserved_end) allocated by reserve() (while the file is not cut below it)
   std::string full;        // set when space could not be reserved: no more writes
 
   // Makes sure the file can grow by `bytes` + `margin` beyond what HDF5 has
@@ -367,13 +368,18 @@ struct Recorder::Impl {
     if (H5Fget_eoa(file, &eoa) < 0) return;
     struct stat st;
     const hsize_t want = static_cast<hsize_t>(eoa) + bytes + margin;
-    off_t from = 0;  // the file below its current size is already reserved: allocate only what is new
-    if (::fstat(fd, &st) == 0) {
-      if (static_cast<hsize_t>(st.st_size) >= want) return;
-      from = st.st_size;
+    // Only what is not reserved yet: [0, reserved_end) was allocated by an
+    // earlier call unless the file was cut shorter since (HDF5 truncates it to
+    // its allocated end at a flush); a file HDF5 extended by ftruncate can have
+    // holes beyond reserved_end, which are filled too.
+    hsize_t covered = 0;
+    if (::fstat(fd, &st) == 0) covered = std::min<hsize_t>(static_cast<hsize_t>(st.st_size), reserved_end);
+    if (covered >= want) return;
+    const int err = ::posix_fallocate(fd, static_cast<off_t>(covered), static_cast<off_t>(want - covered));
+    if (err == 0) {
+      reserved_end = want;
+      return;
     }
-    const int err = ::posix_fallocate(fd, from, static_cast<off_t>(want) - from);
-    if (err == 0) return;
     if (!full.empty()) throw RunError(full);
     full = path + ": " + what + ": no space (" + std::strerror(err) + ", errno " + std::to_string(err) +
            "); the file keeps the samples written before, in every series";

@@ -126,7 +126,10 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
   SimTK::Vector udot(nu, 0.0);
   SimTK::Vector_<SimTK::SpatialVec> A_GB;
   std::vector<BodyMotion> motion;
-  const bool interpolated = m_.scenario().output.accelerations == "interpolated";
+  // a sampled controller restarts the integrator at every sample instant (1 ms
+  // apart at 1 kHz): CVODE's interpolant never leaves first order there, so its
+  // slope is no u' to record (measured: docs/performance.md); evaluate instead
+  const bool interpolated = m_.scenario().output.accelerations == "interpolated" && !(m_.aris() && m_.aris()->sampled());
   const bool closed_form = interpolated && m_.closed_form_kinematics();
   auto emit = [&](double t, const std::vector<double>& yv, const std::vector<double>* dyv = nullptr) {
     bool realized = true;
@@ -369,7 +372,7 @@ RecorderInfo recorder_info(const Scenario& sc, const std::string& model) {
 
 namespace {
 // The checkpoint of a run at `p`: the state plus what identifies the run.
-Checkpoint make_checkpoint(const Scenario& sc, const std::string& output, const RestartPoint& p) {
+Checkpoint make_checkpoint(const Scenario& sc, const std::string& output, const RestartPoint& p, long saturated) {
   Checkpoint c;
   c.output_file = output;
   c.scenario_file = sc.source_file;
@@ -384,6 +387,7 @@ Checkpoint make_checkpoint(const Scenario& sc, const std::string& output, const 
   c.steps = p.stats.steps;
   c.rejected = p.stats.rejected;
   c.evaluations = p.stats.evaluations;
+  c.aris_saturated = saturated;
   return c;
 }
 
@@ -414,11 +418,14 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
   rec.set_attribute("/", "equilibrium_residual", model.equilibrium().residual);
   OutputWriter out(model, rec);
   Simulator sim(model);
-  if (opt.resume) sim.resume_from(restart_point(*opt.resume));
+  if (opt.resume) {
+    sim.resume_from(restart_point(*opt.resume));
+    out.set_saturated_before(opt.resume->aris_saturated);
+  }
   if (sc.output.checkpoint_interval > 0.0)
     sim.set_checkpoints(sc.output.checkpoint_interval, [&](const RestartPoint& p) {
       rec.flush();  // every sample up to the checkpoint is in the file before the checkpoint says so
-      write_checkpoint(ckpt_path, make_checkpoint(sc, opt.output_path, p));
+      write_checkpoint(ckpt_path, make_checkpoint(sc, opt.output_path, p, std::max(0L, out.aris_saturated_samples())));
     });
   RunResult res;
   int last_pct = -1;
@@ -456,7 +463,7 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
   if (!res.stats.integrator_counters.empty())
     rec.set_attribute("/", "integrator_counters", res.stats.integrator_counters);
   if (sc.aris && sc.aris->enabled) {
-    // counted over the samples this process wrote (a resumed run: since the checkpoint)
+    // over every recorded sample (a resumed run: the checkpoint's count plus its own)
     res.aris_saturated_samples = out.aris_saturated_samples();
     rec.set_attribute("/aris", "saturated_samples", static_cast<double>(res.aris_saturated_samples));
     rec.set_attribute("/aris", "sample_rate", sc.aris->controller.sample_rate);

@@ -339,6 +339,7 @@ void OdeSolver::advance(double tout, double* y) {
 
 void OdeSolver::derivative(double t, double* dy) const {
   Impl& m = *impl_;
+  t = std::min(t, m.t);  // an output time a rounding error past a stop time is the stop time
   const int n = m.prob.n;
   N_Vector d = m.dky;
   int flag = 0;

@@ -209,13 +209,15 @@ TEST(ArisDiscrete, NonlinearRunAtOneKilohertzMatchesTheContinuousRun) {
     const TermSwitches on = specific_force_terms(s);
     std::vector<double> fx;
     sim.run(s.duration, 0.05, [&](const Sample& smp) {
-    const SimTK::State& st = smp.state();
-      fx.push_back(sample_body(m, rack, smp, m.orbit().at(st.getTime()), on).specific_force_cm.x());
+      fx.push_back(sample_body(m, rack, smp, m.orbit().at(smp.time()), on).specific_force_cm.x());
     });
     return fx;
   };
-  const std::vector<double> c = series(load("baseline_aris.yaml", {"duration=20"}));
-  const std::vector<double> d = series(load("baseline_aris.yaml", {"duration=20", "aris.controller.sample_rate=1 kHz"}));
+  // DOPRI5 for both: a 1 kHz controller restarts the integrator every 1 ms, and
+  // each CVODE restart recomputes its Jacobian (11x slower here, docs/aris.md)
+  const std::vector<double> c = series(load("baseline_aris.yaml", {"duration=20", "integrator.method=dopri5"}));
+  const std::vector<double> d = series(
+      load("baseline_aris.yaml", {"duration=20", "integrator.method=dopri5", "aris.controller.sample_rate=1 kHz"}));
   ASSERT_EQ(c.size(), d.size());
   double dmax = 0.0, cmax = 0.0;
   for (size_t i = 0; i < c.size(); ++i) {
@@ -332,7 +334,9 @@ TEST(ArisSensors, NoiseHasItsDensityAndIsReproducible) {
   const std::string out = std::string(ARISIM_BINARY_DIR) + "/aris_noise_test.h5";
   const double nd = 10 * kMicroG;  // 10 ug/sqrt(Hz)
   auto run = [&](long seed) {
+    // (DOPRI5: held noise restarts the integrator every 2 ms, see ArisDiscrete above)
     const Scenario s = load("baseline_aris.yaml", {"duration=2", "output.rate=500 Hz", "aris.record_states=true",
+                                                   "integrator.method=dopri5",
                                                    "aris.sensors.accelerometers.noise_density=10 ug",
                                                    "aris.sensors.accelerometers.noise_rate=500 Hz",
                                                    "aris.sensors.accelerometers.seed=" + std::to_string(seed)});

@@ -3,6 +3,8 @@
 // `arisim terms` giving the same result whatever --jobs.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -147,8 +149,10 @@ class ResumeTest : public ::testing::TestWithParam<ResumeCase> {};
 TEST_P(ResumeTest, ResumedRunIsBitIdenticalToAnUninterruptedOne) {
   const std::string method = GetParam().method;
   const std::string scen = kSrc + "/scenarios/baseline_aris.yaml";
+  // (a force limit the start-up transient reaches: the saturated-sample count
+  // must carry over the resume too)
   const std::vector<std::string> sets = {"duration=6 s", "output.rate=20 Hz", "output.checkpoint_interval=2 s",
-                                         "integrator.method=" + method};
+                                         "integrator.method=" + method, "aris.force_limit=8e-4 N"};
   const std::string whole = tmp("whole_" + method + ".h5"), part = tmp("part_" + method + ".h5");
   std::vector<std::string> args = {"run", scen, "--no-progress", "-o", whole};
   for (const auto& s : sets) args.insert(args.end(), {"--set", s});
@@ -168,6 +172,8 @@ TEST_P(ResumeTest, ResumedRunIsBitIdenticalToAnUninterruptedOne) {
   EXPECT_EQ(ck.time, 2.0);
   EXPECT_EQ(ck.samples, 41);  // t = 0, 0.05, ..., 2.0
   EXPECT_EQ(ck.next_sample, 41);
+  std::printf("%s: saturated samples before the checkpoint %ld\n", method.c_str(), ck.aris_saturated);
+  EXPECT_GT(ck.aris_saturated, 0);
 
   // another scenario is refused, and the file is left as it was
   const Result bad = run_binary({"run", kSrc + "/scenarios/baseline_passive.yaml", "--resume", part, "--no-progress"});
@@ -190,6 +196,10 @@ TEST_P(ResumeTest, ResumedRunIsBitIdenticalToAnUninterruptedOne) {
   }
   EXPECT_EQ(arisim::h5_read_string_attribute(whole, "/", "integrator_steps"),
             arisim::h5_read_string_attribute(part, "/", "integrator_steps"));
+  const std::string sat = arisim::h5_read_string_attribute(whole, "/aris", "saturated_samples");
+  std::printf("%s: saturated samples, whole run %s, resumed run %s\n", method.c_str(), sat.c_str(),
+              arisim::h5_read_string_attribute(part, "/aris", "saturated_samples").c_str());
+  EXPECT_EQ(sat, arisim::h5_read_string_attribute(part, "/aris", "saturated_samples"));
   // a complete file is not resumed
   const Result again = run_binary({"run", "--resume", part, "--no-progress"});
   EXPECT_EQ(again.status, 2) << again.out;

@@ -100,3 +100,17 @@ TEST(OutputAccelerations, InterpolatedStaysWithinTheTargetOnBaselineAris) {
   EXPECT_LT(e_ev / kMicroG, 1e-4);
   EXPECT_GT(d, 0.0);
 }
+
+// A sampled controller restarts the integrator at every sample instant, where
+// an interpolant's slope is low order: output.accelerations = interpolated
+// then evaluates the dynamics, so the two settings give the same samples.
+TEST(OutputAccelerations, SampledControllerEvaluates) {
+  Scenario s = load_scenario(std::string(ARISIM_SOURCE_DIR) + "/scenarios/baseline_aris.yaml",
+                             {"aris.controller.sample_rate=1000 Hz", "integrator.method=dopri5"});
+  Scenario ev = s, ip = s;
+  ev.output.accelerations = "evaluated";
+  ip.output.accelerations = "interpolated";
+  const auto a = rack_specific_force(ev, 0.3, 0.01), b = rack_specific_force(ip, 0.3, 0.01);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) ASSERT_TRUE(a[i] == b[i]) << "sample " << i;
+}

@@ -155,7 +155,7 @@ TEST(LinearizedRun, MatchesFullModelWithTermsOff) {
   ASSERT_EQ(full.rows(), foh.rows());
   const double sw = swing_ug(full), e_lin = diff_ug(full, lin_i), e_foh = diff_ug(full, foh);
   const double e_zoh = diff_ug(full, zoh), e_foh50 = diff_ug(full, foh50, 2), e_zoh50 = diff_ug(full, zoh50, 2);
-  std::printf("baseline_aris, terms off, 0.05 N 0.3 Hz force, 20 s: response %.4g ug; |x - full(dopri5 1e-11)|:\n"
+  std::printf("baseline_aris, terms off, 0.05 N 0.3 Hz force, 20 s: response %.4g ug; |x - full(scenario integrator, 1e-11, evaluated)|:\n"
               "  linearized dopri5 %.3e ug; foh %.3e ug (50 Hz: %.3e, ratio %.2f); zoh %.3e ug (50 Hz: %.3e, "
               "ratio %.2f)\n",
               sw, e_lin, e_foh, e_foh50, e_foh50 / e_foh, e_zoh, e_zoh50, e_zoh50 / e_zoh);

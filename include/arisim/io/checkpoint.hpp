@@ -5,7 +5,9 @@
 // FILE.ckpt.tmp and renamed over the old one, so a kill at any moment leaves
 // either the previous checkpoint or the new one, never a torn file.
 //   /state/y         (ny x 1)  the Simbody state Y = [q; u; z] at `time`
-//   /state/counters  (1 x 6)   time [s], next_sample, samples, steps, rejected, evaluations
+//   /state/counters  (1 x 7)   time [s], next_sample, samples, steps, rejected, evaluations,
+//                              aris_saturated (samples with an ARIS actuator at its limit so far;
+//                              a 1 x 6 checkpoint of an earlier version reads as 0)
 //   root attributes: output_file, scenario_file, scenario_yaml, scenario_json,
 //                    model, overrides (count) and override_0, override_1, ...
 // Checkpoints fall on integrator restarts (the run stops its integrator at
@@ -30,6 +32,7 @@ struct Checkpoint {
   long next_sample = 1;       // index k of the next output time k * dt
   long samples = 0;           // rows in every output series at `time`
   long steps = 0, rejected = 0, evaluations = 0;  // integrator counters so far
+  long aris_saturated = 0;    // recorded samples with an ARIS actuator at its force limit so far
 };
 
 // FILE.ckpt for output FILE.

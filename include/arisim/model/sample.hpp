@@ -62,12 +62,16 @@ inline void body_accelerations(const SimTK::SimbodyMatterSubsystem& matter, cons
   matter.calcBodyAccelerationFromUDot(s, udot, A_GB);
 }
 
+// Valid only while the callback that receives it runs: it refers to the
+// simulator's working state and motion, which the next sample overwrites.
 class Sample {
  public:
   // `motion` per MobilizedBodyIndex (Ground first).  `s` holds the sample's
   // time and y; `realized`: s is realized through Velocity at least.
   Sample(const OrbitalModel& m, SimTK::State& s, const std::vector<BodyMotion>& motion, bool realized)
       : m_(&m), s_(&s), motion_(&motion), realized_(realized) {}
+  Sample(const Sample&) = delete;
+  Sample& operator=(const Sample&) = delete;
   double time() const { return s_->getTime(); }
   const BodyMotion& motion(const SimTK::MobilizedBody& mb) const { return (*motion_)[mb.getMobilizedBodyIndex()]; }
   // The state realized through Velocity (realizes it on first use).

@@ -41,8 +41,10 @@ class OutputWriter {
   OutputWriter(const OrbitalModel& model, Recorder& rec);
   void write(const Sample& s);
   // Recorded samples in which at least one ARIS actuator command exceeded its
-  // force limit (-1 without an ARIS controller).
+  // force limit (-1 without an ARIS controller), including those counted
+  // before a resume (set_saturated_before).
   long aris_saturated_samples() const { return aris_force_ < 0 ? -1 : saturated_; }
+  void set_saturated_before(long n) { saturated_ = n; }
 
  private:
   const OrbitalModel& m_;
