@@ -16,17 +16,18 @@ orbit:
 
 # The closed loop is stiff (filter poles near 250 rad/s) and slow: CVODE BDF is the
 # cheapest integrator at a given error here (docs/performance.md, work-precision study;
-# on baseline_aris 100 s at 1e-8: 3.0e-6 ug from a 1e-11 reference, 543 steps against
-# dopri5's 7650, 0.58 s against 2.2 s).
+# 100 s at 1e-8: 4.4e-6 ug from a 1e-12 reference in 542 steps and 0.13 s, against
+# dopri5's 7650 steps and 1.7 s at 1e-9).  With a sampled controller
+# (aris.controller.sample_rate) use dopri5: docs/aris.md 6.4.
 integrator:
   method: cvode_bdf
   accuracy: 1e-8
 
 output:
   rate: 100 Hz              # resolves the 0.07-0.5 Hz resonances and the 20 Hz damping knee (Sec. 8.2)
-  # udot of each sample from CVODE's interpolant instead of a force evaluation:
-  # 4.4e-6 ug at the rack CM against a 1e-12 reference (2.96e-6 evaluated),
-  # 0.32 s instead of 0.57 s for 100 s (docs/performance.md, "Output samples").
+  # udot of each sample from CVODE's interpolant instead of a dynamics evaluation
+  # (docs/model.md 8.3): 4.4e-6 ug at the rack CM against a 1e-12 reference
+  # (evaluated: 3.0e-6 ug), 0.13 s instead of 0.49 s for 100 s (docs/performance.md).
   accelerations: interpolated
 
 station:

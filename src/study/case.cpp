@@ -10,15 +10,12 @@
 #include "arisim/analysis/term_study.hpp"
 #include "arisim/error.hpp"
 #include "arisim/io/recorder.hpp"
+#include "arisim/model/aris_stability.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/simulation.hpp"
 #include "arisim/study/sweep.hpp"
 #include "arisim/units/units.hpp"
 
-#if __has_include("arisim/model/aris_stability.hpp")
-#include "arisim/model/aris_stability.hpp"
-#define ARISIM_HAVE_ARIS_STABILITY 1
-#endif
 
 namespace arisim::study {
 namespace {
@@ -125,11 +122,7 @@ double peak_actuator_force(const std::string& file, const SweepSpec& sp) {
 
 double stability_margin(const Scenario& sc) {
   if (!(sc.aris && sc.aris->enabled)) return kNaN;
-#ifdef ARISIM_HAVE_ARIS_STABILITY
   return aris_loop_stability(sc).max_real;
-#else
-  return kNaN;  // aris_loop_stability (branch aris) is not in this build yet
-#endif
 }
 
 std::vector<Column> table_columns(const SweepSpec& sp) {
