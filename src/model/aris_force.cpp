@@ -310,11 +310,35 @@ void OrbitalModel::add_aris() {
 }
 
 void OrbitalModel::capture_aris_bias() {
-  // the specific force at the equilibrium (the quasi-steady load the preload carries)
-  SimTK::State s = state0_;
-  s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
-  realize_acceleration(s);
-  aris_->set_bias(aris_->axis_readings(s));
+  // The readings at the equilibrium of the quasi-steady loads alone (the load
+  // the preload carries), as solve_equilibrium sees it: the station at rest at
+  // its TEA, no time-dependent loads, rotating imbalances averaged over 8
+  // phases.  Not the readings at t = 0: a disturbance's instantaneous value
+  // there (a fan's m e W^2 at its start phase, the station sine's damping
+  // force) would become a constant offset the controller acts on forever.
+  quiet_ = true;
+  Vec8 sum = Vec8::Zero();
+  int phases = 1;
+  for (const auto& d : sc_.disturbers)
+    if (d.model == "body") phases = 8;
+  for (int ph = 0; ph < phases; ++ph) {
+    SimTK::State s = state0_;
+    s.setTime(0.0);
+    s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+    for (const auto& d : sc_.disturbers) {
+      if (d.model != "body") continue;
+      bodies_[body_index("rotor_" + d.name)].term.mobod.setOneQ(s, 0, d.phase + 6.283185307179586 * ph / phases);
+    }
+    try {
+      realize_acceleration(s);
+    } catch (...) {
+      quiet_ = false;
+      throw;
+    }
+    sum += aris_->axis_readings(s);
+  }
+  quiet_ = false;
+  aris_->set_bias(sum / phases);
   const std::vector<double>& x0 = sc_.aris->initial_states;
   if (!x0.empty()) {
     if (static_cast<int>(x0.size()) != aris_->controller_states())

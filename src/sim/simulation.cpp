@@ -320,6 +320,14 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
   };
   prob.atol = atol_;
   prob.rtol = spec.accuracy;
+  // the ARIS controller is LTI in its states: their Jacobian columns (A, and
+  // the actuator forces' effect through the rack's dynamics, which the rack's
+  // small rotations barely change) are computed once (CVODE: 74 of the 99
+  // columns of baseline_aris)
+  if (aris) {
+    const int z0 = aris->y_start(m_.initial_state());
+    for (int i = 0; i < aris->num_states(); ++i) prob.constant_jacobian_columns.push_back(z0 + i);
+  }
   prob.max_step = spec.max_step;
   OdeMethod method;
   try {

@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <exception>
 #include <sstream>
@@ -81,6 +82,11 @@ struct OdeSolver::Impl {
   long steps_before = 0;  // steps of the integrator runs before the last reinit
   long nrhs = 0;          // calls to the user's callbacks
   std::vector<double> scratch;
+  // the Jacobian with constant columns (OdeProblem::constant_jacobian_columns)
+  std::vector<char> constant_col;     // per column
+  std::vector<double> constant_cache;  // n x n, column-major; valid once have_constant
+  bool have_constant = false;
+  N_Vector ewt = nullptr;
   std::exception_ptr pending;  // exception thrown by a user callback
   std::string last_msg;        // last message from SUNDIALS' error handler
 
@@ -101,12 +107,13 @@ struct OdeSolver::Impl {
     if (A) SUNMatDestroy(A);
     if (atol) N_VDestroy(atol);
     if (dky) N_VDestroy(dky);
+    if (ewt) N_VDestroy(ewt);
     if (y) N_VDestroy(y);
     if (ctx) SUNContext_Free(&ctx);
     mem = nullptr;
     LS = nullptr;
     A = nullptr;
-    atol = y = dky = nullptr;
+    atol = y = dky = ewt = nullptr;
   }
 
   [[noreturn]] void fail(const std::string& what, long flag) const {
@@ -151,6 +158,63 @@ struct OdeSolver::Impl {
     if (self->pending) return -1;
     try {
       return (self->*F)(tt, N_VGetArrayPointer(yv), N_VGetArrayPointer(ydv));
+    } catch (...) {
+      self->pending = std::current_exception();
+      return -1;
+    }
+  }
+
+  // Dense difference-quotient Jacobian as CVODE's cvLsDenseDQJac computes it
+  // (increment max(sqrt(uround) |y_j|, min_inc / ewt_j), min_inc from |h| and
+  // the weighted norm of f), except that the constant columns are taken from
+  // the first evaluation.
+  int jacobian(double tt, N_Vector yv, N_Vector fy, SUNMatrix J, N_Vector ftemp) {
+    const int n = prob.n;
+    realtype h = 0.0;
+    check(CVodeGetCurrentStep(mem, &h), "CVodeGetCurrentStep");
+    check(CVodeGetErrWeights(mem, ewt), "CVodeGetErrWeights");
+    const double uround = std::numeric_limits<double>::epsilon(), srur = std::sqrt(uround);
+    const double fnorm = N_VWrmsNorm(fy, ewt);
+    const double min_inc = fnorm != 0.0 ? 1000.0 * std::abs(h) * uround * n * fnorm : 1.0;
+    double* y = N_VGetArrayPointer(yv);
+    const double* f0 = N_VGetArrayPointer(fy);
+    const double* w = N_VGetArrayPointer(ewt);
+    double* ft = N_VGetArrayPointer(ftemp);
+    for (int j = 0; j < n; ++j) {
+      double* col = SUNDenseMatrix_Column(J, j);
+      if (have_constant && constant_col[j]) {
+        std::copy(constant_cache.begin() + static_cast<long>(j) * n,
+                  constant_cache.begin() + static_cast<long>(j + 1) * n, col);
+        continue;
+      }
+      const double yj = y[j];
+      // a constant column is computed once and kept: its increment is the
+      // tolerance scale 1/ewt_j (not CVODE's min_inc, which the tiny first step
+      // makes so small that the difference is mostly rounding); f is linear in
+      // y_j there, so the larger increment costs nothing in truncation
+      const double inc = constant_col.empty() || !constant_col[j]
+                             ? std::max(srur * std::abs(yj), min_inc / w[j])
+                             : std::max(srur * std::abs(yj), 1.0 / w[j]);
+      y[j] = yj + inc;
+      const int r = eval_full(tt, y, ft);
+      y[j] = yj;
+      if (r != 0) return r;
+      for (int i = 0; i < n; ++i) col[i] = (ft[i] - f0[i]) / inc;
+    }
+    if (!have_constant) {
+      for (int j = 0; j < n; ++j)
+        if (constant_col[j]) std::copy(SUNDenseMatrix_Column(J, j), SUNDenseMatrix_Column(J, j) + n,
+                                       constant_cache.begin() + static_cast<long>(j) * n);
+      have_constant = true;
+    }
+    return 0;
+  }
+  static int jac_thunk(realtype tt, N_Vector yv, N_Vector fy, SUNMatrix J, void* user, N_Vector tmp1, N_Vector,
+                       N_Vector) {
+    auto* self = static_cast<Impl*>(user);
+    if (self->pending) return -1;
+    try {
+      return self->jacobian(tt, yv, fy, J, tmp1);
     } catch (...) {
       self->pending = std::current_exception();
       return -1;
@@ -204,6 +268,15 @@ struct OdeSolver::Impl {
                           : CVodeSStolerances(mem, prob.rtol, atol_s),
               "CVode tolerances");
         check(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver");  // DQ Jacobian
+        if (!prob.constant_jacobian_columns.empty()) {
+          constant_col.assign(n, 0);
+          for (int j : prob.constant_jacobian_columns)
+            if (j >= 0 && j < n) constant_col[j] = 1;
+          constant_cache.assign(static_cast<size_t>(n) * static_cast<size_t>(n), 0.0);
+          ewt = N_VClone(y);
+          if (!ewt) fail("N_VClone", 0);
+          check(CVodeSetJacFn(mem, &Impl::jac_thunk), "CVodeSetJacFn");
+        }
         check(CVodeSetMaxNumSteps(mem, prob.max_steps), "CVodeSetMaxNumSteps");
         if (prob.max_step > 0) check(CVodeSetMaxStep(mem, prob.max_step), "CVodeSetMaxStep");
         break;
@@ -420,6 +493,9 @@ void OdeSolver::reinit(double t0, const double* y0) {
     }
   }
   m.steps_before += m.raw_steps();
+  // the constant Jacobian columns are computed again at the restart's first
+  // Jacobian, so that a run resumed at a restart repeats the uninterrupted one
+  m.have_constant = false;
   std::copy(y0, y0 + n, N_VGetArrayPointer(m.y));
   m.t = t0;
   m.last_msg.clear();

@@ -232,8 +232,8 @@ TEST(ArisDiscrete, NonlinearRunAtOneKilohertzMatchesTheContinuousRun) {
 // ---------------------------------------------------------------- force limit
 TEST(ArisLimits, TinyLimitHoldsAndIsCounted) {
   const std::string out = std::string(ARISIM_BINARY_DIR) + "/aris_limit_test.h5";
-  const double limit = 2e-3;  // N; the shipped run reaches ~0.023 N
-  const Scenario s = load("baseline_aris.yaml", {"duration=20", "aris.force_limit=2e-3 N"});
+  const double limit = 8e-4;  // N; the shipped run reaches 2.0 mN in its first 20 s (0.023 N over 100 s)
+  const Scenario s = load("baseline_aris.yaml", {"duration=20", "aris.force_limit=8e-4 N"});
   RunOptions opt;
   opt.output_path = out;
   const RunResult r = run_to_file(s, opt);
@@ -251,6 +251,7 @@ TEST(ArisLimits, TinyLimitHoldsAndIsCounted) {
   // no limit: never saturated, and the forces exceed the tiny limit (so the test above means something)
   const RunResult r0 = run_to_file(load("baseline_aris.yaml", {"duration=20"}), opt);
   EXPECT_EQ(r0.aris_saturated_samples, 0);
+  std::printf("no limit: max |u| %.4g N\n", max_abs(h5_read_matrix(out, "/aris/actuator_force")));
   EXPECT_GT(max_abs(h5_read_matrix(out, "/aris/actuator_force")), 2 * limit);
 }
 

@@ -361,3 +361,42 @@ TEST(OdeSolver, DerivativeMatchesExactSlopeBetweenSteps) {
     EXPECT_GT(worst, 0.0) << arisim::ode_method_name(m) << ": an interpolant is not exact";
   }
 }
+
+// constant_jacobian_columns (CVODE): a stiff linear pair (y1, y2) driven by a
+// nonlinear first state.  With the two linear columns marked constant the
+// solution is the same to the tolerance and every Jacobian after the first
+// costs one evaluation instead of three; marking the nonlinear column too
+// (wrongly) leaves the solution right: only Newton's convergence depends on it.
+TEST(OdeSolver, ConstantJacobianColumnsKeepTheSolutionAndSaveEvaluations) {
+  auto problem = [](std::vector<int> constant) {
+    OdeProblem p;
+    p.n = 3;
+    p.rhs = [](double t, const double* y, double* yd) {
+      yd[0] = -std::sin(y[0]) + std::cos(t);  // nonlinear in y0
+      yd[1] = -1e3 * y[1] + 1e3 * y[0] + 10.0 * y[2];  // linear in y1, y2
+      yd[2] = -2e3 * y[2] + y[1];
+      return 0;
+    };
+    p.atol = {1e-10, 1e-10, 1e-10};
+    p.rtol = 1e-8;
+    p.constant_jacobian_columns = std::move(constant);
+    return p;
+  };
+  auto run = [&](std::vector<int> constant, long* evals) {
+    const std::vector<double> y0 = {0.3, 0.0, 0.0};
+    OdeSolver s(OdeMethod::CvodeBdf, problem(std::move(constant)), 0.0, y0.data());
+    std::vector<double> y(3);
+    s.advance(20.0, y.data());
+    *evals = s.rhs_evals();
+    return y;
+  };
+  long e_dq = 0, e_const = 0, e_wrong = 0;
+  const std::vector<double> a = run({}, &e_dq), b = run({1, 2}, &e_const), c = run({0, 1, 2}, &e_wrong);
+  std::printf("rhs evaluations: CVODE's DQ Jacobian %ld, columns 1-2 constant %ld, all marked %ld\n", e_dq, e_const,
+              e_wrong);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(b[i], a[i], 1e-7 * (1.0 + std::abs(a[i]))) << i;
+    EXPECT_NEAR(c[i], a[i], 1e-7 * (1.0 + std::abs(a[i]))) << i;
+  }
+  EXPECT_LT(e_const, e_dq);
+}

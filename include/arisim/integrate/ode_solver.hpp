@@ -46,6 +46,15 @@ struct OdeProblem {
   // the sum.  When empty, ArkodeImex treats the whole rhs implicitly (with a
   // zero explicit part).
   OdeRhs rhs_explicit;
+  // CVODE only: columns j of the Jacobian df/dy that do not depend on the
+  // state (f linear in y_j, e.g. an LTI controller's states).  They are
+  // computed by difference quotients at the first Jacobian (after the start
+  // and after each reinit) and reused; the
+  // other columns are recomputed whenever CVODE asks (as its own dense DQ
+  // Jacobian does, with the same increments).  Only Newton's convergence rate
+  // depends on the Jacobian, not the accuracy of the solution.  Empty: CVODE's
+  // own DQ Jacobian.
+  std::vector<int> constant_jacobian_columns;
 };
 
 enum class OdeMethod {
