@@ -16,8 +16,8 @@ orbit:
 
 # The closed loop is stiff (filter poles near 250 rad/s) and slow: CVODE BDF is the
 # cheapest integrator at a given error here (docs/performance.md, work-precision study;
-# 100 s at 1e-8: 4.4e-6 ug from a 1e-12 reference in 542 steps and 0.13 s, against
-# dopri5's 7650 steps and 1.7 s at 1e-9).  With a sampled controller
+# 100 s at 1e-8: 1.8e-6 ug from a 1e-12 reference in 585 steps and 0.12 s, against
+# dopri5's 7656 steps and 1.7 s at 1e-9).  With a sampled controller
 # (aris.controller.sample_rate) use dopri5: docs/aris.md 6.4.
 integrator:
   method: cvode_bdf
@@ -26,8 +26,8 @@ integrator:
 output:
   rate: 100 Hz              # resolves the 0.07-0.5 Hz resonances and the 20 Hz damping knee (Sec. 8.2)
   # udot of each sample from CVODE's interpolant instead of a dynamics evaluation
-  # (docs/model.md 8.3): 4.4e-6 ug at the rack CM against a 1e-12 reference
-  # (evaluated: 3.0e-6 ug), 0.13 s instead of 0.49 s for 100 s (docs/performance.md).
+  # (docs/model.md 8.3): 1.8e-6 ug at the rack CM against a 1e-12 reference
+  # (evaluated: 1.2e-6 ug), 0.12 s instead of 0.47 s for 100 s (docs/performance.md).
   accelerations: interpolated
 
 station:
