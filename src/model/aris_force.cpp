@@ -318,17 +318,9 @@ void OrbitalModel::capture_aris_bias() {
   // force) would become a constant offset the controller acts on forever.
   quiet_ = true;
   Vec8 sum = Vec8::Zero();
-  int phases = 1;
-  for (const auto& d : sc_.disturbers)
-    if (d.model == "body") phases = 8;
+  const int phases = equilibrium_phases();
   for (int ph = 0; ph < phases; ++ph) {
-    SimTK::State s = state0_;
-    s.setTime(0.0);
-    s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
-    for (const auto& d : sc_.disturbers) {
-      if (d.model != "body") continue;
-      bodies_[body_index("rotor_" + d.name)].term.mobod.setOneQ(s, 0, d.phase + 6.283185307179586 * ph / phases);
-    }
+    SimTK::State s = equilibrium_state(ph);
     try {
       realize_acceleration(s);
     } catch (...) {

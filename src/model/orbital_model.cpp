@@ -416,6 +416,24 @@ void OrbitalModel::set_prescribed_udot(const SimTK::State& s, SimTK::Vector& udo
 // free station's feed-forward torque), so the solve is linear: one evaluation
 // at zero and one per unknown.  Rotating imbalances give a force of zero mean:
 // the accelerations are averaged over 8 rotor phases.
+int OrbitalModel::equilibrium_phases() const {
+  for (const auto& d : sc_.disturbers)
+    if (d.model == "body") return 8;
+  return 1;
+}
+
+SimTK::State OrbitalModel::equilibrium_state(int phase) const {
+  SimTK::State s = state0_;
+  s.setTime(0.0);
+  s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);  // the preloads may have changed under the cache
+  const int phases = equilibrium_phases();
+  for (const auto& d : sc_.disturbers) {
+    if (d.model != "body") continue;
+    bodies_[body_index("rotor_" + d.name)].term.mobod.setOneQ(s, 0, d.phase + kTwoPi * phase / phases);
+  }
+  return s;
+}
+
 void OrbitalModel::solve_equilibrium() {
   const bool free_station = !bodies_[0].prescribed;
   std::vector<int> unknown_owner;  // per unknown: umbilical index, or -1 for station torque
@@ -465,15 +483,9 @@ void OrbitalModel::solve_equilibrium() {
   auto residual = [&](const Eigen::VectorXd& x) {
     set_unknowns(x);
     Eigen::VectorXd r = Eigen::VectorXd::Zero(m);
-    const int phases = sc_.disturbers.empty() ? 1 : 8;
+    const int phases = equilibrium_phases();
     for (int ph = 0; ph < phases; ++ph) {
-      SimTK::State s = state0_;
-      s.setTime(0.0);
-      s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);  // the preloads changed under the cache
-      for (const auto& d : sc_.disturbers) {
-        if (d.model != "body") continue;
-        bodies_[body_index("rotor_" + d.name)].term.mobod.setOneQ(s, 0, d.phase + kTwoPi * ph / phases);
-      }
+      SimTK::State s = equilibrium_state(ph);
       realize_acceleration(s);
       for (int i = 0; i < m; ++i) r[i] += bodies_[eqs[i].first].term.mobod.getOneUDot(s, SimTK::MobilizerUIndex(eqs[i].second));
     }

@@ -104,6 +104,12 @@ class OrbitalModel {
   void set_initial_offsets();
   void add_aris();          // model/aris_force.cpp
   void capture_aris_bias();
+  // The equilibrium is that of the quasi-steady loads with the rotating
+  // imbalances averaged: over equilibrium_phases() rotor phases (8 with rotor
+  // bodies, else 1); equilibrium_state(k) is the initial state at t = 0 with
+  // every rotor at its phase + 2 pi k / phases.
+  int equilibrium_phases() const;
+  SimTK::State equilibrium_state(int phase) const;
 
   Scenario sc_;
   std::unique_ptr<ReferenceOrbit> orbit_;
