@@ -124,7 +124,6 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
   // state.
   const int nq = s.getNQ(), nu = s.getNU();
   SimTK::Vector udot(nu, 0.0);
-  SimTK::Vector_<SimTK::SpatialVec> A_GB;
   std::vector<BodyMotion> motion;
   // a sampled controller restarts the integrator at every sample instant (1 ms
   // apart at 1 kHz): CVODE's interpolant never leaves first order there, so its
@@ -145,17 +144,12 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
         load(t, yv.data(), SimTK::Stage::Velocity);
         for (int i = 0; i < nu; ++i) udot[i] = (*dyv)[nq + i];
         m_.set_prescribed_udot(s, udot);
+        check_finite(s, &s.getY()[0], nu > 0 ? &udot[0] : nullptr);
+        simbody_motions(m_.matter(), s, &udot, motion);
       } else {
         load(t, yv.data());
-        udot = s.getUDot();
-      }
-      check_finite(s, &s.getY()[0], nu > 0 ? &udot[0] : nullptr);
-      body_accelerations(m_.matter(), s, udot, A_GB);
-      const SimTK::SimbodyMatterSubsystem& matter = m_.matter();
-      motion.resize(matter.getNumBodies());
-      for (SimTK::MobilizedBodyIndex i(0); i < matter.getNumBodies(); ++i) {
-        motion[i] = motion_of(matter.getMobilizedBody(i), s);
-        motion[i].A_GB = A_GB[i];
+        check_finite(s);
+        simbody_motions(m_.matter(), s, nullptr, motion);
       }
     }
     on_sample(Sample(m_, s, motion, realized));

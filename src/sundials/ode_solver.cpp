@@ -192,9 +192,8 @@ struct OdeSolver::Impl {
       // tolerance scale 1/ewt_j (not CVODE's min_inc, which the tiny first step
       // makes so small that the difference is mostly rounding); f is linear in
       // y_j there, so the larger increment costs nothing in truncation
-      const double inc = constant_col.empty() || !constant_col[j]
-                             ? std::max(srur * std::abs(yj), min_inc / w[j])
-                             : std::max(srur * std::abs(yj), 1.0 / w[j]);
+      const double inc = constant_col[j] ? std::max(srur * std::abs(yj), 1.0 / w[j])
+                                         : std::max(srur * std::abs(yj), min_inc / w[j]);
       y[j] = yj + inc;
       const int r = eval_full(tt, y, ft);
       y[j] = yj;

@@ -62,6 +62,12 @@ inline void body_accelerations(const SimTK::SimbodyMatterSubsystem& matter, cons
   matter.calcBodyAccelerationFromUDot(s, udot, A_GB);
 }
 
+// Every mobilized body's motion (per MobilizedBodyIndex) from a state realized
+// through Velocity, the accelerations from udot; without udot, Simbody's own
+// (the state realized through Acceleration).
+void simbody_motions(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, const SimTK::Vector* udot,
+                     std::vector<BodyMotion>& out);
+
 // Valid only while the callback that receives it runs: it refers to the
 // simulator's working state and motion, which the next sample overwrites.
 class Sample {
