@@ -44,6 +44,7 @@ configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/arisim/version
 
 add_subdirectory(src)
 add_subdirectory(examples)  # build/examples/embed: the simulator embedded through arisim/arisim.hpp
+add_subdirectory(python)    # build/python/arisim: the Python package (docs/python.md)
 
 # libFuzzer targets for the scenario parser and the CSV reader (clang only, off by default).
 option(ARISIM_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang++)" OFF)

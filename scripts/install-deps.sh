@@ -11,6 +11,7 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libeigen3-dev libsimbody-dev libsundials-dev libhdf5-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev \
   python3 python3-numpy python3-h5py python3-matplotlib openmpi-bin libopenmpi-dev \
+  python3-dev pybind11-dev python3-pybind11 \
   clang libclang-rt-14-dev >/dev/null
-# clang and its runtime (libFuzzer, sanitizers) serve scripts/fuzz.sh only; MPI serves arisim sweep under mpirun
+# clang and its runtime (libFuzzer, sanitizers) serve scripts/fuzz.sh only; MPI serves arisim sweep under mpirun; python3-dev and pybind11 build the Python package (docs/python.md)
 echo "install-deps: done"

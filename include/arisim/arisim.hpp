@@ -17,6 +17,8 @@
 //   freqresp                           arisim freqresp --json
 //   terms                              arisim terms --json
 //   analyze                            arisim analyze --json
+//   rme                                arisim rme --json
+//   sweep                              arisim sweep (the table it writes)
 //
 // Units: SI everywhere (m, s, kg, N, rad), micro-g (ug = 9.80665e-6 m/s^2)
 // where a field's name says so.  docs/embedding.md has an example.
@@ -112,6 +114,7 @@ struct Dataset {
   std::string units;        // e.g. "m/s^2"
   std::string frame;        // e.g. "body" (the body's axes), "lvlh", "body:rack"
   std::string description;
+  int rank = 2;  // of the HDF5 dataset: 1 for a 1-D dataset (data has one column), 0 for a scalar
 };
 
 // Attributes of one HDF5 object: strings and numbers, by name.
@@ -167,6 +170,10 @@ struct RunOptions {
   const std::atomic<bool>* stop = nullptr;
   // Warnings and notes the command line prints on stderr ("warning: ...").
   std::function<void(const std::string&)> notice;
+  // When true, a run that stops (a stop request) or fails part-way returns the
+  // samples recorded up to there (Result::complete false, Result::status
+  // "incomplete: REASON") instead of throwing; a run that never started still throws.
+  bool keep_partial = false;
 };
 
 // Runs the scenario through the code path of `arisim run`.  With output set,
@@ -287,5 +294,67 @@ struct Analysis {
 };
 Analysis analyze(const std::string& result_file, const AnalyzeOptions& options = {});
 Analysis analyze(const Result& result, const AnalyzeOptions& options = {});
+
+// ------------------------------------------------------------------- rme
+
+// The options of `arisim rme`; value texts carry units as on the command line.
+struct RmeOptions {
+  std::string rack;                       // as --rack ("": the first rack)
+  std::string amplitude = "1 ug";         // as --amplitude
+  std::string small_motion_factor;        // as --small-motion-factor ("": none)
+  std::string transition;                 // as --transition (with small_motion_factor)
+  std::string rotation_transition;        // as --rotation-transition ("": linear)
+  std::vector<int> bands;                 // as --bands, flight band numbers 15..29 (empty: all)
+  std::string axes = "xyz";               // as --axes
+  double settle_s = 20.0, fit_s = 40.0;   // as --settle / --fit [s]
+  bool full = true;                       // false: as --no-full (thesis model only)
+  bool amplitude_full = true;             // false: as --no-amplitude-full
+  std::function<void(const std::string&)> progress;  // the progress lines the command prints on stderr
+};
+
+struct RmeAxis {
+  std::string axis;  // "x" | "y" | "z"
+  // Per band [dB of (m/s^2)/(m/s^2)]; NaN where not computed; the amplitude
+  // columns are empty without an amplitude-dependent umbilical.
+  Eigen::VectorXd flight_db, thesis_db, full_db, amplitude_thesis_db, amplitude_small_db, amplitude_full_db;
+  double rms_thesis = 0, rms_full = 0, rms_amplitude_thesis = 0, rms_amplitude_full = 0;  // RMS(model - flight) [dB]
+};
+
+struct Rme {
+  std::string units = "dB of (m/s^2)/(m/s^2)";
+  Eigen::VectorXd center_hz;  // band centres [Hz]
+  std::vector<int> bands;     // flight band numbers 15..29, as the JSON's "band"
+  std::vector<RmeAxis> axes;
+  bool has_amplitude = false;
+  std::vector<std::string> notes;
+};
+Rme rme(const Scenario& scenario, const RmeOptions& options = {});
+
+// ------------------------------------------------------------------- sweep
+
+struct SweepOptions {
+  std::string output;   // the HDF5 table, as -o ("": the sweep file's name with .h5, here)
+  int jobs = 0;         // as --jobs (0: the machine's cores)
+  long max_cases = -1;  // as --max-cases (< 0: all)
+  bool quiet = true;    // false: a line per case on stderr, as without --quiet
+};
+
+// The table `arisim sweep` writes (docs/studies.md), read back whole.
+struct SweepTable {
+  std::string file;  // the table written
+  // Every numeric dataset under /cases by its path below it ("id",
+  // "wall_time_s", "param/racks[0].mass", "summary/rack/worst_band_ratio",
+  // ...), one row per case, with its units.
+  std::map<std::string, Dataset> columns;
+  std::vector<std::string> name, overrides, status;  // /cases/name, overrides, status
+  Attributes attributes;                              // of /cases
+  // What the command reports:
+  long total = 0, skipped = 0, ran = 0, failed = 0;
+  bool complete = false, interrupted = false;
+  double wall_seconds = 0.0;
+};
+// Runs the sweep file's cases not yet in the table, as `arisim sweep` does
+// (threads; resuming from an existing table), and returns the table.
+SweepTable sweep(const std::string& sweep_file, const SweepOptions& options = {});
 
 }  // namespace arisim::api

@@ -86,6 +86,7 @@ void read_dataset(hid_t d, const std::string& path, Walk& w) {
     fail(w.name, "'/" + path + "'");
   Dataset ds;
   ds.data = rm;
+  ds.rank = rank;
   Attributes at;
   hsize_t idx = 0;
   if (H5Aiterate2(d, H5_INDEX_NAME, H5_ITER_INC, &idx, read_attribute, &at) < 0)

@@ -1,5 +1,7 @@
 // api::run and api::open: `arisim run` through sim/run_scenario.hpp, the
 // output read back from the file written or from the file held in memory.
+#include <chrono>
+
 #include "arisim/io/recorder.hpp"
 #include "arisim/sim/run_scenario.hpp"
 #include "internal.hpp"
@@ -31,10 +33,23 @@ Result run(const Scenario& scenario, const RunOptions& o) {
     const double t_end = sc.duration;
     if (o.progress) ro.on_time = [&o, t_end](double t) { o.progress(t, t_end); };
     ro.stop = o.stop;
-    const RunResult rr = run_scenario(sc, how, ro);
-    Result r = o.output.empty() ? read_result_image(image.bytes, ro.output_path) : read_result_file(o.output);
-    r.wall_seconds = rr.wall_seconds;
-    return r;
+    auto read_back = [&] {
+      return o.output.empty() ? read_result_image(image.bytes, ro.output_path) : read_result_file(o.output);
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      const RunResult rr = run_scenario(sc, how, ro);
+      Result r = read_back();
+      r.wall_seconds = rr.wall_seconds;
+      return r;
+    } catch (const RunError&) {
+      // keep_partial: the recorder has closed the output flagged incomplete;
+      // a run that wrote nothing rethrows
+      if (!o.keep_partial || (o.output.empty() && image.bytes.empty())) throw;
+      Result r = read_back();
+      r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return r;
+    }
   });
 }
 
