@@ -41,7 +41,8 @@ message(STATUS "arisim Python package: for ${ARISIM_PYTHON_FOUND} (Python ${Pyth
 set(ARISIM_PYTHON_EXECUTABLE ${ARISIM_PYTHON_FOUND} CACHE INTERNAL "the interpreter the Python package is built for")
 
 set(_pkg_out ${PROJECT_BINARY_DIR}/python/arisim)
-pybind11_add_module(arisim_python MODULE bindings.cpp)
+# NO_EXTRAS: no link-time optimisation (slow over the static libraries, no gain at the call boundary)
+pybind11_add_module(arisim_python MODULE NO_EXTRAS bindings.cpp)
 target_link_libraries(arisim_python PRIVATE arisim_embed arisim_warnings)
 set_target_properties(arisim_python PROPERTIES OUTPUT_NAME _arisim LIBRARY_OUTPUT_DIRECTORY ${_pkg_out})
 

@@ -1,5 +1,6 @@
 // api::run and api::open: `arisim run` through sim/run_scenario.hpp, the
 // output read back from the file written or from the file held in memory.
+#include <atomic>
 #include <chrono>
 
 #include "arisim/io/recorder.hpp"
@@ -28,7 +29,12 @@ Result run(const Scenario& scenario, const RunOptions& o) {
 
     arisim::RunOptions ro;
     FileImage image;
-    ro.output_path = o.output.empty() ? default_output_path(sc) : o.output;
+    // In memory the name only labels the image, but HDF5 refuses two open
+    // files of one name: each run held in memory gets its own (runs may overlap in threads).
+    static std::atomic<long> memory_runs{0};
+    ro.output_path = o.output.empty()
+                         ? default_output_path(sc) + " (in memory, run " + std::to_string(++memory_runs) + ")"
+                         : o.output;
     if (o.output.empty()) ro.memory = &image;
     const double t_end = sc.duration;
     if (o.progress) ro.on_time = [&o, t_end](double t) { o.progress(t, t_end); };
