@@ -10,7 +10,8 @@ scenarios/study_disturber_speed.yaml (3 fan positions x 12 speeds x ARIS on/off,
           ratio against the ISS requirement), on J threads (the runs release the GIL)
   sweep   arisim.sweep(FILE, jobs=J): the command's code called from Python
 
-and prints the wall times and the ratios python/cli and sweep/cli.  Both
+and prints the median wall times of --repeat rounds (the three ways interleaved)
+and the ratios python/cli and sweep/cli.  Both
 Python ways must report the same number of cases as the command.
 
 usage: PYTHONPATH=build/python /usr/bin/python3 benchmarks/python_sweep.py [--jobs J] [--bin build/arisim]
@@ -34,6 +35,7 @@ ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
 ap.add_argument("--sweep", default=os.path.join(ROOT, "scenarios", "study_disturber_speed.yaml"))
 ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
 ap.add_argument("--bin", default=os.path.join(ROOT, "build", "arisim"))
+ap.add_argument("--repeat", type=int, default=3, help="rounds of the three ways; the medians are compared")
 a = ap.parse_args()
 
 
@@ -62,34 +64,42 @@ signals = ["rack/specific_force_cm", "points/experiment/specific_force"]
 print("%d cases from %s, --jobs %d, %d cores; load average %s" % (len(cases), os.path.relpath(a.sweep, ROOT), a.jobs,
       os.cpu_count(), open("/proc/loadavg").read().split()[:3]))
 
-with tempfile.TemporaryDirectory() as tmp:
-    t0 = time.perf_counter()
-    subprocess.run([a.bin, "sweep", a.sweep, "--jobs", str(a.jobs), "--quiet", "-o", os.path.join(tmp, "cli.h5")],
-                   check=True, capture_output=True)
-    t_cli = time.perf_counter() - t0
+base = arisim.Scenario.load(base_path)
+for k, v in common:
+    base.set(k, v)
 
-    base = arisim.Scenario.load(base_path)
-    for k, v in common:
-        base.set(k, v)
 
-    def one(case):
-        sc = base.copy()
-        for k, v in case:
-            sc.set(k, yaml_value(v))
-        r = arisim.run(sc, notice=None)
-        an = arisim.analyze(r, signal=signals)
-        return [s["worst_ratio"] for s in an["signals"]]
+def one(case):
+    sc = base.copy()
+    for k, v in case:
+        sc.set(k, yaml_value(v))
+    r = arisim.run(sc, notice=None)
+    an = arisim.analyze(r, signal=signals)
+    return [s["worst_ratio"] for s in an["signals"]]
 
-    t0 = time.perf_counter()
-    with ThreadPoolExecutor(max_workers=a.jobs) as pool:
-        rows = list(pool.map(one, cases))
-    t_py = time.perf_counter() - t0
 
-    t0 = time.perf_counter()
-    table = arisim.sweep(a.sweep, output=os.path.join(tmp, "py.h5"), jobs=a.jobs)
-    t_sweep = time.perf_counter() - t0
+times = {"cli": [], "python": [], "sweep": []}
+for rep in range(a.repeat):  # the three ways interleaved, so that a change of load hits each alike
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        subprocess.run([a.bin, "sweep", a.sweep, "--jobs", str(a.jobs), "--quiet", "-o", os.path.join(tmp, "cli.h5")],
+                       check=True, capture_output=True)
+        times["cli"].append(time.perf_counter() - t0)
+
+        t0 = time.perf_counter()
+        with ThreadPoolExecutor(max_workers=a.jobs) as pool:
+            rows = list(pool.map(one, cases))
+        times["python"].append(time.perf_counter() - t0)
+
+        t0 = time.perf_counter()
+        table = arisim.sweep(a.sweep, output=os.path.join(tmp, "py.h5"), jobs=a.jobs)
+        times["sweep"].append(time.perf_counter() - t0)
+    print("round %d: cli %.2f s, python %.2f s, sweep %.2f s" % (rep + 1, times["cli"][-1], times["python"][-1],
+                                                                 times["sweep"][-1]))
+t_cli, t_py, t_sweep = (sorted(times[k])[len(times[k]) // 2] for k in ("cli", "python", "sweep"))  # medians
 
 assert len(rows) == len(cases) == table.total == table.ran, (len(rows), table.total, table.ran)
+print("medians of %d rounds:" % a.repeat)
 print("cli     arisim sweep            %7.2f s  %6.3f s/case" % (t_cli, t_cli / len(cases)))
 print("python  loop of run + analyze   %7.2f s  %6.3f s/case   ratio python/cli = %.3f" % (t_py, t_py / len(cases), t_py / t_cli))
 print("sweep   arisim.sweep            %7.2f s  %6.3f s/case   ratio sweep/cli  = %.3f" % (t_sweep, t_sweep / len(cases), t_sweep / t_cli))

@@ -179,6 +179,10 @@ py::dict run(const api::Scenario& sc, const std::string& model, std::optional<do
 
 PYBIND11_MODULE(_arisim, m) {
   m.doc() = "arisim's compiled core (include/arisim/arisim.hpp bound with pybind11); use the package arisim";
+  // pybind11's numpy API table is a function-local static that imports numpy
+  // on first use: set it up now, at import (one thread, GIL held), not
+  // first in two threads whose runs end together (that deadlocks on the guard).
+  (void)py::array_t<double>(1);
   g_input_error = PyErr_NewExceptionWithDoc(
       "arisim.InputError",
       "Bad input (a scenario value, a key, an option, a file): attributes file ('' for a value given to set), "
