@@ -18,6 +18,7 @@ usage: PYTHONPATH=build/python /usr/bin/python3 benchmarks/python_sweep.py [--jo
 """
 import argparse
 import itertools
+import statistics
 import json
 import os
 import subprocess
@@ -96,7 +97,7 @@ for rep in range(a.repeat):  # the three ways interleaved, so that a change of l
         times["sweep"].append(time.perf_counter() - t0)
     print("round %d: cli %.2f s, python %.2f s, sweep %.2f s" % (rep + 1, times["cli"][-1], times["python"][-1],
                                                                  times["sweep"][-1]))
-t_cli, t_py, t_sweep = (sorted(times[k])[len(times[k]) // 2] for k in ("cli", "python", "sweep"))  # medians
+t_cli, t_py, t_sweep = (statistics.median(times[k]) for k in ("cli", "python", "sweep"))
 
 assert len(rows) == len(cases) == table.total == table.ran, (len(rows), table.total, table.ran)
 print("medians of %d rounds:" % a.repeat)
