@@ -246,7 +246,12 @@ struct TermRow {
   Eigen::VectorXd band_center_hz, band_ratio;
   std::string thesis_estimate;
   double thesis_estimate_ug = -1;  // -1: the thesis gives no number
-  std::string verdict;
+  std::string verdict;             // vibratory verdict in words (TermTable::rule)
+  std::string quasi_steady_verdict;
+  double quasi_steady_ratio = 0;   // quasi_steady_ug / 1 ug
+  double thesis_ratio = -1;        // vibratory_peak_ug / thesis_estimate_ug (-1: no thesis number)
+  // per axis (x, y, z) beside the norms
+  Eigen::Vector3d peak_axes_ug, rms_axes_ug, quasi_steady_axes_ug, vibratory_peak_axes_ug, vibratory_rms_axes_ug;
 };
 
 struct TermTable {
@@ -254,6 +259,8 @@ struct TermTable {
   std::vector<TermRow> rows;
   double discard_s = 0.0;
   std::string requirement;
+  double to_s = 0.0;               // the statistics cover discard_s .. to_s
+  std::string rule;                // the verdict rule in words
 };
 TermTable terms(const Scenario& scenario, const TermsOptions& options = {});
 
@@ -266,6 +273,7 @@ struct AnalyzeOptions {
   double overlap = 0.5;
   double min_bins = 1.0;
   bool write = false;                // analyze(path): write /analysis into the file (the command's default)
+  std::optional<double> from_s, to_s;  // analysis window on /time [s] (as --from / --to; unset: whole record)
 };
 
 struct SignalAnalysis {
@@ -277,6 +285,15 @@ struct SignalAnalysis {
   Eigen::VectorXd band_center_hz, band_rms_ug, requirement_ug, ratio, mean_ug;
   Eigen::MatrixXd band_rms_axes_ug;  // bands x axes
   int worst = -1;                    // index of the largest ratio (-1: no band resolved)
+  double window_from_s = 0, window_to_s = 0;  // first and last sample analysed
+  long window_samples = 0;
+  std::vector<bool> band_exceeds;    // ratio > 1
+  double quasi_steady_limit_ug = 1.0;
+  bool mean_exceeds = false;         // |mean_ug| > quasi_steady_limit_ug
+  Eigen::MatrixXd cumulative_rms_ug;       // bins x (axes + 1): per axis, then the vector magnitude
+  Eigen::VectorXd spectrogram_time_s;      // segment centres
+  Eigen::MatrixXd spectrogram_m2s4_per_hz; // segments x bins, summed over the axes
+  int exceedances = 0;               // bands that exceed + 1 if the mean does
 };
 
 struct Analysis {
@@ -284,6 +301,8 @@ struct Analysis {
   bool complete = true;
   std::vector<SignalAnalysis> signals;
   std::vector<std::string> warnings;
+  std::string requirement_description, requirement_path;  // provenance ("" path: a built-in curve)
+  int exceedances = 0;                                    // over all signals
 };
 Analysis analyze(const std::string& result_file, const AnalyzeOptions& options = {});
 Analysis analyze(const Result& result, const AnalyzeOptions& options = {});

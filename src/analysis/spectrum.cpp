@@ -19,55 +19,113 @@ Eigen::VectorXd hann_window(int L) {
   return w;
 }
 
-Psd welch_psd(const Eigen::MatrixXd& x, double fs, const WelchOptions& opt) {
+namespace {
+
+// The segmentation both the Welch average and the spectrogram use.
+struct Segmentation {
+  int L = 0, step = 0, K = 0;
+};
+
+Segmentation segmentation(int N, double fs, const WelchOptions& opt) {
   if (!(fs > 0) || !std::isfinite(fs)) throw std::invalid_argument("welch_psd: sample rate must be > 0");
   if (!(opt.overlap >= 0.0 && opt.overlap < 1.0))
     throw std::invalid_argument("welch_psd: overlap must be in [0, 1)");
-  const int N = static_cast<int>(x.rows());
-  int L = opt.segment_samples;
-  if (L <= 0 || L > N) L = N;
-  if (L < 8) throw std::invalid_argument("welch_psd: need at least 8 samples per segment (have " +
-                                         std::to_string(L) + ")");
-  int step = L - static_cast<int>(std::lround(opt.overlap * L));
-  step = std::max(step, 1);
-  const int K = (N - L) / step + 1;
+  Segmentation g;
+  g.L = opt.segment_samples;
+  if (g.L <= 0 || g.L > N) g.L = N;
+  if (g.L < 8) throw std::invalid_argument("welch_psd: need at least 8 samples per segment (have " +
+                                           std::to_string(g.L) + ")");
+  g.step = std::max(g.L - static_cast<int>(std::lround(opt.overlap * g.L)), 1);
+  g.K = (N - g.L) / g.step + 1;
+  return g;
+}
 
+// Adds the one-sided periodogram c_k |X_k|^2 / (fs sum w^2) of column c of the
+// segment starting at `start` to out[0..nf).
+class Periodogram {
+ public:
+  Periodogram(int L, double fs)
+      : L_(L), nf_(L / 2 + 1), w_(hann_window(L)), scale_(1.0 / (fs * w_.squaredNorm())), plan_(L),
+        buf_(static_cast<size_t>(L)) {}
+  int bins() const { return nf_; }
+  template <class Out>
+  void add(const Eigen::MatrixXd& x, Eigen::Index c, int start, Out&& out) {
+    // x_0 + mean(x - x_0): exact for a constant segment, and no cancellation
+    // when a large quasi-steady offset carries a small vibration
+    const double x0 = x(start, c);
+    double acc = 0.0;
+    for (int i = 0; i < L_; ++i) acc += x(start + i, c) - x0;
+    const double mean = x0 + acc / L_;
+    for (int i = 0; i < L_; ++i) buf_[i] = std::complex<double>((x(start + i, c) - mean) * w_[i], 0.0);
+    plan_.forward(buf_);
+    // one-sided: double everything but DC and (L even) Nyquist
+    const int last_doubled = (L_ % 2 == 0) ? nf_ - 2 : nf_ - 1;
+    for (int k = 0; k < nf_; ++k) out(k) += (k >= 1 && k <= last_doubled ? 2.0 : 1.0) * scale_ * std::norm(buf_[k]);
+  }
+
+ private:
+  int L_, nf_;
+  Eigen::VectorXd w_;
+  double scale_;
+  FftPlan plan_;
+  std::vector<std::complex<double>> buf_;
+};
+
+}  // namespace
+
+Psd welch_psd(const Eigen::MatrixXd& x, double fs, const WelchOptions& opt) {
+  const Segmentation g = segmentation(static_cast<int>(x.rows()), fs, opt);
   Psd p;
   p.fs = fs;
-  p.segment_samples = L;
-  p.step = step;
-  p.segments = K;
-  p.overlap = 1.0 - static_cast<double>(step) / L;
-  p.df = fs / L;
-  const int nf = L / 2 + 1;
+  p.segment_samples = g.L;
+  p.step = g.step;
+  p.segments = g.K;
+  p.overlap = 1.0 - static_cast<double>(g.step) / g.L;
+  p.df = fs / g.L;
+  Periodogram pg(g.L, fs);
+  const int nf = pg.bins();
   p.frequency.resize(nf);
   for (int k = 0; k < nf; ++k) p.frequency[k] = k * p.df;
   p.density = Eigen::MatrixXd::Zero(nf, x.cols());
-
-  const Eigen::VectorXd w = hann_window(L);
-  const double s2 = w.squaredNorm();
-  FftPlan plan(L);
-  std::vector<std::complex<double>> buf(static_cast<size_t>(L));
   for (Eigen::Index c = 0; c < x.cols(); ++c) {
-    for (int s = 0; s < K; ++s) {
-      const int start = s * step;
-      // x_0 + mean(x - x_0): exact for a constant segment, and no cancellation
-      // when a large quasi-steady offset carries a small vibration
-      const double x0 = x(start, c);
-      double acc = 0.0;
-      for (int i = 0; i < L; ++i) acc += x(start + i, c) - x0;
-      const double mean = x0 + acc / L;
-      for (int i = 0; i < L; ++i) buf[i] = std::complex<double>((x(start + i, c) - mean) * w[i], 0.0);
-      plan.forward(buf);
-      for (int k = 0; k < nf; ++k) p.density(k, c) += std::norm(buf[k]);
-    }
+    auto col = p.density.col(c);
+    for (int s = 0; s < g.K; ++s) pg.add(x, c, s * g.step, col);
   }
-  const double scale = 1.0 / (static_cast<double>(K) * fs * s2);
-  p.density *= scale;
-  // one-sided: double everything but DC and (L even) Nyquist
-  const int last_doubled = (L % 2 == 0) ? nf - 2 : nf - 1;
-  for (int k = 1; k <= last_doubled; ++k) p.density.row(k) *= 2.0;
+  p.density /= static_cast<double>(g.K);
   return p;
+}
+
+Spectrogram welch_spectrogram(const Eigen::MatrixXd& x, double fs, const WelchOptions& opt) {
+  const Segmentation g = segmentation(static_cast<int>(x.rows()), fs, opt);
+  Spectrogram s;
+  s.fs = fs;
+  s.df = fs / g.L;
+  s.segment_samples = g.L;
+  s.step = g.step;
+  Periodogram pg(g.L, fs);
+  const int nf = pg.bins();
+  s.frequency.resize(nf);
+  for (int k = 0; k < nf; ++k) s.frequency[k] = k * s.df;
+  s.start_s.resize(g.K);
+  s.density = Eigen::MatrixXd::Zero(g.K, nf);
+  for (int seg = 0; seg < g.K; ++seg) {
+    s.start_s[seg] = static_cast<double>(seg) * g.step / fs;
+    auto row = s.density.row(seg);
+    for (Eigen::Index c = 0; c < x.cols(); ++c) pg.add(x, c, seg * g.step, row);
+  }
+  return s;
+}
+
+Eigen::MatrixXd cumulative_rms(const Psd& p) {
+  const Eigen::Index nf = p.density.rows(), nc = p.density.cols();
+  Eigen::MatrixXd out(nf, nc + 1);
+  Eigen::VectorXd acc = Eigen::VectorXd::Zero(nc);
+  for (Eigen::Index k = 0; k < nf; ++k) {
+    acc += p.density.row(k).transpose() * p.df;
+    for (Eigen::Index c = 0; c < nc; ++c) out(k, c) = std::sqrt(acc[c]);
+    out(k, nc) = std::sqrt(acc.sum());
+  }
+  return out;
 }
 
 double integrate_psd(const Psd& p, int col, double lo, double hi) {

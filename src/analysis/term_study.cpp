@@ -2,12 +2,15 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
 #include <sstream>
 
 #include "arisim/analysis/parallel.hpp"
+#include "arisim/analysis/requirement.hpp"
 #include "arisim/analysis/spectrum.hpp"
 #include "arisim/error.hpp"
 #include "arisim/io/recorder.hpp"
@@ -37,25 +40,19 @@ Estimate thesis_estimate(const std::string& name) {
   return {"", -1};
 }
 
-// Verdict: the thesis calls every dropped term negligible at the micro-g
-// level (it keeps the quasi-steady parts as constants, Eqs. 74-80).  Confirmed
-// when the vibratory difference stays below 1% of the requirement in every
-// band and, where the thesis gives a number (for the perturbed part), the
-// vibratory peak is within 10x of it or below; otherwise the factor.
-std::string verdict(const TermRow& r) {
-  std::ostringstream o;
-  if (r.thesis_estimate_ug > 0 && r.vibratory_peak_ug > 10.0 * r.thesis_estimate_ug) {
-    o.precision(3);
-    o << "off by a factor " << r.vibratory_peak_ug / r.thesis_estimate_ug
-      << " (measured vibratory peak vs the thesis's estimate)";
-    return o.str();
-  }
-  if (r.worst_band_ratio >= 0.01) {
-    o.precision(3);
-    o << "not negligible: " << 100.0 * r.worst_band_ratio << "% of the requirement at " << r.worst_band_hz << " Hz";
-    return o.str();
-  }
-  return "confirmed (below 1% of the requirement in every band)";
+// 3 significant digits, whole numbers from 100 up (no exponent): 3.93, 25, 1250
+std::string sig3(double v) {
+  char b[48];
+  std::snprintf(b, sizeof b, std::abs(v) >= 100.0 ? "%.0f" : "%.3g", v);
+  return b;
+}
+
+std::string pct(double fraction) { return sig3(100.0 * fraction) + "%"; }
+
+std::string num(const char* f, double v) {
+  char b[48];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
 }
 
 std::vector<std::string> signals_of(const Scenario& s) {
@@ -67,6 +64,34 @@ std::vector<std::string> signals_of(const Scenario& s) {
 }
 
 }  // namespace
+
+std::string term_study_rule() {
+  return "verdicts: vibratory (verdict): 'negligible' when the band RMS of the difference (mean removed) stays "
+         "below " + pct(kNegligibleFraction) + " of the requirement in every 1/3-octave band, else 'not negligible' "
+         "with the worst band; 'but above the thesis estimate xN' where the thesis gives a number for the term "
+         "(thesis_ug) and the vibratory peak is more than " + num("%g", kThesisFactor) + " times it (N = peak / "
+         "estimate).  quasi-steady (quasi-steady verdict): 'negligible' when |mean of the difference| is below " +
+         pct(kNegligibleFraction) + " of the " + num("%g", kQuasiSteadyLimitUg) +
+         " ug quasi-steady requirement, else 'not negligible' with its share of it.";
+}
+
+std::string vibratory_verdict(const TermRow& r) {
+  std::string v = r.worst_band_ratio < kNegligibleFraction
+                      ? std::string("negligible")
+                      : "not negligible (" + pct(r.worst_band_ratio) + " of the requirement at " +
+                            num("%.4g", r.worst_band_hz) + " Hz)";
+  if (r.thesis_estimate_ug > 0 && r.vibratory_peak_ug > kThesisFactor * r.thesis_estimate_ug)
+    v += std::string(r.worst_band_ratio < kNegligibleFraction ? " but" : ", and") + " above the thesis estimate x" +
+         sig3(r.vibratory_peak_ug / r.thesis_estimate_ug);
+  return v;
+}
+
+std::string quasi_steady_verdict(const TermRow& r) {
+  const double q = r.quasi_steady_ug / r.quasi_steady_limit_ug;
+  if (q < kNegligibleFraction) return "negligible";
+  return "not negligible (" + pct(q) + " of the " + num("%g", r.quasi_steady_limit_ug) +
+         " ug quasi-steady requirement)";
+}
 
 const std::vector<std::string>& term_case_names() {
   static const std::vector<std::string> names = {"tidal_gravity", "centripetal", "coriolis", "tangential",
@@ -105,6 +130,13 @@ TermRow compare_term_case(const std::string& name, const std::string& signal, co
   r.quasi_steady_ug = mean.norm();
   r.vibratory_peak_ug = v.rowwise().norm().maxCoeff();
   r.vibratory_rms_ug = std::sqrt(v.rowwise().squaredNorm().mean());
+  for (int c = 0; c < 3 && c < d.cols(); ++c) {
+    r.peak_axes_ug[c] = d.col(c).cwiseAbs().maxCoeff();
+    r.rms_axes_ug[c] = std::sqrt(d.col(c).squaredNorm() / static_cast<double>(n));
+    r.quasi_steady_axes_ug[c] = mean[c];
+    r.vibratory_peak_axes_ug[c] = v.col(c).cwiseAbs().maxCoeff();
+    r.vibratory_rms_axes_ug[c] = std::sqrt(v.col(c).squaredNorm() / static_cast<double>(n));
+  }
   const Psd p = welch_psd(v, fs, WelchOptions{static_cast<int>(n), 0.0});
   const BandRms b = third_octave_band_rms(p);
   for (size_t k = 0; k < b.bands.size(); ++k) {
@@ -120,7 +152,11 @@ TermRow compare_term_case(const std::string& name, const std::string& signal, co
   const Estimate e = thesis_estimate(name);
   r.thesis_estimate = e.text;
   r.thesis_estimate_ug = e.ug;
-  r.verdict = verdict(r);
+  r.thesis_ratio = e.ug > 0 ? r.vibratory_peak_ug / e.ug : -1.0;
+  r.quasi_steady_limit_ug = kQuasiSteadyLimitUg;
+  r.quasi_steady_ratio = r.quasi_steady_ug / r.quasi_steady_limit_ug;
+  r.verdict = vibratory_verdict(r);
+  r.quasi_steady_verdict = quasi_steady_verdict(r);
   return r;
 }
 
@@ -141,6 +177,8 @@ TermStudy run_term_study(const Scenario& base, const TermStudyOptions& opt) {
   std::vector<size_t> all(names.size());
   for (size_t i = 0; i < all.size(); ++i) all[i] = i;
   TaskQueue queue(all);
+  std::mutex progress_mutex;
+  int done = 0;
   run_in_threads(opt.jobs, queue, [&](size_t i) {
     try {
       RunOptions ro;
@@ -149,6 +187,10 @@ TermStudy run_term_study(const Scenario& base, const TermStudyOptions& opt) {
     } catch (const std::exception& e) {
       errors[i] = e.what();
     }
+    if (opt.progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      opt.progress(++done, static_cast<int>(names.size()), names[i]);
+    }
   });
   for (size_t i = 0; i < names.size(); ++i)
     if (!errors[i].empty()) throw RunError("term study case '" + names[i] + "' failed: " + errors[i]);
@@ -156,6 +198,7 @@ TermStudy run_term_study(const Scenario& base, const TermStudyOptions& opt) {
   TermStudy st;
   st.cases = names;
   st.discard = opt.discard;
+  st.to_s = base.duration;
   st.requirement = opt.requirement;
   const double fs_hz = base.output.rate;
   const long first = static_cast<long>(std::ceil(opt.discard * fs_hz - 1e-9));
@@ -185,29 +228,59 @@ std::string term_study_json(const TermStudy& st) {
     j["verdict"] = r.verdict;
     j["band_center_hz"] = json::array(r.band_center_hz);
     j["band_ratio"] = json::array(r.band_ratio);
+    j["thesis_estimate_ug"] = r.thesis_estimate_ug > 0 ? json::Json(r.thesis_estimate_ug) : json::Json(nullptr);
+    j["thesis_ratio"] = r.thesis_ratio >= 0 ? json::Json(r.thesis_ratio) : json::Json(nullptr);
+    j["quasi_steady_limit_ug"] = r.quasi_steady_limit_ug;
+    j["quasi_steady_ratio"] = r.quasi_steady_ratio;
+    j["quasi_steady_verdict"] = r.quasi_steady_verdict;
+    j["peak_axes_ug"] = json::array(Eigen::VectorXd(r.peak_axes_ug));
+    j["rms_axes_ug"] = json::array(Eigen::VectorXd(r.rms_axes_ug));
+    j["quasi_steady_axes_ug"] = json::array(Eigen::VectorXd(r.quasi_steady_axes_ug));
+    j["vibratory_peak_axes_ug"] = json::array(Eigen::VectorXd(r.vibratory_peak_axes_ug));
+    j["vibratory_rms_axes_ug"] = json::array(Eigen::VectorXd(r.vibratory_rms_axes_ug));
     terms.push_back(std::move(j));
   }
   json::Json o;
   o["discard_s"] = st.discard;
   o["requirement"] = st.requirement;
+  json::Json win;
+  win["from_s"] = st.discard;
+  win["to_s"] = st.to_s;
+  o["window"] = std::move(win);
+  o["axes"] = json::Json::array({"x", "y", "z"});
+  o["quasi_steady_limit_ug"] = kQuasiSteadyLimitUg;
+  o["rule"] = term_study_rule();
   o["terms"] = std::move(terms);
   return json::pretty(o);
 }
 
 std::string term_study_table(const TermStudy& st) {
   std::ostringstream o;
-  char line[512];
-  std::snprintf(line, sizeof line, "term study: difference from the all-terms run, micro-g (1 ug = 9.80665e-6 m/s^2); "
-                                   "first %.1f s discarded; requirement %s\n", st.discard, st.requirement.c_str());
+  char line[1024];
+  std::snprintf(line, sizeof line,
+                "term study: difference from the all-terms run, micro-g (1 ug = 9.80665e-6 m/s^2); requirement %s "
+                "(vibratory), %g ug (quasi-steady)\n"
+                "window: t = %g s to %g s (--discard %g s: the first %g s of every run are dropped)\n",
+                st.requirement.c_str(), kQuasiSteadyLimitUg, st.discard, st.to_s, st.discard, st.discard);
   o << line;
-  std::snprintf(line, sizeof line, "%-24s %-34s %11s %11s %11s %11s %9s %10s  %s\n", "term", "signal", "peak", "rms",
-                "quasi-st.", "vib. rms", "band Hz", "ratio", "verdict");
+  std::snprintf(line, sizeof line, "%-24s %-34s %10s %10s %10s %10s %8s %9s %9s  %-58s %s\n", "term", "signal",
+                "peak", "rms", "quasi-st.", "vib. rms", "band Hz", "ratio", "thesis_ug", "verdict (vibratory)",
+                "quasi-steady verdict");
   o << line;
   for (const auto& r : st.rows) {
-    std::snprintf(line, sizeof line, "%-24s %-34s %11.4e %11.4e %11.4e %11.4e %9.4g %10.3e  %s\n", r.name.c_str(),
-                  r.signal.c_str(), r.peak_ug, r.rms_ug, r.quasi_steady_ug, r.vibratory_rms_ug, r.worst_band_hz,
-                  r.worst_band_ratio, r.verdict.c_str());
+    const std::string th = r.thesis_estimate_ug > 0 ? num("%9.2g", r.thesis_estimate_ug) : std::string("        -");
+    std::snprintf(line, sizeof line, "%-24s %-34s %10.3e %10.3e %10.3e %10.3e %8.4g %9.2e %s  %-58s %s\n",
+                  r.name.c_str(), r.signal.c_str(), r.peak_ug, r.rms_ug, r.quasi_steady_ug, r.vibratory_rms_ug,
+                  r.worst_band_hz, r.worst_band_ratio, th.c_str(), r.verdict.c_str(), r.quasi_steady_verdict.c_str());
     o << line;
+  }
+  o << "\n" << term_study_rule() << "\n";
+  o << "thesis estimates (thesis_ug is the number where the thesis gives one):\n";
+  std::vector<std::string> seen;
+  for (const auto& r : st.rows) {
+    if (std::find(seen.begin(), seen.end(), r.name) != seen.end()) continue;
+    seen.push_back(r.name);
+    o << "  " << r.name << ": " << (r.thesis_estimate.empty() ? "-" : r.thesis_estimate) << "\n";
   }
   return o.str();
 }

@@ -17,6 +17,8 @@ analysis::AnalysisOptions analysis_options(const AnalyzeOptions& o) {
   a.segment_seconds = o.segment_s;
   a.overlap = o.overlap;
   a.min_bins = o.min_bins;
+  a.from_s = o.from_s;
+  a.to_s = o.to_s;
   return a;
 }
 
@@ -39,6 +41,16 @@ SignalAnalysis convert(const analysis::SignalAnalysis& s) {
   r.mean_ug = s.mean_ug;
   r.band_rms_axes_ug = s.band_rms_axes_ug;
   r.worst = s.worst;
+  r.window_from_s = s.window_from_s;
+  r.window_to_s = s.window_to_s;
+  r.window_samples = s.window_samples;
+  r.band_exceeds = s.band_exceeds;
+  r.quasi_steady_limit_ug = s.quasi_steady_limit_ug;
+  r.mean_exceeds = s.mean_exceeds;
+  r.cumulative_rms_ug = s.cumulative_rms_ug;
+  r.spectrogram_time_s = s.spectrogram.start_s.array() + s.window_from_s + 0.5 * s.spectrogram.segment_seconds();
+  r.spectrogram_m2s4_per_hz = s.spectrogram.density;
+  r.exceedances = s.exceedances();
   return r;
 }
 
@@ -49,6 +61,9 @@ Analysis convert(const analysis::FileReport& f) {
   a.complete = f.complete;
   a.warnings = f.warnings;
   for (const auto& s : f.signals) a.signals.push_back(convert(s));
+  a.requirement_description = f.curve.description;
+  a.requirement_path = f.curve.path;
+  a.exceedances = f.exceedances();
   return a;
 }
 
@@ -88,6 +103,8 @@ TermTable terms(const Scenario& scenario, const TermsOptions& o) {
     t.cases = st.cases;
     t.discard_s = st.discard;
     t.requirement = st.requirement;
+    t.to_s = st.to_s;
+    t.rule = analysis::term_study_rule();
     for (const auto& r : st.rows) {
       TermRow row;
       row.name = r.name;
@@ -104,6 +121,14 @@ TermTable terms(const Scenario& scenario, const TermsOptions& o) {
       row.thesis_estimate = r.thesis_estimate;
       row.thesis_estimate_ug = r.thesis_estimate_ug;
       row.verdict = r.verdict;
+      row.quasi_steady_verdict = r.quasi_steady_verdict;
+      row.quasi_steady_ratio = r.quasi_steady_ratio;
+      row.thesis_ratio = r.thesis_ratio;
+      row.peak_axes_ug = r.peak_axes_ug;
+      row.rms_axes_ug = r.rms_axes_ug;
+      row.quasi_steady_axes_ug = r.quasi_steady_axes_ug;
+      row.vibratory_peak_axes_ug = r.vibratory_peak_axes_ug;
+      row.vibratory_rms_axes_ug = r.vibratory_rms_axes_ug;
       t.rows.push_back(std::move(row));
     }
     return t;
@@ -119,12 +144,12 @@ Analysis analyze(const Result& result, const AnalyzeOptions& o) {
   return guarded([&] {
     const std::string name = result.file.empty() ? std::string("<in memory>") : result.file;
     const analysis::AnalysisOptions ao = analysis_options(o);
-    const auto& reqs = analysis::requirement_names();
-    if (std::find(reqs.begin(), reqs.end(), ao.requirement) == reqs.end())
-      throw InputError(name, 0, "--requirement", "unknown requirement curve '" + ao.requirement + "' (use iss or thesis)");
+    const analysis::Requirement curve = analysis::load_requirement(ao.requirement);
     Analysis a;
     a.file = result.file;
     a.requirement = ao.requirement;
+    a.requirement_description = curve.description;
+    a.requirement_path = curve.path;
     a.complete = result.complete;
     if (!a.complete)
       a.warnings.push_back(name + ": result is marked incomplete" +
@@ -144,9 +169,10 @@ Analysis analyze(const Result& result, const AnalyzeOptions& o) {
       const Dataset& d = result.dataset(n);
       if (d.units.empty()) a.warnings.push_back(name + ": " + n + ": no units attribute; assuming m/s^2");
       else if (!analysis::units_are_mps2(d.units)) throw InputError(name, 0, n, "units are '" + d.units + "', expected m/s^2 (a specific force)");
-      analysis::SignalAnalysis s = analysis::analyze_signal(t, d.data, ao, &a.warnings, name, n);
+      analysis::SignalAnalysis s = analysis::analyze_signal(t, d.data, ao, curve, &a.warnings, name, n);
       s.frame = d.frame;
       a.signals.push_back(convert(s));
+      a.exceedances += a.signals.back().exceedances;
     }
     return a;
   });

@@ -1,4 +1,7 @@
 // arisim terms: the term-significance study.
+#include <unistd.h>
+
+#include <cstdio>
 #include <iostream>
 #include <thread>
 
@@ -26,7 +29,9 @@ Registrar terms_cmd("terms", 40, [](CLI::App& app) -> std::function<int()> {
       "(tidal_gravity, centripetal, coriolis, tangential, gravity_gradient_torque, rotational_coupling),\n"
       "disturber_coupling (rotor bodies vs prescribed imbalance force) and thesis_linear (Eq. 73); reports the\n"
       "difference in rack and science-point specific force (micro-g): quasi-steady and vibratory, peak, RMS and\n"
-      "1/3-octave bands against the requirement, beside the thesis's own estimate.");
+      "1/3-octave bands against the requirement, beside the thesis's own estimate (thesis_ug).  Verdicts in words,\n"
+      "vibratory and quasi-steady (against the 1 ug quasi-steady requirement); the rule is printed under the table.\n"
+      "On a terminal, a progress line goes to stderr.");
   app.add_option("scenario", a->scenario, "scenario YAML file")->required();
   app.add_option("-o,--output", a->output, "HDF5 file for the table (/terms/table, attribute json)");
   app.add_option("--set", a->sets, "override a scenario value: key.path=value")->take_all();
@@ -45,6 +50,15 @@ Registrar terms_cmd("terms", 40, [](CLI::App& app) -> std::function<int()> {
     opt.jobs = a->jobs > 0 ? a->jobs : std::max(1u, std::thread::hardware_concurrency());
     opt.discard = a->discard;
     opt.requirement = a->requirement;
+    const bool tty = ::isatty(STDERR_FILENO) == 1;
+    if (tty) {
+      opt.progress = [](int done, int total, const std::string& name) {
+        std::fprintf(stderr, "\rarisim terms: %d/%d runs done (last: %s)\033[K", done, total, name.c_str());
+        if (done == total) std::fprintf(stderr, "\n");
+        std::fflush(stderr);
+      };
+      std::fprintf(stderr, "arisim terms: %zu runs of %g s\n", analysis::term_case_names().size() + 1, sc.duration);
+    }
     const analysis::TermStudy st = analysis::run_term_study(sc, opt);
     if (!a->output.empty()) analysis::write_term_study(a->output, st);
     if (a->json) std::cout << analysis::term_study_json(st) << "\n";

@@ -869,4 +869,18 @@ void h5_write_string_attribute(const std::string& file, const std::string& objec
   check(H5Fclose(fid), file, "cannot close file");
 }
 
+void h5_write_number_attribute(const std::string& file, const std::string& object_path, const std::string& name,
+                               double value) {
+  quiet_hdf5();
+  const std::string p = norm_path(object_path);
+  Handle f = make(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, file, "cannot open file for writing");
+  ensure_group(f.get(), p, file);
+  Handle obj = make(H5Oopen(f.get(), p.c_str(), H5P_DEFAULT), H5Oclose, file, "cannot open '" + p + "'");
+  write_double_attribute(obj.get(), name, value, file, p);
+  obj.reset();
+  check(H5Fflush(f.get(), H5F_SCOPE_LOCAL), file, "cannot flush file");
+  hid_t fid = f.release();
+  check(H5Fclose(fid), file, "cannot close file");
+}
+
 }  // namespace arisim

@@ -9,9 +9,11 @@
 
 #include <Eigen/Dense>
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "arisim/analysis/requirement.hpp"
 #include "arisim/analysis/spectrum.hpp"
 
 namespace arisim::analysis {
@@ -19,10 +21,13 @@ namespace arisim::analysis {
 constexpr double kDefaultSegmentSeconds = 100.0;  // the thesis's vibration window (Sec. 6)
 
 struct AnalysisOptions {
-  std::string requirement = "iss";  // requirement_names()
-  double segment_seconds = 0.0;     // <= 0: min(kDefaultSegmentSeconds, record duration)
+  std::string requirement = "iss";  // "iss", "thesis" or a requirement file (load_requirement)
+  double segment_seconds = 0.0;     // <= 0: min(kDefaultSegmentSeconds, window duration)
   double overlap = 0.5;             // [0, 1)
   double min_bins = 1.0;            // resolution rule: band lower edge >= min_bins / segment (band_resolved)
+  // Analysis window [s, on the record's /time]: samples with from <= t <= to.
+  // Unset: the first / last sample.
+  std::optional<double> from_s, to_s;
 };
 
 struct SignalAnalysis {
@@ -40,12 +45,31 @@ struct SignalAnalysis {
   Eigen::VectorXd ratio;             // nb, band_rms_ug / requirement_ug
   Eigen::VectorXd mean_ug;           // columns, quasi-steady level
   int worst = -1;                    // index of the largest ratio, -1 when no band is resolved
+  // The window analysed: times of its first and last sample [s], rows of the record.
+  double window_from_s = 0, window_to_s = 0;
+  long window_first_row = 0, window_samples = 0;
+  std::optional<double> requested_from_s, requested_to_s;  // as asked (--from / --to)
+  // Verdicts: a band exceeds when ratio > 1 (a band without a limit never does);
+  // the quasi-steady mean exceeds when |mean_ug| > quasi_steady_limit_ug.
+  std::vector<bool> band_exceeds;    // nb
+  double quasi_steady_limit_ug = kQuasiSteadyLimitUg;
+  bool mean_exceeds = false;
+  Eigen::MatrixXd cumulative_rms_ug;  // nf x (columns + 1), cumulative_rms(psd) in ug (last column: magnitude)
+  Spectrogram spectrogram;            // density in (m/s^2)^2/Hz, start_s from the window's first sample
+  int exceedances() const;            // bands that exceed + (mean_exceeds ? 1 : 0)
 };
 
-// Analyses one record: `time_s` (N, evenly spaced), `f_mps2` (N x columns).
-// Appends notes (segment clamped to the record, no band resolved) to `warnings`.
-// Throws InputError (file and key as given by `file`/`name`) on uneven or too
-// short time bases, row-count mismatch or non-finite samples.
+// Analyses one record: `time_s` (N, evenly spaced), `f_mps2` (N x columns),
+// over the window opt.from_s .. opt.to_s, against `req`.
+// Appends notes (segment clamped to the window, no band resolved, window
+// clamped to the record) to `warnings`.  Throws InputError (file and key as
+// given by `file`/`name`, or --from/--to) on uneven or too short time bases,
+// row-count mismatch, non-finite samples, or a window outside the record.
+SignalAnalysis analyze_signal(const Eigen::VectorXd& time_s, const Eigen::MatrixXd& f_mps2,
+                              const AnalysisOptions& opt, const Requirement& req,
+                              std::vector<std::string>* warnings = nullptr, const std::string& file = "",
+                              const std::string& name = "");
+// The same against load_requirement(opt.requirement).
 SignalAnalysis analyze_signal(const Eigen::VectorXd& time_s, const Eigen::MatrixXd& f_mps2,
                               const AnalysisOptions& opt, std::vector<std::string>* warnings = nullptr,
                               const std::string& file = "", const std::string& name = "");
@@ -56,6 +80,8 @@ struct FileReport {
   bool complete = true;  // root attribute complete == 1
   std::vector<SignalAnalysis> signals;
   std::vector<std::string> warnings;  // for stderr
+  Requirement curve;                  // the requirement, with its provenance
+  int exceedances() const;            // over all signals
 };
 
 // Default signals: /BODY/specific_force_cm for every root group BODY that has
@@ -77,10 +103,13 @@ std::string analysis_group(const std::string& signal_path);
 FileReport analyze_file(const std::string& file, const std::vector<std::string>& signals,
                         const AnalysisOptions& opt, bool write = true);
 
-// Writes one signal's results under s.group (replacing earlier results).
-void write_analysis(const std::string& file, const SignalAnalysis& s, const std::string& requirement);
+// Writes one signal's results under s.group (replacing earlier results): the
+// datasets of docs/analysis.md and, on the group, the window (window_from_s,
+// window_to_s, window_samples: numbers in s and samples) and the requirement's
+// provenance (requirement, requirement_path, requirement_description).
+void write_analysis(const std::string& file, const SignalAnalysis& s, const Requirement& requirement);
 
-// {"file":..., "requirement":..., "complete":..., "signals":[{...}]} (docs/analysis.md).
+// {"file":..., "requirement":..., "complete":..., "exceeds":..., "signals":[{...}]} (docs/analysis.md).
 std::string report_json(const FileReport& r);
 // A readable table per signal.
 std::string report_table(const FileReport& r);

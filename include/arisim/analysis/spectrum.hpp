@@ -48,6 +48,27 @@ Eigen::VectorXd hann_window(int L);
 // overlap outside [0, 1), or fewer than 8 samples per segment.
 Psd welch_psd(const Eigen::MatrixXd& x, double fs, const WelchOptions& opt = {});
 
+// Spectrogram (PSD over time): the one-sided periodogram of every Welch
+// segment of welch_psd (same segments, window, mean removal and scaling), not
+// averaged, summed over the columns (axes).  Row s is the segment starting at
+// sample s * step; the mean of the rows is the column sum of welch_psd's density.
+struct Spectrogram {
+  Eigen::VectorXd frequency;  // nf bins, k * fs / L [Hz]
+  Eigen::VectorXd start_s;    // K: segment start, seconds after the first sample
+  Eigen::MatrixXd density;    // K x nf, [unit^2 / Hz], sum over columns
+  double fs = 0, df = 0;
+  int segment_samples = 0, step = 0;
+  double segment_seconds() const { return segment_samples / fs; }
+};
+Spectrogram welch_spectrogram(const Eigen::MatrixXd& x, double fs, const WelchOptions& opt = {});
+
+// Cumulative RMS over frequency: nf x (columns + 1).  Entry (k, c) is
+// sqrt(sum_{j <= k} P_j(c) df), the RMS of column c's content from 0 Hz up to
+// the upper edge f_k + df/2 of bin k; the last column is the vector magnitude
+// (the columns' mean squares summed).  The last row is the total RMS (Parseval:
+// the square root of the window-weighted variance, see welch_psd).
+Eigen::MatrixXd cumulative_rms(const Psd& p);
+
 // Integral of column `col` of the PSD over [lo, hi] Hz.  The PSD is taken as
 // constant over each bin k, which covers [(k - 1/2) df, (k + 1/2) df]; a bin
 // partly inside the band contributes in proportion to the overlap (linear

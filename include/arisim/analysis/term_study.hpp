@@ -14,6 +14,7 @@
 // passive mode decays with a time constant of ~200 s).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,23 @@ struct TermStudyOptions {
   double discard = 0.0;             // [s]
   std::string requirement = "iss";  // iss | thesis
   std::string work_dir;             // where the per-case HDF5 files go ("" = a temporary folder, removed)
+  // Called after each run (the reference and every case) with the runs done,
+  // the total and the name of the run that finished; from the worker threads,
+  // one call at a time.
+  std::function<void(int done, int total, const std::string& name)> progress;
 };
+
+// The verdict rule (term_study_rule() prints it under the table):
+//   vibratory: "negligible" when the vibratory difference's band RMS stays below
+//   kNegligibleFraction of the requirement in every 1/3-octave band, else
+//   "not negligible (P% of the requirement at F Hz)"; where the thesis gives a
+//   number for the term and the vibratory peak exceeds kThesisFactor times it,
+//   "... but above the thesis estimate xN" (N = peak / estimate).
+//   quasi-steady: "negligible" when |mean difference| is below
+//   kNegligibleFraction of the quasi-steady requirement (1 ug), else
+//   "not negligible (P% of the 1 ug quasi-steady requirement)".
+constexpr double kNegligibleFraction = 0.01;
+constexpr double kThesisFactor = 10.0;
 
 struct TermRow {
   std::string name, signal;
@@ -40,15 +57,32 @@ struct TermRow {
   std::vector<double> band_center_hz, band_ratio;
   std::string thesis_estimate;                 // the thesis's own words/number for the term
   double thesis_estimate_ug = -1;              // numeric estimate where the thesis gives one, else -1
-  std::string verdict;
+  std::string verdict;                         // vibratory verdict (the rule above)
+  // Per axis (x, y, z of the signal's frame) beside the norms above:
+  Eigen::Vector3d peak_axes_ug = Eigen::Vector3d::Zero();          // max |difference| per axis
+  Eigen::Vector3d rms_axes_ug = Eigen::Vector3d::Zero();
+  Eigen::Vector3d quasi_steady_axes_ug = Eigen::Vector3d::Zero();  // mean of the difference (signed)
+  Eigen::Vector3d vibratory_peak_axes_ug = Eigen::Vector3d::Zero();
+  Eigen::Vector3d vibratory_rms_axes_ug = Eigen::Vector3d::Zero();
+  double quasi_steady_limit_ug = 1.0;
+  double quasi_steady_ratio = 0;    // quasi_steady_ug / quasi_steady_limit_ug
+  std::string quasi_steady_verdict;
+  double thesis_ratio = -1;         // vibratory_peak_ug / thesis_estimate_ug; -1 without a thesis number
 };
 
 struct TermStudy {
   std::vector<std::string> cases;  // names, in order, the reference first ("all_terms")
   std::vector<TermRow> rows;
-  double discard = 0.0;
+  double discard = 0.0;            // statistics from t = discard ...
   std::string requirement;
+  double to_s = 0.0;               // ... to the end of the run, t = to_s [s]
 };
+
+// The verdict rule in words (printed under the table, in the JSON as "rule").
+std::string term_study_rule();
+// The vibratory and quasi-steady verdicts of a row whose numbers are filled in.
+std::string vibratory_verdict(const TermRow& r);
+std::string quasi_steady_verdict(const TermRow& r);
 
 const std::vector<std::string>& term_case_names();  // the fixed names, without all_terms
 // One case of the study, shared with `arisim sweep` (outputs.terms):

@@ -104,5 +104,9 @@ std::optional<double> h5_read_number_attribute(const std::string& file, const st
 // True when `path` names an existing object (group or dataset) in `file`;
 // false when it, or the file, does not exist.
 bool h5_exists(const std::string& file, const std::string& path);
+// Writes a numeric (double) attribute on a group or dataset of an existing
+// file (the group is created when missing); replaces one of that name.
+void h5_write_number_attribute(const std::string& file, const std::string& object_path, const std::string& name,
+                               double value);
 
 }  // namespace arisim
