@@ -64,21 +64,21 @@ disturbances:
       # 0.02-2 Hz: covers the 0.04-1.2 Hz bands of the RME flight data.
       - kind: translation
         axis: [1, 0, 0]
-        psd_frequency: [0.02, 2]
+        psd_frequency: [0.02 Hz, 2 Hz]
         psd_value: {value: [1, 1], unit: ug^2/Hz}
         f_min: 0.02 Hz
         f_max: 2 Hz
         seed: 11
       - kind: translation
         axis: [0, 1, 0]
-        psd_frequency: [0.02, 2]
+        psd_frequency: [0.02 Hz, 2 Hz]
         psd_value: {value: [1, 1], unit: ug^2/Hz}
         f_min: 0.02 Hz
         f_max: 2 Hz
         seed: 12
       - kind: translation
         axis: [0, 0, 1]
-        psd_frequency: [0.02, 2]
+        psd_frequency: [0.02 Hz, 2 Hz]
         psd_value: {value: [1, 1], unit: ug^2/Hz}
         f_min: 0.02 Hz
         f_max: 2 Hz

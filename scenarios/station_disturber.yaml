@@ -29,8 +29,8 @@ station:
   # three axes: a stable loop far below the 3 Hz rotor and the 0.07 Hz rack
   # modes, and ~40x the gravity-gradient stiffness 3 n^2 dI ~ 3e2 N m/rad.
   attitude_control:
-    kp: [1e4, 1e4, 1e4]
-    kd: [1.4e6, 1.4e6, 1.4e6]
+    kp: [1e4 N*m/rad, 1e4 N*m/rad, 1e4 N*m/rad]
+    kd: [1.4e6 N*m*s/rad, 1.4e6 N*m*s/rad, 1.4e6 N*m*s/rad]
 
 racks:
   - name: rack

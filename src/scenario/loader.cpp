@@ -322,11 +322,12 @@ CsvSeriesSpec read_csv_spec(const Ctx& c) {
   const Ctx cc = m.require("columns", "the three acceleration columns x, y, z");
   for (const auto& e : read_seq(cc)) s.columns.push_back(read_string(e));
   if (s.columns.size() != 3) cc.fail("expected 3 column names (x, y, z), got " + std::to_string(s.columns.size()));
-  if (auto v = m.get("unit")) {
+  {
+    const Ctx v = m.require("unit", "the unit of the acceleration columns, e.g. 'ug' or 'm/s^2'");
     try {
-      s.scale = u::unit_factor(read_string(*v), u::kAcceleration);
+      s.scale = u::unit_factor(read_string(v), u::kAcceleration);
     } catch (const std::invalid_argument& e) {
-      v->fail(e.what());
+      v.fail(e.what());
     }
   }
   load_csv(s, fc);
@@ -627,6 +628,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& name_for
   if (slash != std::string::npos) src.dir = name_for_messages.substr(0, slash == 0 ? 1 : slash);
   YAML::Node root = scen::parse_document(text, src);
   scen::apply_overrides(root, overrides, src);
+  src.bare_si = scen::read_bare_numbers(scen::Ctx(root, "", &src));
   Scenario s = scen::build_scenario(scen::Ctx(root, "", &src));
   s.source_file = name_for_messages;
   s.source_text = text;

@@ -91,6 +91,9 @@ void top_level(Table& t) {
   const Scenario d;
   t.string("name", "the file name without extension", "scenario name (HDF5 root attribute)");
   t.string("description", "", "free text");
+  yaml_only(t.choice("bare_numbers", {"si"}, "absent: every dimensional value needs its unit",
+                     "si: a dimensional value given as a bare number is taken in SI units (kg, m, s, rad, N, "
+                     "Hz, rad/s), in this file and in --set values; without it such a value is an error"));
   t.number("duration", u::kTime, num(d.duration, u::kTime), "simulated time [s]");
   json_only(t.mapping("units", "the unit of each quantity key in this JSON (resolved output only)"));
   json_only(t.string("source_file", "", "path of the scenario file as given"));
@@ -273,7 +276,8 @@ void disturbances(Table& t) {
   t.string("disturbances.station.csv.time_column", c.time_column, "column with the time [s]");
   req(t.add("disturbances.station.csv.columns", Type::StringList, {}, "",
             "the three acceleration columns x, y, z (station axes)"));
-  yaml_only(t.string("disturbances.station.csv.unit", "m/s^2", "unit of the acceleration columns"));
+  yaml_only(req(t.string("disturbances.station.csv.unit", "",
+                         "unit of the acceleration columns, an acceleration (m/s^2, ug, milli_g, g0)")));
   json_only(t.number("disturbances.station.csv.scale", u::kDimensionless, num(c.scale),
                      "SI value of one unit of the columns (from unit)"));
   json_only(t.integer("disturbances.station.csv.samples", "", "number of samples read"));

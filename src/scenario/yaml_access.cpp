@@ -80,8 +80,15 @@ double checked(const Ctx& c, double v) {
   return v;
 }
 
+// A dimensional value given as a bare number: refused unless the file opts in
+// with bare_numbers: si.  Zero is zero in every unit and needs none.
+void check_has_unit(const Ctx& c, const units::Quantity& q, const units::Dimension& d, const char* hint = "") {
+  if (q.has_unit || c.source().bare_si || q.value == 0.0 || d.same(units::kDimensionless)) return;
+  c.fail(units::missing_unit_reason(q.value, d) + hint + " (or put 'bare_numbers: si' at the top of the file to take bare numbers as SI)");
+}
+
 // One leaf number: with `factor`, a plain number times factor; else text with units.
-double read_leaf(const Ctx& c, const units::Dimension& d, std::optional<double> factor) {
+double read_leaf(const Ctx& c, const units::Dimension& d, std::optional<double> factor, const char* hint = "") {
   require_scalar(c, "a number");
   const std::string text = c.node().Scalar();
   const std::string l = lower(text);
@@ -93,7 +100,9 @@ double read_leaf(const Ctx& c, const units::Dimension& d, std::optional<double> 
       if (q.has_unit) c.fail("'" + text + "': give plain numbers when 'unit' is given");
       return checked(c, q.value * *factor);
     }
-    return checked(c, units::to_si(text, d));
+    const double v = checked(c, units::to_si(text, d));
+    check_has_unit(c, units::parse_quantity(text), d, hint);
+    return v;
   } catch (const std::invalid_argument& e) {
     c.fail(e.what());
   }
@@ -130,7 +139,8 @@ Unwrapped unwrap(const Ctx& c, const units::Dimension& d, bool allow_diagonal) {
 std::vector<double> read_numbers(const Ctx& c, const units::Dimension& d, std::optional<double> f) {
   if (!c.node().IsSequence()) c.fail(std::string("expected a list of numbers, got ") + type_name(c.node()));
   std::vector<double> out;
-  for (size_t i = 0; i < c.node().size(); ++i) out.push_back(read_leaf(c.element(c.node()[i], i), d, f));
+  for (size_t i = 0; i < c.node().size(); ++i)
+    out.push_back(read_leaf(c.element(c.node()[i], i), d, f, "; or give the list as {value: [...], unit: U}"));
   return out;
 }
 
@@ -323,11 +333,30 @@ double read_angular_speed(const Ctx& c) {
   } else {
     text = read_string(c);
   }
+  double v = 0.0;
+  units::Quantity q;
   try {
-    return checked(c, units::angular_speed_to_si(text));
+    v = checked(c, units::angular_speed_to_si(text));
+    q = units::parse_quantity(text);
   } catch (const std::invalid_argument& e) {
     c.fail(e.what());
   }
+  if (!q.has_unit && !c.source().bare_si && q.value != 0.0)
+    c.fail(units::missing_angular_speed_unit_reason(q.value) +
+           " (or put 'bare_numbers: si' at the top of the file to take bare numbers as SI: rad/s)");
+  return v;
+}
+
+bool read_bare_numbers(const Ctx& root) {
+  if (!root.node().IsMap()) return false;
+  const YAML::Node v = root.node()["bare_numbers"];
+  if (!v.IsDefined()) return false;
+  const int line = v.Mark().line >= 0 ? v.Mark().line + 1 : 0;
+  const Ctx c(v, "bare_numbers", &root.source(), line);
+  if (!v.IsScalar() || v.Scalar() != "si")
+    c.fail("the only value is 'si' (bare numbers of dimensional keys are then SI: kg, m, s, rad, N, Hz); "
+           "without the key every dimensional value needs its unit");
+  return true;
 }
 
 std::vector<double> read_list(const Ctx& c, const units::Dimension& d) {
@@ -379,7 +408,8 @@ Mat6 read_mat6(const Ctx& c, const std::array<units::Dimension, 4>& blocks) {
       const units::Dimension& d = blocks[(i < 3 ? 0 : 2) + (j < 3 ? 0 : 1)];
       std::optional<double> f;
       if (sys) f = units::system_factor(*sys, d);
-      out(i, j) = read_leaf(rows[i].element(rows[i].node()[j], j), d, f);
+      out(i, j) = read_leaf(rows[i].element(rows[i].node()[j], j), d, f,
+                            "; or give the matrix as {value: [[...], ...], units: si} or units: thesis");
     }
   return out;
 }

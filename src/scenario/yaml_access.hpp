@@ -23,6 +23,9 @@ struct Source {
   std::string file;  // for messages
   std::string dir;   // folder for relative paths ("" = current directory)
   std::vector<std::pair<std::string, std::string>> overrides;  // (key path, original "k=v")
+  // The file's top-level `bare_numbers: si`: a dimensional value given as a
+  // bare number is taken as SI instead of refused (also for --set values).
+  bool bare_si = false;
 };
 
 class Ctx {
@@ -77,6 +80,10 @@ class MapView {
   Ctx ctx_;
   std::vector<Entry> entries_;
 };
+
+// The top-level `bare_numbers` key of a file (only "si" is allowed): whether
+// bare numbers are SI there.  `root` is the document's top-level mapping.
+bool read_bare_numbers(const Ctx& root);
 
 std::vector<Ctx> read_seq(const Ctx& c);  // a list (null -> empty)
 std::string read_string(const Ctx& c);

@@ -17,6 +17,7 @@
 #include "arisim/analysis/term_study.hpp"
 #include "arisim/error.hpp"
 #include "arisim/scenario/loader.hpp"
+#include "arisim/scenario/schema.hpp"
 
 namespace arisim::study {
 namespace {
@@ -79,6 +80,63 @@ std::string param_unit(const YAML::Node& units_note, const std::string& key, con
   } catch (const std::exception&) {
     return "";
   }
+}
+
+// The dimension a parameter key wants, when it is one quantity (or a vector or
+// list of them) of a single dimension other than 1; nullptr otherwise.
+const units::Dimension* key_dimension(const std::string& key) {
+  const schema::Key* k = schema::find(schema::pattern_of(key));
+  if (!k || k->dims.empty()) return nullptr;
+  if (k->type != schema::Type::Number && k->type != schema::Type::Vector3 && k->type != schema::Type::NumberList)
+    return nullptr;
+  if (k->dims.size() == 1 && k->dims[0].same(units::kDimensionless)) return nullptr;
+  return &k->dims[0];
+}
+
+// A value for `key` as an override's right-hand side.  A dimensional bare
+// number (not 0) is refused at `at`, or, with the sweep file's bare_numbers: si,
+// given its SI unit (so that the scenario, which has not opted in, reads it).
+std::string unit_checked_value(const Ctx& at, const std::string& key, const YAML::Node& n) {
+  const units::Dimension* d = key_dimension(key);
+  if (!d || !(n.IsScalar() || n.IsSequence())) return value_text(n);
+  const schema::Key* k = schema::find(schema::pattern_of(key));
+  const bool speed = schema::pattern_of(key) == "disturbers[].speed";
+  auto fix = [&](const YAML::Node& leaf) -> YAML::Node {
+    if (!leaf.IsScalar()) return leaf;
+    units::Quantity q;
+    try {
+      q = units::parse_quantity(leaf.Scalar());
+    } catch (const std::invalid_argument&) {
+      return leaf;  // the scenario loader names what is wrong with it
+    }
+    if (q.has_unit || q.value == 0.0) return leaf;
+    if (!at.source().bare_si)
+      at.fail(key + " " + (speed ? units::missing_angular_speed_unit_reason(q.value) : units::missing_unit_reason(q.value, *d)) +
+              " (or put 'bare_numbers: si' at the top of the sweep file to take bare numbers as SI)");
+    if (k->dims.size() > 1)
+      at.fail(key + ": give a unit (its dimension depends on another key, so a bare number cannot be read as SI)");
+    return YAML::Node(leaf.Scalar() + " " + units::si_unit_name(*d));
+  };
+  if (n.IsScalar()) return value_text(fix(n));
+  YAML::Node out(YAML::NodeType::Sequence);
+  for (size_t i = 0; i < n.size(); ++i) out.push_back(fix(n[i]));
+  return value_text(out);
+}
+
+// "key=value" with its value checked for a unit (unit_checked_value).
+std::string unit_checked_override(const Ctx& at, const std::string& spec) {
+  const size_t eq = spec.find('=');
+  std::string key = spec.substr(0, eq);
+  while (!key.empty() && key.back() == ' ') key.pop_back();
+  while (!key.empty() && key.front() == ' ') key.erase(0, 1);
+  YAML::Node v;
+  try {
+    v = YAML::Load(spec.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    at.fail("value is not valid YAML: " + e.msg);
+  }
+  if (!v.IsDefined() || v.IsNull()) return spec;
+  return key + "=" + unit_checked_value(at, key, v);
 }
 
 int width_of(const YAML::Node& n) { return n.IsSequence() ? static_cast<int>(n.size()) : 1; }
@@ -151,7 +209,7 @@ void read_grid(const Ctx& c, SweepSpec& sp) {
       rest /= axes[k].size();
     }
     for (size_t k = 0; k < axes.size(); ++k) {
-      const std::string v = value_text(axes[k][idx[k]]);
+      const std::string v = unit_checked_value(c, sp.param_keys[k], axes[k][idx[k]]);
       sc.values.push_back(v);
       sc.overrides.push_back(sp.param_keys[k] + "=" + v);
     }
@@ -198,6 +256,19 @@ void read_random(const Ctx& c, SweepSpec& sp) {
         u->fail(e.what());
       }
     }
+    if (const units::Dimension* dim = key_dimension(key)) {
+      if (unit.empty() && !c.source().bare_si)
+        pcx.fail(units::missing_unit_reason(ds.a, *dim) + ": add 'unit:' to the parameter (or put 'bare_numbers: si' "
+                 "at the top of the sweep file to take bare numbers as SI)");
+      if (unit.empty()) unit = units::si_unit_name(*dim);
+      else if (schema::pattern_of(key) != "disturbers[].speed") {
+        try {
+          (void)units::unit_factor(unit, *dim);
+        } catch (const std::invalid_argument& e) {
+          d.get("unit")->fail(e.what());
+        }
+      }
+    }
     for (const auto& k : sp.param_keys)
       if (k == key) pcx.fail("key given twice");
     add_param(sp, pcx, key, 1);
@@ -230,7 +301,7 @@ void read_cases(const Ctx& c, SweepSpec& sp) {
     names.push_back(sc.name);
     if (auto s = m.get("set"))
       for (const Ctx& o : scen::read_seq(*s)) {
-        const std::string spec = read_override(o);
+        const std::string spec = unit_checked_override(o, read_override(o));
         const std::string key = override_key(spec);
         const std::string value = spec.substr(spec.find('=') + 1);
         YAML::Node parsed;
@@ -360,17 +431,18 @@ SweepSpec load_sweep(const std::string& path) {
   src.dir = fs::path(path).parent_path().string();
   const YAML::Node doc = scen::parse_document(sp.text, src);
   const Ctx root(doc, "", &src);
-  MapView m(root, {"base", "overrides", "duration", "study", "outputs"});
+  MapView m(root, {"base", "overrides", "duration", "study", "outputs", "bare_numbers"});
+  src.bare_si = scen::read_bare_numbers(root);
   const Ctx bc = m.require("base", "the scenario file every case starts from, relative to the sweep file");
   const fs::path bp = fs::path(scen::read_string(bc));
   sp.base_path = (bp.is_absolute() || src.dir.empty() ? bp : fs::path(src.dir) / bp).lexically_normal().string();
   if (!fs::exists(sp.base_path)) bc.fail("no such scenario file '" + sp.base_path + "'");
   sp.base_text = read_text(sp.base_path, "the base scenario");
   if (auto o = m.get("overrides"))
-    for (const Ctx& e : scen::read_seq(*o)) sp.common.push_back(read_override(e));
+    for (const Ctx& e : scen::read_seq(*o)) sp.common.push_back(unit_checked_override(e, read_override(e)));
   if (auto d = m.get("duration")) {
     (void)scen::read_positive(*d, units::kTime);
-    sp.common.push_back("duration=" + value_text(d->node()));
+    sp.common.push_back("duration=" + unit_checked_value(*d, "duration", d->node()));
   }
   const Ctx st = m.require("study", "grid, random or cases");
   MapView sm(st, {"grid", "random", "cases"});

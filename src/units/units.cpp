@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <stdexcept>
@@ -55,25 +56,50 @@ const std::map<std::string, std::string>& refused_units() {
 
 [[noreturn]] void fail(const std::string& reason) { throw std::invalid_argument(reason); }
 
-std::string nearest_unit(const std::string& name) {
-  std::string best;
-  int best_d = 3;
-  for (const auto& [n, u] : unit_table()) {
-    const int d = edit_distance(name, n);
-    if (d < best_d) best_d = d, best = n;
-  }
-  return best;
+// A unit name that is not in the table (or is refused): the caller that knows
+// the wanted dimension replaces the reason with a suggestion of that dimension.
+struct UnknownUnit : std::invalid_argument {
+  UnknownUnit(std::string n, const std::string& reason) : std::invalid_argument(reason), name(std::move(n)) {}
+  std::string name;
+};
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Common spellings that are not unit names here, and what they may mean
+// (the wanted dimension picks one).
+const std::map<std::string, std::vector<std::string>>& spellings() {
+  static const std::map<std::string, std::vector<std::string>> t = {
+      {"meter", {"m"}}, {"meters", {"m"}}, {"metre", {"m"}}, {"metres", {"m"}},
+      {"kilometer", {"km"}}, {"kilometers", {"km"}}, {"kilometre", {"km"}}, {"kilometres", {"km"}},
+      {"centimeter", {"cm"}}, {"centimetre", {"cm"}}, {"millimeter", {"mm"}}, {"millimetre", {"mm"}},
+      {"millimeters", {"mm"}}, {"millimetres", {"mm"}}, {"micron", {"um"}}, {"microns", {"um"}},
+      {"foot", {"ft"}}, {"feet", {"ft"}}, {"inch", {"in"}}, {"inches", {"in"}},
+      {"sec", {"s"}}, {"secs", {"s"}}, {"second", {"s"}}, {"seconds", {"s"}}, {"msec", {"ms"}},
+      {"minute", {"min"}}, {"minutes", {"min"}}, {"mins", {"min"}},
+      {"hour", {"h"}}, {"hours", {"h"}}, {"hr", {"h"}}, {"hrs", {"h"}},
+      {"kilogram", {"kg"}}, {"kilograms", {"kg"}}, {"kgs", {"kg"}}, {"gram", {"g"}}, {"grams", {"g"}},
+      {"slugs", {"slug"}},
+      {"lb", {"lbf", "lbm"}}, {"lbs", {"lbf", "lbm"}}, {"pound", {"lbf", "lbm"}}, {"pounds", {"lbf", "lbm"}},
+      {"lbsf", {"lbf"}}, {"lbfs", {"lbf"}}, {"lbms", {"lbm"}},
+      {"newton", {"N"}}, {"newtons", {"N"}}, {"hertz", {"Hz"}},
+      {"radian", {"rad"}}, {"radians", {"rad"}}, {"degree", {"deg"}}, {"degrees", {"deg"}}, {"degs", {"deg"}},
+      {"revs", {"rev"}}, {"revolution", {"rev"}}, {"revolutions", {"rev"}},
+      {"kgm2", {"kg*m^2"}}, {"kgm", {"kg*m"}}, {"slugft2", {"slug*ft^2"}},
+      {"nm", {"N*m"}}, {"lbfft", {"lbf*ft"}}, {"ftlbf", {"ft*lbf"}},
+      {"micro_gs", {"micro_g"}}, {"microg", {"ug"}}, {"mug", {"ug"}}, {"g0s", {"g0"}},
+  };
+  return t;
 }
 
 UnitValue lookup_unit(const std::string& name) {
   const auto& refused = refused_units();
-  if (auto it = refused.find(name); it != refused.end()) fail(it->second);
+  if (auto it = refused.find(name); it != refused.end()) throw UnknownUnit(name, it->second);
   const auto& t = unit_table();
   if (auto it = t.find(name); it != t.end()) return it->second;
-  std::string msg = "unknown unit '" + name + "'";
-  const std::string near = nearest_unit(name);
-  if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-  fail(msg);
+  throw UnknownUnit(name, "unknown unit '" + name + "'");
 }
 
 // Replace the UTF-8 micro sign and middle dot by 'u' and '*'.
@@ -230,7 +256,85 @@ void check_dimension(const Quantity& q, const Dimension& expected) {
     msg += "; a frequency is in Hz (cycles per second), not rad/s";
   if (expected.same(kAcceleration) && q.dim.same(kMass))
     msg += "; 'g' is the gram: write 'g0' for standard gravity or 'ug' for micro-g";
+  if (expected.same(kMass) && q.dim.same(kForce))
+    msg += "; 'lbf' is the pound-force: write 'lbm' for the pound-mass (or 'slug')";
+  if (expected.same(kForce) && q.dim.same(kMass))
+    msg += "; for the pound-force write 'lbf'";
   fail(msg);
+}
+
+
+// The leading number of a trimmed quantity text ("" when there is none).
+std::string number_part(const std::string& t) {
+  const char* begin = t.c_str();
+  char* end = nullptr;
+  (void)std::strtod(begin, &end);
+  return t.substr(0, static_cast<size_t>(end - begin));
+}
+
+// `expr` with every whole name `from` replaced by `to`.
+std::string replace_name(const std::string& expr, const std::string& from, const std::string& to) {
+  std::string out;
+  size_t i = 0;
+  while (i < expr.size()) {
+    const auto c = static_cast<unsigned char>(expr[i]);
+    if (std::isalpha(c) || c == '_') {
+      size_t j = i;
+      while (j < expr.size() && (std::isalnum(static_cast<unsigned char>(expr[j])) || expr[j] == '_')) ++j;
+      const std::string word = expr.substr(i, j - i);
+      out += word == from ? to : word;
+      i = j;
+    } else {
+      out += expr[i++];
+    }
+  }
+  return out;
+}
+
+// The unit expression `expr` with its unknown name `name` replaced so that it
+// has one of the `wanted` dimensions: a known spelling first, then the same
+// name in other letter case, then the nearest name (edit distance <= 2).  ""
+// when none fits.
+std::string suggest_unit(const std::string& expr, const std::string& name, const std::vector<Dimension>& wanted) {
+  auto fits = [&](const std::string& candidate) {
+    try {
+      const UnitValue u = UnitParser(replace_name(expr, name, candidate)).parse_all();
+      if (wanted.empty()) return true;
+      for (const auto& w : wanted)
+        if (w.accepts(u.dim)) return true;
+    } catch (const std::invalid_argument&) {
+    }
+    return false;
+  };
+  const auto finish = [&](const std::string& c) { return replace_name(expr, name, c); };
+  const std::string l = lower(name);
+  if (auto it = spellings().find(l); it != spellings().end())
+    for (const auto& c : it->second)
+      if (fits(c)) return finish(c);
+  for (const auto& [n, u] : unit_table())
+    if (lower(n) == l && fits(n)) return finish(n);
+  std::string best;
+  int best_d = 3;
+  for (const auto& [n, u] : unit_table()) {
+    const int d = edit_distance(name, n);
+    if (d < best_d && d < static_cast<int>(std::max(name.size(), n.size())) && fits(n)) best_d = d, best = n;
+  }
+  return best.empty() ? "" : finish(best);
+}
+
+// parse_quantity, with an unknown unit name answered by a suggestion of one of
+// the wanted dimensions.
+Quantity parse_quantity_for(const std::string& text, const std::vector<Dimension>& wanted) {
+  try {
+    return parse_quantity(text);
+  } catch (const UnknownUnit& e) {
+    const std::string t = trim(text);
+    const std::string expr = normalise(trim(t.substr(number_part(t).size())));
+    const std::string near = suggest_unit(expr, e.name, wanted);
+    std::string msg = e.what();
+    if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+    fail(msg);
+  }
 }
 
 }  // namespace
@@ -270,9 +374,18 @@ std::string dimension_name(const Dimension& d) {
   return si_unit_name(d);
 }
 
-UnitValue parse_unit(const std::string& expr) { return UnitParser(normalise(expr)).parse_all(); }
+UnitValue parse_unit(const std::string& expr) {
+  const std::string e = normalise(expr);
+  try {
+    return UnitParser(e).parse_all();
+  } catch (const UnknownUnit& u) {
+    const std::string near = suggest_unit(trim(e), u.name, {});
+    fail(std::string(u.what()) + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+  }
+}
 
 Quantity parse_quantity(const std::string& text_in) {
+  // (the unit's reason without a suggestion: parse_quantity_for adds one of the wanted dimension)
   const std::string text = trim(text_in);
   if (text.empty()) fail("empty value (expected a number, optionally with a unit)");
   const char* begin = text.c_str();
@@ -287,7 +400,7 @@ Quantity parse_quantity(const std::string& text_in) {
   Quantity q;
   q.value = v;
   if (rest.empty()) return q;
-  const UnitValue u = parse_unit(rest);
+  const UnitValue u = UnitParser(normalise(rest)).parse_all();
   q.value = v * u.factor;
   q.dim = u.dim;
   q.has_unit = true;
@@ -297,7 +410,7 @@ Quantity parse_quantity(const std::string& text_in) {
 }
 
 double to_si(const std::string& text, const Dimension& expected) {
-  const Quantity q = parse_quantity(text);
+  const Quantity q = parse_quantity_for(text, {expected});
   check_dimension(q, expected);
   return q.value;
 }
@@ -307,12 +420,92 @@ double unit_factor(const std::string& unit, const Dimension& expected) {
 }
 
 double angular_speed_to_si(const std::string& text) {
-  const Quantity q = parse_quantity(text);
+  const Quantity q = parse_quantity_for(text, {kAngularRate, kFrequency});
   if (q.has_unit && q.dim.same(kFrequency)) return 2.0 * kPi * q.value;  // rev/s
   if (q.has_unit && !q.dim.same(kAngularRate))
     fail("unit '" + q.unit + "' has dimension " + dimension_name(q.dim) +
          ", expected an angular speed: rad/s, rpm, or Hz (revolutions per second)");
   return q.value;
+}
+
+const std::vector<UnitEntry>& unit_list() {
+  static const std::vector<UnitEntry> list = [] {
+    std::vector<UnitEntry> v;
+    for (const auto& nd : named_dims()) {
+      const size_t first = v.size();
+      for (const auto& [n, u] : unit_table())
+        if (u.dim.same(nd.dim)) v.push_back({n, u, ""});
+      std::stable_sort(v.begin() + static_cast<long>(first), v.end(),
+                       [](const UnitEntry& a, const UnitEntry& b) { return a.value.factor < b.value.factor; });
+    }
+    for (auto& e : v) {
+      if (e.name == "g") e.note = "gram (not standard gravity: g0)";
+      if (e.name == "g0") e.note = "standard gravity";
+      if (e.name == "ug" || e.name == "micro_g") e.note = "micro-g, 1e-6 g0 (not the microgram)";
+      if (e.name == "milli_g") e.note = "milli-g, 1e-3 g0";
+      if (e.name == "rpm") e.note = "revolutions per minute";
+      if (e.name == "rev") e.note = "one revolution, 2 pi rad";
+      if (e.name == "Hz") e.note = "cycles per second (a rotor speed in Hz is revolutions per second)";
+      if (e.name == "slug") e.note = "lbf s^2/ft";
+      if (e.name == "lbm") e.note = "pound-mass";
+      if (e.name == "lbf") e.note = "pound-force";
+    }
+    return v;
+  }();
+  return list;
+}
+
+namespace {
+
+struct Example {
+  Dimension dim;
+  const char* first;   // the bare number is shown in this unit
+  const char* second;  // and converted to this one
+};
+
+const std::vector<Example>& examples() {
+  static const std::vector<Example> t = {
+      {kMass, "kg", "slug"},           {kLength, "m", "ft"},
+      {kTime, "s", "min"},             {kAngle, "deg", "rad"},
+      {kFrequency, "Hz", "mHz"},       {kAngularRate, "rad/s", "rpm"},
+      {kVelocity, "m/s", "ft/s"},      {kAcceleration, "m/s^2", "ug"},
+      {kAngularAcceleration, "rad/s^2", "urad/s^2"},
+      {kForce, "N", "lbf"},            {kTorque, "N*m", "lbf*ft"},
+      {kImpulse, "N*s", "lbf*s"},      {kStiffness, "N/m", "lbf/ft"},
+      {kForcePerAngle, "N/rad", "lbf/rad"},
+      {kRotStiffness, "N*m/rad", "lbf*ft/rad"},
+      {kDampingTr, "N*s/m", "lbf*s/ft"}, {kDampingCross, "N*s/rad", "lbf*s/rad"},
+      {kDampingRot, "N*m*s/rad", "lbf*ft*s/rad"},
+      {kInertia, "kg*m^2", "slug*ft^2"}, {kGravParam, "m^3/s^2", "km^3/s^2"},
+      {kPsdAccel, "(m/s^2)^2/Hz", "ug^2/Hz"},
+      {kPsdAngAccel, "(rad/s^2)^2/Hz", "(urad/s^2)^2/Hz"},
+  };
+  return t;
+}
+
+std::string short_num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+std::string two_examples(double v, const char* first, const char* second) {
+  const double si = v * parse_unit(first).factor;
+  return "e.g. '" + short_num(v) + " " + first + "' or '" + short_num(si / parse_unit(second).factor) + " " +
+         second + "'";
+}
+
+}  // namespace
+
+std::string missing_unit_reason(double v, const Dimension& d) {
+  for (const auto& e : examples())
+    if (e.dim.same(d)) return "needs a unit of " + dimension_name(d) + ", " + two_examples(v, e.first, e.second);
+  return "needs a unit of " + dimension_name(d) + ", e.g. '" + short_num(v) + " " + si_unit_name(d) + "'";
+}
+
+std::string missing_angular_speed_unit_reason(double v) {
+  return "needs a unit of angular rate or frequency, e.g. '" + short_num(v) + " Hz' or '" + short_num(60.0 * v) +
+         " rpm' (Hz counts revolutions per second)";
 }
 
 UnitSystem parse_unit_system(const std::string& name) {

@@ -13,11 +13,15 @@
 // Names: kg g slug lbm | m km cm mm um nm ft in | s ms min h | rad mrad urad deg
 // rev | N mN kN lbf | Hz mHz kHz rpm | g0 ug (= micro_g, 9.80665e-6 m/s^2, NOT
 // microgram) milli_g.  "mg" (milligram or milli-g?) and "lb" (lbf or lbm?) are
-// rejected as ambiguous.  Exact factors: ft = 0.3048 m, in = 0.0254 m,
+// rejected as ambiguous.  `arisim units` prints the whole table (unit_list()).
+// An unknown name is answered with a suggestion of the wanted dimension, which
+// knows common spellings ("metre" -> m, "lbs" -> lbf for a force, lbm for a
+// mass, "sec" -> s, "kgm2" -> kg*m^2).  Exact factors: ft = 0.3048 m, in = 0.0254 m,
 // lbf = 4.4482216152605 N, slug = lbf s^2/ft, g0 = 9.80665 m/s^2.
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace arisim::units {
 
@@ -116,6 +120,22 @@ enum class UnitSystem { si, thesis };
 UnitSystem parse_unit_system(const std::string& name);
 // SI value of one unit of dimension d in the system (thesis: slug^M ft^L s^T).
 double system_factor(UnitSystem sys, const Dimension& d);
+
+// One accepted unit name: its dimension and the SI value of one of it.
+struct UnitEntry {
+  std::string name;
+  UnitValue value;
+  std::string note;  // "" or a word on what it is ("micro-g: 9.80665e-6 m/s^2")
+};
+// Every accepted unit name, in table order.
+const std::vector<UnitEntry>& unit_list();
+
+// The reason a dimensional value given as a bare number is refused, with two
+// examples of the wanted dimension, the second the same amount as the first:
+//   missing_unit_reason(0.5, kLength) = "needs a unit of length, e.g. '0.5 m' or '1.64 ft'"
+std::string missing_unit_reason(double bare_value, const Dimension& d);
+// Same for a rotor speed (angular rate or frequency): "e.g. '30 Hz' or '1800 rpm'".
+std::string missing_angular_speed_unit_reason(double bare_value);
 
 // Levenshtein distance (for "did you mean" suggestions; the loader uses it too).
 int edit_distance(const std::string& a, const std::string& b);
