@@ -6,6 +6,7 @@
 #include "arisim/analysis/analyze.hpp"
 #include "arisim/error.hpp"
 #include "command.hpp"
+#include "quantity_option.hpp"
 
 namespace arisim::cli {
 namespace {
@@ -34,8 +35,8 @@ Registrar analyze_cmd("analyze", 30, [](CLI::App& app) -> std::function<int()> {
   app.add_option("--requirement", a->requirement,
                  "requirement curve: iss (ISS Microgravity Control Plan, default) or thesis (thesis Fig. 2)")
       ->check(CLI::IsMember({"iss", "thesis"}));
-  app.add_option("--segment", a->segment,
-                 "Welch segment length in seconds (default: min(100 s, record)); sets the lowest band reported")
+  add_quantity_option(app, "--segment", a->segment, units::kTime,
+                      "Welch segment length (default: min(100 s, record)); sets the lowest band reported")
       ->check(CLI::PositiveNumber);
   app.add_option("--overlap", a->overlap, "fraction of a segment shared with the next, [0, 1) (default 0.5)")
       ->check(CLI::Range(0.0, 0.999999));

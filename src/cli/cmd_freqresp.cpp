@@ -18,6 +18,7 @@
 #include "arisim/units/units.hpp"
 #include "arisim/version.hpp"
 #include "command.hpp"
+#include "quantity_option.hpp"
 
 namespace arisim::cli {
 
@@ -153,19 +154,23 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
   app.add_option("scenario", a->scenario, "scenario YAML file")->required();
   app.add_option("--set", a->sets, "override a scenario value: key.path=value")->take_all();
   app.add_option("--input", a->input, "input name, e.g. station.accel.x")->required();
-  app.add_option("--output", a->output, "output name, e.g. rack.accel.x")->required();
+  app.add_option("--output", a->output,
+                 "output signal name, e.g. rack.accel.x (not a file: the file option is -o/--output-file,\n"
+                 "unlike `run -o/--output FILE`)")
+      ->required();
   app.add_option("--model", a->model, "thesis (default) | full | linearized (the same as full)")
       ->check(CLI::IsMember({"thesis", "full", "linearized"}));
   app.add_option("--method", a->method, "linear (default) | sine (full nonlinear model, time domain)")
       ->check(CLI::IsMember({"linear", "sine"}));
-  app.add_option("--fmin", a->fmin, "lowest frequency [Hz] (default 1e-3)");
-  app.add_option("--fmax", a->fmax, "highest frequency [Hz] (default 10)");
+  add_quantity_option(app, "--fmin", a->fmin, units::kFrequency, "lowest frequency (default 1 mHz)");
+  add_quantity_option(app, "--fmax", a->fmax, units::kFrequency, "highest frequency (default 10 Hz)");
   app.add_option("--points", a->points, "number of log-spaced frequencies (default 200; 8 with --method sine)");
   app.add_option("--at", a->at, "rack.force point, rack axes from the CM: \"X,Y,Z UNIT\" (metres without a unit)");
   app.add_option("--units", a->units, "si (default) | thesis (ft, lbf)")->check(CLI::IsMember({"si", "thesis"}));
   app.add_option("--amplitude", a->amplitude,
-                 "sine amplitude, with or without a unit (\"1e-5 m/s^2\", \"1 ug\", \"0.01 N\"); default: automatic");
-  app.add_option("--settle", a->settle, "sine: seconds discarded before the fit (whole periods; default 0)");
+                 "sine amplitude, a quantity with a unit (\"1e-5 m/s^2\", \"1 ug\", \"0.01 N\"); a bare number is SI;\n"
+                 "default: automatic");
+  add_quantity_option(app, "--settle", a->settle, units::kTime, "sine: time discarded before the fit (whole periods; default 0)");
   app.add_option("--periods", a->periods, "sine: periods fitted (default: enough for 20 s, at least 2)");
   app.add_flag("--open-loop", a->open_loop,
                "leave the rack's ARIS out (its loop open; --method linear); the header says so");
@@ -175,7 +180,8 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
   app.add_option("--rack", a->rack, "rack name (default: the first rack)");
   app.add_option("--thesis-terms", a->thesis_terms, "thesis model: off (default, Eq. 73) | scenario")
       ->check(CLI::IsMember({"off", "scenario"}));
-  app.add_option("-o,--output-file", a->out_file, "write CSV (header with units), or HDF5 if FILE ends with .h5");
+  app.add_option("-o,--output-file", a->out_file,
+                 "write CSV (header with units), or HDF5 if FILE ends with .h5, and print a summary instead of the table");
   app.add_flag("--json", a->json,
                "print {\"frequency_hz\", \"magnitude\", \"magnitude_db\", \"phase_deg\", \"units\", \"input\", "
                "\"output\", \"model\", \"loop\", \"rack\"}");
@@ -285,6 +291,16 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
     }
     if (a->json) {
       linear::write_freqresp_json(std::cout, r, {{"model", model_name}, {"loop", loop}, {"rack", sc.racks[ri].name}});
+    } else if (!a->out_file.empty()) {  // the table is in the file: a summary here
+      size_t peak = 0;
+      for (size_t k = 1; k < r.magnitude.size(); ++k)
+        if (r.magnitude[k] > r.magnitude[peak]) peak = k;
+      std::printf("wrote %s: %zu frequencies, %.6g-%.6g Hz, %s -> %s (%s model, %s loop)\n", a->out_file.c_str(),
+                  r.frequency_hz.size(), r.frequency_hz.front(), r.frequency_hz.back(), a->input.c_str(),
+                  a->output.c_str(), model_name.c_str(), loop.c_str());
+      if (!r.magnitude.empty())
+        std::printf("peak |H| = %.6g %s (%.4f dB) at %.6g Hz\n", r.magnitude[peak], r.units.c_str(),
+                    r.magnitude_db[peak], r.frequency_hz[peak]);
     } else {
       for (const auto& h : header) std::printf("# %s\n", h.c_str());
       std::printf("%14s %16s %12s %12s\n", "frequency_hz", "magnitude", "magnitude_db", "phase_deg");

@@ -17,6 +17,7 @@
 #include "arisim/sim/simulation.hpp"
 #include "arisim/units/units.hpp"
 #include "command.hpp"
+#include "quantity_option.hpp"
 
 namespace arisim::cli {
 
@@ -148,8 +149,9 @@ Registrar rme_cmd("rme", 45, [](CLI::App& app) -> std::function<int()> {
   app.add_option("--transition", a->transition, "... its transition amplitude x0 of the translations (e.g. \"1 mm\")");
   app.add_option("--rotation-transition", a->rotation_transition, "... of the rotations (e.g. \"1 mrad\"; default: linear)");
   app.add_option("--bands", a->bands, "flight bands to compute, 15..29 (default all)")->delimiter(',');
-  app.add_option("--settle", a->settle, "sine dwell: seconds discarded before the fit, at least one period (default 20)");
-  app.add_option("--fit", a->fit, "sine dwell: seconds fitted, whole periods, at least 2 (default 40)");
+  add_quantity_option(app, "--settle", a->settle, units::kTime,
+                      "sine dwell: time discarded before the fit, at least one period (default 20 s)");
+  add_quantity_option(app, "--fit", a->fit, units::kTime, "sine dwell: time fitted, whole periods, at least 2 (default 40 s)");
   app.add_option("--axes", a->axes, "axes to compare, any of x, y, z (default xyz)");
   app.add_flag("--no-full", a->no_full, "thesis model only (no sine dwell)");
   app.add_flag("--no-amplitude-full", a->no_amplitude_full, "no sine dwell with the amplitude-dependent umbilical");

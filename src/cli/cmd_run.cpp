@@ -11,6 +11,7 @@
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/run_scenario.hpp"
 #include "command.hpp"
+#include "quantity_option.hpp"
 
 namespace arisim::cli {
 namespace {
@@ -42,10 +43,12 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
       "Run a scenario in the time domain and write an HDF5 file (/time, /BODY/..., /points/..., /elements/...).\n"
       "Without SCENARIO, runs the shipped scenarios/baseline_passive.yaml.");
   app.add_option("scenario", a->scenario, "scenario YAML file");
-  app.add_option("-o,--output", a->output, "output HDF5 file (default: SCENARIO_NAME.h5 in the current directory)");
+  app.add_option("-o,--output", a->output,
+                 "output HDF5 file (default: SCENARIO_NAME.h5 in the current directory); note: `freqresp --output`\n"
+                 "names the response's output signal, and its file option is -o/--output-file");
   app.add_option("--set", a->sets, "override a scenario value: key.path=value (e.g. racks[0].mass=30 slug)")
       ->take_all();
-  app.add_option("--duration", a->duration, "run length in seconds (overrides the scenario's duration)");
+  add_quantity_option(app, "--duration", a->duration, units::kTime, "run length (overrides the scenario's duration)");
   app.add_option("--model", a->model,
                  "model to run: full (nonlinear orbital multibody, default), thesis (the thesis's linear Eq. 73, one\n"
                  "rack) or linearized (the full model linearised about its equilibrium); with an enabled ARIS every\n"
@@ -61,8 +64,8 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
   app.add_flag("--no-progress", a->no_progress, "no progress bar on stderr");
   app.add_flag("--allow-unstable", a->allow_unstable,
                "run even when the ARIS closed loop (rigid-rack linearisation) has an unstable pole");
-  app.add_option("--checkpoint-interval", a->checkpoint_interval,
-                 "write OUTPUT.ckpt every this many simulated seconds (sets output.checkpoint_interval)");
+  add_quantity_option(app, "--checkpoint-interval", a->checkpoint_interval, units::kTime,
+                      "write OUTPUT.ckpt at this interval of simulated time (sets output.checkpoint_interval)");
   app.add_option("--resume", a->resume,
                  "continue the interrupted run in FILE from its checkpoint FILE.ckpt (the scenario and --set values "
                  "stored there are used; if given, they must be the same)");

@@ -6,6 +6,7 @@
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/run_scenario.hpp"
 #include "command.hpp"
+#include "quantity_option.hpp"
 
 namespace arisim::cli {
 namespace {
@@ -30,9 +31,9 @@ Registrar terms_cmd("terms", 40, [](CLI::App& app) -> std::function<int()> {
   app.add_option("scenario", a->scenario, "scenario YAML file")->required();
   app.add_option("-o,--output", a->output, "HDF5 file for the table (/terms/table, attribute json)");
   app.add_option("--set", a->sets, "override a scenario value: key.path=value")->take_all();
-  app.add_option("--duration", a->duration, "run length in seconds (overrides the scenario)");
-  app.add_option("--discard", a->discard,
-                 "seconds dropped from the start of every statistic (transients; default 0, stated in the output)");
+  add_quantity_option(app, "--duration", a->duration, units::kTime, "run length (overrides the scenario)");
+  add_quantity_option(app, "--discard", a->discard, units::kTime,
+                      "time dropped from the start of every statistic (transients; default 0, stated in the output)");
   app.add_option("--requirement", a->requirement, "requirement curve for the band ratios: iss | thesis")
       ->check(CLI::IsMember({"iss", "thesis"}));
   app.add_option("--jobs", a->jobs, "parallel runs (default: the machine's cores)");

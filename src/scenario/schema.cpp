@@ -2,7 +2,9 @@
 // default-constructed specs, so that the table cannot drift from scenario.hpp.
 #include "arisim/scenario/schema.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 #include <sstream>
 
 #include "arisim/aris/controller_spec.hpp"
@@ -91,9 +93,9 @@ void top_level(Table& t) {
   const Scenario d;
   t.string("name", "the file name without extension", "scenario name (HDF5 root attribute)");
   t.string("description", "", "free text");
-  yaml_only(t.choice("bare_numbers", {"si"}, "absent: every dimensional value needs its unit",
-                     "si: a dimensional value given as a bare number is taken in SI units (kg, m, s, rad, N, "
-                     "Hz, rad/s), in this file and in --set values; without it such a value is an error"));
+  yaml_only(t.choice("bare_numbers", {"none", "si"}, "none",
+                     "none: a dimensional value given as a bare number is an error (it needs its unit); si: it is "
+                     "taken in SI units (kg, m, s, rad, N, Hz, rad/s), in this file and in --set values"));
   t.number("duration", u::kTime, num(d.duration, u::kTime), "simulated time [s]");
   json_only(t.mapping("units", "the unit of each quantity key in this JSON (resolved output only)"));
   json_only(t.string("source_file", "", "path of the scenario file as given"));
@@ -508,16 +510,151 @@ std::string unit_of(const std::string& pattern) {
   return k && !k->dims.empty() ? unit_text(k->dims.front()) : "";
 }
 
+namespace {
+
+std::string join_units(const std::vector<std::string>& v) {
+  std::string o;
+  for (const auto& x : v) o += (o.empty() ? "" : ", ") + x;
+  return o;
+}
+
+// "mass: kg, slug, g, lbm" -- the dimension and units it accepts.
+std::string accepted_units(const u::Dimension& d) {
+  if (d.same(u::kDimensionless)) return "1 (a plain number)";
+  const auto ex = u::example_units(d);
+  std::vector<std::string> names = {ex.first};
+  if (ex.second != ex.first) names.push_back(ex.second);
+  for (const auto& n : u::unit_names_of(d))
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  std::string o = u::dimension_name(d) + ": " + join_units(names);
+  if (d.angle_optional) o += " (also without /rad)";
+  return o;
+}
+
+std::string units_cell(const Key& k) {
+  if (k.type == Type::Enum) {
+    std::string o;
+    for (const auto& c : k.choices) o += (o.empty() ? "" : " | ") + c;
+    return o;
+  }
+  if (k.path == "disturbers[].speed") return "angular rate or frequency: rpm, rad/s, Hz (revolutions per second)";
+  std::string o;
+  for (const auto& d : k.dims) o += (o.empty() ? "" : k.type == Type::Matrix6 ? "; " : " or ") + accepted_units(d);
+  return o;
+}
+
+std::string note_of(const Key& k) {
+  std::string note;
+  if (!k.in_yaml) note = " *(output)*";
+  if (!k.in_json) note = " *(input only)*";
+  if (!k.excludes.empty()) {
+    note += " Excludes";
+    for (const auto& e : k.excludes) note += " `" + e + "`";
+    note += ".";
+  }
+  return note;
+}
+
+bool listed(const Key& k) { return k.path.rfind("racks[].aris.", 0) != 0; }  // a rack's ARIS: the keys of aris
+
+const char* kValueForms = R"(
+A dimensional value always carries its unit: `mass: 54.916 slug`, `rate: 100 Hz`,
+`position: [0 m, 3 m, 1.5 m]`.  Forms: a scalar `"86.4 lbf/ft"` or
+`{value: 86.4, unit: lbf/ft}`; a vector `[a U, b U, c U]` or `{value: [a, b, c], unit: U}`;
+a 3x3 matrix `[[..], [..], [..]]` of quantities, `{value: [[..], ..], unit: U}` or
+`{diagonal: [a, b, c], unit: U}`; a 6x6 matrix `{value: 6x6, units: thesis}` (slug, ft,
+lbf, s, rad per block) or `units: si`.  Zero needs no unit.  A bare number where a unit
+is needed is an error (`racks[0].mass: needs a unit of mass, e.g. '30 kg' or '2.05565 slug'`),
+in the file and in `--set` values, unless the file's top level says `bare_numbers: si`:
+then bare numbers are SI (kg, m, s, rad, N, Hz, rad/s), in the file and in `--set`.
+`arisim units` lists every unit name with its dimension and SI factor; units combine with
+`*`, `/`, spaces and integer powers (`lbf*ft/rad`, `(m/s^2)^2/Hz`, `kg m^2`).
+)";
+
+const char* kCsvSection = R"(
+## The CSV input (`disturbances.station.csv`)
+
+A measured station acceleration history, applied at the station like the sines.  The
+file has a header line of column names, then one sample per line, fields separated by
+`,`; blank lines and lines starting with `#` are skipped.  `time_column` (default
+`time`) holds the time in seconds, strictly increasing, at least two samples;
+`columns` names the x, y and z acceleration columns (station axes); `unit`, required,
+is the unit of those columns (an acceleration: `ug`, `milli_g`, `g0`, `m/s^2`).
+Between samples the acceleration is interpolated linearly; before the first sample it
+is zero, after the last it keeps the last sample's value.  Errors name the CSV file and
+its line.
+
+```yaml
+disturbances:
+  station:
+    csv:
+      file: station_accel.csv     # relative to the scenario file's folder
+      time_column: time
+      columns: [ax, ay, az]
+      unit: ug
+```
+
+```
+time,ax,ay,az
+# seconds, then micro-g
+0.0,0.10,0.00,-0.02
+0.1,0.12,0.01,-0.02
+0.2,0.09,0.00,-0.01
+```
+)";
+
+const char* kSweepSection = R"(
+## Sweep files (`arisim sweep SWEEP.yaml`)
+
+A sweep file names a base scenario and the cases made from it (docs/studies.md).  Every
+case is the base scenario loaded with `--set`-style overrides `key.path=value`, so the
+values follow the rules above: a dimensional value needs its unit, unless the sweep file
+says `bare_numbers: si` (then its bare values are SI; the base scenario's own rule is
+unchanged).
+
+| key | type | description |
+|---|---|---|
+| `base` | string | required: the scenario every case starts from, relative to the sweep file |
+| `bare_numbers` | enum | `si`: bare numbers in this file's values are SI |
+| `duration` | number (time) | run length of every case |
+| `overrides` | list | `key.path=value` strings (or `{key.path: value}`) applied to every case |
+| `study.grid` | mapping | `{key.path: [v1, v2, ...], ...}`: every combination, the first key slowest |
+| `study.random` | mapping | `{samples: N, seed: S, parameters: {key.path: {distribution: uniform \| normal \| log_uniform, min, max \| mean, std, unit}}}`; `unit` is required for a dimensional key |
+| `study.cases` | list | `[{name: N, set: ["key.path=value", ...]}, ...]` |
+| `outputs.signals` | string list | `rack`, `station` or `points/NAME` (default: every rack and rack point) |
+| `outputs.requirement` | enum | `iss` (default) or `thesis` |
+| `outputs.discard` | number (time) | dropped from the start of every statistic |
+| `outputs.time_histories` | bool | keep each case's HDF5 run file |
+| `outputs.terms` | string list | term ratios to compute per case |
+
+```yaml
+base: baseline_aris.yaml
+duration: 30 s
+overrides:
+  - output.rate=50 Hz
+study:
+  grid:
+    disturbers[0].speed: [0.5 Hz, 1 Hz, 2 Hz]
+    aris.enabled: [true, false]
+outputs:
+  discard: 10 s
+```
+)";
+
+}  // namespace
+
 std::string schema_reference_markdown() {
   std::ostringstream o;
   o << "# Scenario key reference\n\n"
        "Every key a scenario file may hold, generated from the schema table "
-       "(`include/arisim/scenario/schema.hpp`). `racks[].mass` is the key `mass` of each entry of the "
-       "list `racks`. A quantity may carry any unit of its dimension (\"86.4 lbf/ft\"); a bare number is SI. "
-       "Keys marked *output* appear only in the resolved JSON (`arisim validate --json`).\n";
+       "(`include/arisim/scenario/schema.hpp`; `arisim keys [PREFIX]` prints the same). `racks[].mass` is the key "
+       "`mass` of each entry of the list `racks`. Keys marked *output* appear only in the resolved JSON "
+       "(`arisim validate --json`); `arisim template passive|aris|disturber` prints a commented scenario to start "
+       "from.\n"
+    << kValueForms;
   std::string section = "-";
   for (const Key& k : keys()) {
-    if (k.path.rfind("racks[].aris.", 0) == 0) continue;  // the keys of aris, listed there
+    if (!listed(k)) continue;
     const std::string top = k.path.substr(0, k.path.find_first_of(".["));
     const Key* tk = find(top);
     const bool has_children = !yaml_children(top).empty() || !yaml_children(top + "[]").empty() ||
@@ -526,26 +663,31 @@ std::string schema_reference_markdown() {
     if (sec != section) {
       section = sec;
       o << "\n## " << (sec.empty() ? "Top level" : "`" + sec + "`") << "\n\n"
-        << "| key | type | unit or values | default | description |\n|---|---|---|---|---|\n";
+        << "| key | type | dimension and units, or values | default | description |\n|---|---|---|---|---|\n";
     }
-    std::string unit;
-    if (k.type == Type::Enum) {
-      for (const auto& c : k.choices) unit += (unit.empty() ? "" : " | ") + c;
-    } else {
-      for (const auto& d : k.dims) unit += (unit.empty() ? "" : k.type == Type::Matrix6 ? "; " : " or ") + unit_text(d);
-    }
-    std::string def = k.required ? "required" : k.default_text;
-    std::string note;
-    if (!k.in_yaml) note = " *(output)*";
-    if (!k.in_json) note = " *(input only)*";
-    if (!k.excludes.empty()) {
-      note += " Excludes";
-      for (const auto& e : k.excludes) note += " `" + e + "`";
-      note += ".";
-    }
-    o << "| `" << k.path << "` | " << type_name(k.type) << " | " << cell(unit) << " | " << cell(def) << " | "
-      << cell(k.description) << note << " |\n";
+    const std::string def = k.required ? "required" : k.default_text;
+    o << "| `" << k.path << "` | " << type_name(k.type) << " | " << cell(units_cell(k)) << " | " << cell(def)
+      << " | " << cell(k.description) << note_of(k) << " |\n";
   }
+  o << kCsvSection << kSweepSection;
+  return o.str();
+}
+
+std::string schema_reference_text(const std::string& prefix) {
+  std::ostringstream o;
+  int n = 0;
+  for (const Key& k : keys()) {
+    if (!listed(k) || k.path.rfind(prefix, 0) != 0) continue;
+    ++n;
+    o << k.path << "  (" << type_name(k.type);
+    const std::string uc = units_cell(k);
+    if (!uc.empty() && uc != "1 (a plain number)") o << "; " << (k.type == Type::Enum ? "one of " : "") << uc;
+    o << ")";
+    if (k.required) o << "  required";
+    else if (!k.default_text.empty()) o << "  default " << k.default_text;
+    o << "\n    " << k.description << note_of(k) << "\n";
+  }
+  if (n == 0) throw std::invalid_argument("no key starts with '" + prefix + "' (try `arisim keys` for all)");
   return o.str();
 }
 

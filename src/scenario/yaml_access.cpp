@@ -353,10 +353,8 @@ bool read_bare_numbers(const Ctx& root) {
   if (!v.IsDefined()) return false;
   const int line = v.Mark().line >= 0 ? v.Mark().line + 1 : 0;
   const Ctx c(v, "bare_numbers", &root.source(), line);
-  if (!v.IsScalar() || v.Scalar() != "si")
-    c.fail("the only value is 'si' (bare numbers of dimensional keys are then SI: kg, m, s, rad, N, Hz); "
-           "without the key every dimensional value needs its unit");
-  return true;
+  if (v.IsNull()) c.fail("key 'bare_numbers' has no value");
+  return read_choice(c, {"none", "si"}) == "si";
 }
 
 std::vector<double> read_list(const Ctx& c, const units::Dimension& d) {

@@ -183,6 +183,7 @@ std::string case_name(size_t i) {
 void read_grid(const Ctx& c, SweepSpec& sp) {
   if (!c.node().IsMap() || c.node().size() == 0) c.fail("expected a mapping {key.path: [values], ...}");
   std::vector<std::vector<YAML::Node>> axes;
+  std::vector<Ctx> axis_at;  // each key's value, for messages
   for (auto it = c.node().begin(); it != c.node().end(); ++it) {
     const std::string key = it->first.Scalar();
     const Ctx v = c.child(it->second, key, Ctx(it->first, "", &c.source()).line());
@@ -195,6 +196,7 @@ void read_grid(const Ctx& c, SweepSpec& sp) {
       if (k == key) v.fail("key given twice");
     add_param(sp, v, key, width_of(vals[0]));
     axes.push_back(vals);
+    axis_at.push_back(v);
   }
   size_t n = 1;
   for (const auto& a : axes) n *= a.size();
@@ -209,7 +211,7 @@ void read_grid(const Ctx& c, SweepSpec& sp) {
       rest /= axes[k].size();
     }
     for (size_t k = 0; k < axes.size(); ++k) {
-      const std::string v = unit_checked_value(c, sp.param_keys[k], axes[k][idx[k]]);
+      const std::string v = unit_checked_value(axis_at[k], sp.param_keys[k], axes[k][idx[k]]);
       sc.values.push_back(v);
       sc.overrides.push_back(sp.param_keys[k] + "=" + v);
     }

@@ -497,6 +497,19 @@ std::string two_examples(double v, const char* first, const char* second) {
 
 }  // namespace
 
+std::vector<std::string> unit_names_of(const Dimension& d) {
+  std::vector<std::string> out;
+  for (const auto& e : unit_list())
+    if (e.value.dim.same(d)) out.push_back(e.name);
+  return out;
+}
+
+std::pair<std::string, std::string> example_units(const Dimension& d) {
+  for (const auto& e : examples())
+    if (e.dim.same(d)) return {e.first, e.second};
+  return {si_unit_name(d), si_unit_name(d)};
+}
+
 std::string missing_unit_reason(double v, const Dimension& d) {
   for (const auto& e : examples())
     if (e.dim.same(d)) return "needs a unit of " + dimension_name(d) + ", " + two_examples(v, e.first, e.second);

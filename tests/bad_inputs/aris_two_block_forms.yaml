@@ -36,4 +36,4 @@ aris:
   enabled: true
   rack: rack
   controller:
-    pos_filter: {num: [1], den: [1, 1], poles: [-1], gain: 1}
+    pos_filter: {num: [1], den: [1, 1], poles: [-1 rad/s], gain: 1}

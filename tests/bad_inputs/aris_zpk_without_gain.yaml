@@ -37,5 +37,5 @@ aris:
   rack: rack
   controller:
     accel_comp:
-      zeros: [-0.1]
-      poles: [-0.04, -0.5]
+      zeros: [-0.1 rad/s]
+      poles: [-0.04 rad/s, -0.5 rad/s]

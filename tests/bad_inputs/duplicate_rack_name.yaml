@@ -24,7 +24,7 @@ racks:
     position: [0 m, 3 m, 1.5 m]
   - name: rack
     mass: 1 kg
-    inertia: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+    inertia: {diagonal: [1, 1, 1], unit: kg*m^2}
 umbilicals:
   - name: umbilical
     rack: rack

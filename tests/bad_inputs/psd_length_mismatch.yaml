@@ -36,4 +36,4 @@ disturbances:
   station:
     random:
       - psd_frequency: [0.01 Hz, 1 Hz]
-        psd_value: [1e-12]
+        psd_value: {value: [1e-12], unit: (m/s^2)^2/Hz}

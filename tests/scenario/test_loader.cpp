@@ -78,8 +78,8 @@ TEST(Loader, ValueForms) {
       "        - [0, 0, 0, 9, 0, 0]\n"
       "        - [2, 0, 0, 0, 9, 0]\n"
       "        - [0, 0, 0, 0, 0, 9]\n"
-      "    damping: [[1, 0, 0, 0, 0, 0], [0, 1, 0, 0, 0, 0], [0, 0, 1, 0, 0, 0],"
-      " [0, 0, 0, 1, 0, 0], [0, 0, 0, 0, 1, 0], [0, 0, 0, 0, 0, 1 N*m*s/rad]]\n"),
+      "    damping: [[1 N*s/m, 0, 0, 0, 0, 0], [0, 1 N*s/m, 0, 0, 0, 0], [0, 0, 1 N*s/m, 0, 0, 0],"
+      " [0, 0, 0, 1 N*m*s/rad, 0, 0], [0, 0, 0, 0, 1 N*m*s/rad, 0], [0, 0, 0, 0, 0, 1 N*m*s/rad]]\n"),
       "test.yaml");
   EXPECT_NEAR(s.racks[0].attitude(2), 3 * kPi / 180, 1e-15);
   EXPECT_NEAR(s.racks[0].initial_velocity(0), 1e-3, 1e-18);
@@ -146,7 +146,7 @@ TEST(Loader, Disturbances) {
       "      - {axis: [0, 2, 0], amplitude: 0.1 ug, frequency: 0.1 Hz}\n"
       "      - {kind: rotation, amplitude: 1e-6 rad/s^2, frequency: 2 Hz, phase: 90 deg}\n"
       "    random:\n"
-      "      - psd_frequency: [0.01, 1, 10]\n"
+      "      - psd_frequency: [0.01 Hz, 1 Hz, 10 Hz]\n"
       "        psd_value: {value: [1, 2, 0], unit: ug^2/Hz}\n"
       "        f_max: 5 Hz\n"
       "        seed: 7\n"
@@ -246,32 +246,32 @@ TEST(LoaderErrors, NanInfHuge) {
 TEST(LoaderErrors, InertiaChecks) {
   auto inertia = [](const std::string& m) {
     std::string text = kMinimal;
-    const size_t at = text.find("[[250");
+    const size_t at = text.find("[[250 kg*m^2");
     text.replace(at, text.find('\n', at) - at, m);
     return load_error(text);
   };
-  expect_error(inertia("[[250, 1, 0], [0, 260, 0], [0, 0, 110]]"), 8, "racks[0].inertia", "not symmetric");
-  expect_error(inertia("[[250, 0, 0], [0, -260, 0], [0, 0, 110]]"), 8, "racks[0].inertia", "not positive definite");
-  expect_error(inertia("[[100, 0, 0], [0, 100, 0], [0, 0, 250]]"), 8, "racks[0].inertia", "triangle inequality");
-  expect_error(inertia("[[1, 0], [0, 1]]"), 8, "racks[0].inertia", "3x3 matrix");
+  expect_error(inertia("{value: [[250, 1, 0], [0, 260, 0], [0, 0, 110]], unit: kg*m^2}"), 8, "racks[0].inertia", "not symmetric");
+  expect_error(inertia("{value: [[250, 0, 0], [0, -260, 0], [0, 0, 110]], unit: kg*m^2}"), 8, "racks[0].inertia", "not positive definite");
+  expect_error(inertia("{value: [[100, 0, 0], [0, 100, 0], [0, 0, 250]], unit: kg*m^2}"), 8, "racks[0].inertia", "triangle inequality");
+  expect_error(inertia("[[1 kg*m^2, 0], [0, 1 kg*m^2]]"), 8, "racks[0].inertia", "3x3 matrix");
 }
 
 TEST(LoaderErrors, StiffnessChecks) {
-  const std::string head = "umbilicals:\n  - stiffness:\n";
+  const std::string head = "umbilicals:\n  - stiffness:\n      units: si\n      value:\n";
   std::string rows;
-  for (int i = 0; i < 6; ++i) rows += "      - [" + std::string(i == 0 ? "1, 0, 0, 0, 0, 3" : "0, 0, 0, 0, 0, 0") + "]\n";
+  for (int i = 0; i < 6; ++i) rows += "        - [" + std::string(i == 0 ? "1, 0, 0, 0, 0, 3" : "0, 0, 0, 0, 0, 0") + "]\n";
   expect_error(load_error(with(head + rows)), 10, "umbilicals[0].stiffness", "not symmetric");
   std::string neg;
   for (int i = 0; i < 6; ++i) {
     std::string r = "0, 0, 0, 0, 0, 0";
     r[3 * i] = i == 2 ? '-' : '1';
     if (i == 2) r.insert(3 * i + 1, "1");
-    neg += "      - [" + r + "]\n";
+    neg += "        - [" + r + "]\n";
   }
   expect_error(load_error(with(head + neg)), 10, "umbilicals[0].stiffness", "not positive semi-definite");
-  expect_error(load_error(with("umbilicals: [{k_translation: [1, 1, 1]}]\n")), 9, "umbilicals[0].k_rotation",
+  expect_error(load_error(with("umbilicals: [{k_translation: [1 N/m, 1 N/m, 1 N/m]}]\n")), 9, "umbilicals[0].k_rotation",
                "missing required key");
-  expect_error(load_error(with("umbilicals: [{k_translation: [1, 1, 1], k_rotation: [1, 1, 1], damping_ratio: 0.1,"
+  expect_error(load_error(with("umbilicals: [{k_translation: [1 N/m, 1 N/m, 1 N/m], k_rotation: [1 N*m/rad, 1 N*m/rad, 1 N*m/rad], damping_ratio: 0.1,"
                                " damping: [[1]]}]\n")),
                9, "umbilicals[0].damping_ratio", "not both");
 }
@@ -288,7 +288,7 @@ TEST(LoaderErrors, OrbitChecks) {
 }
 
 TEST(LoaderErrors, CrossReferences) {
-  expect_error(load_error(with("umbilicals:\n  - rack: rak\n    k_translation: [1, 1, 1]\n    k_rotation: [1, 1, 1]\n")),
+  expect_error(load_error(with("umbilicals:\n  - rack: rak\n    k_translation: [1 N/m, 1 N/m, 1 N/m]\n    k_rotation: [1 N*m/rad, 1 N*m/rad, 1 N*m/rad]\n")),
                10, "umbilicals[0].rack", "no rack named 'rak'");
   expect_error(load_error(with("disturbers:\n  - body: shelf\n    imbalance_mass: 1 g\n    eccentricity: 1 mm\n"
                                "    speed: 10 Hz\n")),
@@ -301,11 +301,11 @@ TEST(LoaderErrors, ZeroAxisAndPsd) {
   expect_error(load_error(with("disturbers: [{axis: [0, 0, 0], imbalance_mass: 1 g, eccentricity: 1 mm,"
                                " speed: 1 Hz}]\n")),
                9, "disturbers[0].axis", "must not be zero");
-  const std::string rnd = "disturbances:\n  station:\n    random:\n      - psd_frequency: [1, 2, 2]\n"
-                          "        psd_value: [1, 1, 1]\n";
+  const std::string rnd = "disturbances:\n  station:\n    random:\n      - psd_frequency: [1 Hz, 2 Hz, 2 Hz]\n"
+                          "        psd_value: {value: [1, 1, 1], unit: ug^2/Hz}\n";
   expect_error(load_error(with(rnd)), 12, "disturbances.station.random[0].psd_frequency", "increase strictly");
-  const std::string neg = "disturbances:\n  station:\n    random:\n      - psd_frequency: [1, 2, 3]\n"
-                          "        psd_value: [1, -1, 1]\n";
+  const std::string neg = "disturbances:\n  station:\n    random:\n      - psd_frequency: [1 Hz, 2 Hz, 3 Hz]\n"
+                          "        psd_value: {value: [1, -1, 1], unit: ug^2/Hz}\n";
   expect_error(load_error(with(neg)), 13, "disturbances.station.random[0].psd_value", "negative");
 }
 
@@ -321,7 +321,7 @@ TEST(LoaderErrors, Disturber) {
 TEST(Overrides, SetValues) {
   const Scenario s = load_scenario_text(kMinimal, "test.yaml",
                                         {"racks[0].mass=30 slug", "terms.coriolis=false", "duration=50 s",
-                                         "orbit.altitude=420 km", "racks[0].position=[1, 2, 3]"});
+                                         "orbit.altitude=420 km", "racks[0].position=[1 m, 2 m, 3 m]"});
   EXPECT_NEAR(s.racks[0].mass, 30 * kSlug, 1e-12);
   EXPECT_FALSE(s.terms.coriolis);
   EXPECT_TRUE(s.terms.centripetal);
@@ -334,7 +334,7 @@ TEST(Overrides, SetValues) {
 
 TEST(Overrides, ExclusiveSiblingReplaced) {
   const Scenario s = load_scenario_text(
-      "orbit: {semi_major_axis: 7000 km}\nracks: [{mass: 1, inertia: [[1,0,0],[0,1,0],[0,0,1]]}]\n", "t.yaml",
+      "orbit: {semi_major_axis: 7000 km}\nracks: [{mass: 1 kg, inertia: {diagonal: [1, 1, 1], unit: kg*m^2}}]\n", "t.yaml",
       {"orbit.altitude=400 km"});
   EXPECT_DOUBLE_EQ(s.orbit.semi_major_axis, kEarthRadius + 400e3);
 }

@@ -14,9 +14,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include "arisim/scenario/scenario_json.hpp"
+#include "arisim/scenario/templates.hpp"
 #include "arisim/scenario/schema.hpp"
 #include "test_support.hpp"
 
@@ -32,7 +35,7 @@ namespace {
 const char* kFull = R"(name: full
 description: every block
 duration: 10 s
-orbit: {altitude: 400 km, eccentricity: 0.001, true_anomaly: 0.1, mu: 3.986004418e14, earth_radius: 6378137 m}
+orbit: {altitude: 400 km, eccentricity: 0.001, true_anomaly: 0.1 rad, mu: 3.986004418e14 m^3/s^2, earth_radius: 6378137 m}
 terms: {tidal_gravity: true, centripetal: true, coriolis: false, tangential: true, gravity_gradient_torque: true,
         gravity_gradient_force: true, rotational_coupling: true, external_forces: true}
 integrator: {method: dopri5, accuracy: 1e-8, length_scale: 1 mm, angle_scale: 1 mrad, time_scale: 1 s, max_step: 0.1 s}
@@ -42,42 +45,42 @@ station:
   mass: 4e5 kg
   inertia: {diagonal: [1.02e8, 0.91e8, 1.64e8], unit: kg*m^2}
   attitude: [1 deg, 2 deg, 3 deg]
-  attitude_control: {kp: [1e6, 1e6, 1e6], kd: [1e8, 1e8, 1e8]}
-  external_force: [0.1, 0, 0]
+  attitude_control: {kp: {value: [1e6, 1e6, 1e6], unit: N*m/rad}, kd: {value: [1e8, 1e8, 1e8], unit: N*m*s/rad}}
+  external_force: [0.1 N, 0, 0]
 racks:
   - name: rack
     mass: 800 kg
-    inertia: [[250, 0, 0], [0, 260, 0], [0, 0, 110]]
-    position: [0, 3, 1.5]
-    attitude: [0, 0, 0.01]
+    inertia: {value: [[250, 0, 0], [0, 260, 0], [0, 0, 110]], unit: kg*m^2}
+    position: [0, 3 m, 1.5 m]
+    attitude: [0, 0, 0.01 rad]
     external_force: [0, 0, 0]
     initial_offset: [1 mm, 0, 0]
     initial_rotation: [0, 1 mrad, 0]
-    initial_velocity: [0, 0, 1e-4]
-    initial_angular_velocity: [1e-5, 0, 0]
+    initial_velocity: [0, 0, 1e-4 m/s]
+    initial_angular_velocity: [1e-5 rad/s, 0, 0]
 umbilicals:
   - name: umb
     rack: rack
-    point: [0, 0, -0.5]
+    point: [0, 0, -0.5 m]
     stiffness: {value: [[1000,0,0,0,0,0],[0,1000,0,0,0,0],[0,0,1000,0,0,0],[0,0,0,500,0,0],[0,0,0,0,500,0],[0,0,0,0,0,500]], units: si}
     damping_ratio: 0.02
     preload: station
     amplitude_dependence: {small_motion_factor: 2, transition: 1 mm, rotation_transition: 1 mrad}
 disturbers:
-  - {name: fan, body: rack, position: [0.1, 0, 0], axis: [0, 0, 1], speed: 600 rpm, imbalance_mass: 0.01 kg,
-     eccentricity: 0.5 mm, rotor_mass: 2 kg, rotor_radius: 0.1 m, axial_inertia: 0.01, transverse_inertia: 0.005,
-     phase: 0.1, model: force}
+  - {name: fan, body: rack, position: [0.1 m, 0, 0], axis: [0, 0, 1], speed: 600 rpm, imbalance_mass: 0.01 kg,
+     eccentricity: 0.5 mm, rotor_mass: 2 kg, rotor_radius: 0.1 m, axial_inertia: 0.01 kg*m^2, transverse_inertia: 0.005 kg*m^2,
+     phase: 0.1 rad, model: force}
 disturbances:
   station:
-    sines: [{kind: translation, axis: [1, 0, 0], amplitude: 1 ug, frequency: 0.1 Hz, phase: 0.2}]
-    random: [{kind: rotation, axis: [0, 1, 0], psd_frequency: [0.1, 1], psd_value: [1e-12, 1e-12], f_min: 0.1, f_max: 1,
+    sines: [{kind: translation, axis: [1, 0, 0], amplitude: 1 ug, frequency: 0.1 Hz, phase: 0.2 rad}]
+    random: [{kind: rotation, axis: [0, 1, 0], psd_frequency: [0.1 Hz, 1 Hz], psd_value: {value: [1e-12, 1e-12], unit: (rad/s^2)^2/Hz}, f_min: 0.1 Hz, f_max: 1 Hz,
               components: 10, seed: 3}]
     csv: {file: accel.csv, time_column: time, columns: [ax, ay, az], unit: ug}
   forces:
-    - {name: push, body: rack, point: [0, 0, 0.1], direction: [0, 1, 0], shape: sine, amplitude: 0.1 N,
-       frequency: 1 Hz, phase: 0.3, start: 0, duration: 1 ms}
+    - {name: push, body: rack, point: [0, 0, 0.1 m], direction: [0, 1, 0], shape: sine, amplitude: 0.1 N,
+       frequency: 1 Hz, phase: 0.3 rad, start: 0 s, duration: 1 ms}
 points:
-  - {name: experiment, body: rack, position: [0.5, 0.5, 1]}
+  - {name: experiment, body: rack, position: [0.5 m, 0.5 m, 1 m]}
 aris:
   enabled: true
   rack: rack
@@ -87,11 +90,11 @@ aris:
   passive_stiffness: true
   controller:
     elliptic: {num: [3840], den: [1, 113.1, 3840]}
-    accel_filter: {zeros: [], poles: [[-177.5, 177.5]], gain: 63167}
-    accel_comp: {zeros: [-0.1, -0.4], poles: [-0.04, -0.04, -0.628], gain: 20}
+    accel_filter: {zeros: [], poles: [[-177.5 rad/s, 177.5 rad/s]], gain: 63167}
+    accel_comp: {zeros: [-0.1 rad/s, -0.4 rad/s], poles: [-0.04 rad/s, -0.04 rad/s, -0.628 rad/s], gain: 20}
     lag: {num: [1], den: [1]}
     pos_analog: {elliptic: {order: 2, passband: 100 Hz, ripple: 0.5 dB, stopband: 40 dB}}
-    pos_filter: {zeros: [], poles: [-0.0628, -0.0628], gain: 0.00394}
+    pos_filter: {zeros: [], poles: [-0.0628 rad/s, -0.0628 rad/s], gain: 0.00394}
     actuator: {num: [1], den: [1]}
     pid: {p: 0.038, i: 0.018, d: 6, derivative_pole: 62.8 rad/s}
     pk: {mass: diagonal, zero: [[3, 4]]}
@@ -125,7 +128,7 @@ std::string full_path(bool own_aris = false) {
       i = e + 1;
     }
     std::string text = full.substr(0, a);
-    const std::string anchor = "    initial_angular_velocity: [1e-5, 0, 0]\n";
+    const std::string anchor = "    initial_angular_velocity: [1e-5 rad/s, 0, 0]\n";
     text.insert(text.find(anchor) + anchor.size(), "    aris:\n" + own);
     std::ofstream(d / "own_aris.yaml") << text;
     return d;
@@ -372,8 +375,108 @@ TEST(Schema, ReferenceNamesEveryKey) {
     if (p.rfind("racks[].aris.", 0) == 0) p = p.substr(8);  // a rack's own ARIS: the keys of aris
     EXPECT_TRUE(contains(md, "| `" + p + "` |")) << k.path;
   }
-  EXPECT_TRUE(contains(md, "| `racks[].mass` | number | kg | required | rack mass [kg] |")) << md;
+  EXPECT_TRUE(contains(md, "| `racks[].mass` | number | mass: kg, slug, g, lbm | required | rack mass [kg] |")) << md;
   EXPECT_TRUE(contains(md, "| `integrator.method` | enum | dopri5 \\| rkm \\| cpodes")) << md;
-  EXPECT_TRUE(contains(md, "| `umbilicals[].stiffness` | matrix6 | N/m; N/rad; N; N m/rad | required |")) << md;
+  EXPECT_TRUE(contains(md, "| `umbilicals[].stiffness` | matrix6 | stiffness (force/length): N/m, lbf/ft;")) << md;
+  EXPECT_TRUE(contains(md, "| `bare_numbers` | enum | none \\| si | none |")) << md;
   EXPECT_TRUE(contains(md, "\n## `aris`\n")) << md;
+  EXPECT_TRUE(contains(md, "## The CSV input")) << md;
+  EXPECT_TRUE(contains(md, "## Sweep files")) << md;
+}
+
+namespace {
+
+// The key rows of docs/scenario-reference.md's scenario tables: pattern -> output only.
+std::map<std::string, bool> reference_rows(const std::string& md) {
+  std::map<std::string, bool> rows;
+  std::istringstream in(md.substr(0, md.find("\n## The CSV input")));
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("| `", 0) != 0) continue;
+    const size_t e = line.find("` |", 3);
+    rows[line.substr(3, e - 3)] = contains(line, "*(output)*");
+  }
+  return rows;
+}
+
+std::string reference_file() {
+  std::ifstream in(std::string(ARISIM_SOURCE_DIR) + "/docs/scenario-reference.md");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Every key path of a file the loader accepted (descending into the blocks and
+// lists of the table), as a reference pattern (a rack's ARIS: the aris keys).
+void collect_keys(const YAML::Node& n, const std::string& pattern, std::set<std::string>& out) {
+  if (!n.IsMap()) return;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string p = (pattern.empty() ? "" : pattern + ".") + it->first.Scalar();
+    out.insert(p.rfind("racks[].aris.", 0) == 0 ? p.substr(8) : p);
+    const schema::Key* k = schema::find(p);
+    if (k && k->type == schema::Type::Mapping) collect_keys(it->second, p, out);
+    if (k && k->type == schema::Type::List && it->second.IsSequence())
+      for (const auto& e : it->second) collect_keys(e, p + "[]", out);
+  }
+}
+
+}  // namespace
+
+// docs/scenario-reference.md is the generated reference, character for character.
+TEST(Reference, CheckedInFileIsTheGeneratedText) {
+  const std::string file = reference_file();
+  ASSERT_FALSE(file.empty()) << "docs/scenario-reference.md is missing";
+  EXPECT_TRUE(file == schema::schema_reference_markdown())
+      << "docs/scenario-reference.md differs from the generated reference: regenerate it with\n"
+         "  build/arisim keys --markdown > docs/scenario-reference.md";
+}
+
+// Reference -> loader: every input key of the reference is read by the loader
+// (setting it is never answered with "unknown key").
+TEST(Reference, LoaderAcceptsEveryKeyOfTheReference) {
+  const auto rows = reference_rows(reference_file());
+  ASSERT_GT(rows.size(), 150u);
+  int n = 0;
+  for (const auto& [pattern, output_only] : rows) {
+    for (const bool own : {false, true}) {
+      const std::string p = own ? (pattern.rfind("aris.", 0) == 0 && pattern != "aris.rack" ? "racks[]." + pattern : "")
+                                : pattern;
+      if (p.empty()) continue;
+      const std::string at = concrete(p);
+      try {
+        load_scenario(full_path(own), {at + "={schema_probe: [1, 2]}"});
+      } catch (const InputError& e) {
+        const bool unknown = contains(e.reason, "unknown key '" + leaf(at) + "'") && e.key == at;
+        EXPECT_EQ(unknown, output_only) << at << (output_only ? ": an output-only key is accepted as input"
+                                                              : ": the reference lists a key the loader lacks")
+                                        << "\n" << e.what();
+      }
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 200);
+}
+
+// Loader -> reference: every key of every file the loader accepts here (the
+// fixture using every block, its rack's-own-ARIS form, the shipped scenarios
+// and the templates) is in the reference.
+TEST(Reference, ReferenceHasEveryKeyTheLoaderAccepts) {
+  const auto rows = reference_rows(reference_file());
+  std::vector<std::string> files = {full_path(false), full_path(true)};
+  for (const auto& e : fs::directory_iterator(std::string(ARISIM_SOURCE_DIR) + "/scenarios"))
+    if (e.path().extension() == ".yaml" && e.path().filename().string().rfind("study_", 0) != 0)
+      files.push_back(e.path().string());
+  std::vector<std::string> texts;
+  for (const auto& f : files) {
+    (void)load_scenario(f);  // the loader accepts it
+    texts.push_back(YAML::Dump(YAML::LoadFile(f)));
+  }
+  for (const auto& name : scenario_template_names()) {
+    (void)load_scenario_text(scenario_template(name), name + ".yaml");
+    texts.push_back(scenario_template(name));
+  }
+  std::set<std::string> used;
+  for (const auto& t : texts) collect_keys(YAML::Load(t), "", used);
+  for (const auto& k : used) EXPECT_TRUE(rows.count(k)) << "the loader accepts '" << k << "', the reference lacks it";
+  EXPECT_GT(used.size(), 150u);
 }

@@ -19,8 +19,8 @@ inline const char* kMinimal =
     "racks:\n"                                               // 4
     "  - name: rack\n"                                       // 5
     "    mass: 800 kg\n"                                     // 6
-    "    position: [0, 3, 1.5]\n"                            // 7
-    "    inertia: [[250, 0, 0], [0, 260, 0], [0, 0, 110]]\n"; // 8
+    "    position: [0 m, 3 m, 1.5 m]\n"                      // 7
+    "    inertia: [[250 kg*m^2, 0, 0], [0, 260 kg*m^2, 0], [0, 0, 110 kg*m^2]]\n"; // 8
 
 // The InputError that loading `text` throws; a failed expectation if none.
 inline InputError load_error(const std::string& text, const std::vector<std::string>& overrides = {},

@@ -165,3 +165,47 @@ TEST(Units, EditDistance) {
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3);
   EXPECT_EQ(edit_distance("", "abc"), 3);
 }
+
+// Suggestions for unknown names fit the wanted dimension and know common spellings.
+TEST(Units, SuggestionsAreFilteredByDimension) {
+  EXPECT_NE(reason("10 lbs", kForce).find("did you mean 'lbf'?"), std::string::npos) << reason("10 lbs", kForce);
+  EXPECT_NE(reason("10 lbs", kMass).find("did you mean 'lbm'?"), std::string::npos) << reason("10 lbs", kMass);
+  EXPECT_NE(reason("10 lb", kMass).find("did you mean 'lbm'?"), std::string::npos) << reason("10 lb", kMass);
+  for (const char* s : {"meter", "metre", "meters", "Metres"})
+    EXPECT_NE(reason(std::string("2 ") + s, kLength).find("did you mean 'm'?"), std::string::npos) << s;
+  EXPECT_NE(reason("5 sec", kTime).find("did you mean 's'?"), std::string::npos);
+  EXPECT_NE(reason("5 secs", kTime).find("did you mean 's'?"), std::string::npos);
+  EXPECT_NE(reason("5 kgm2", kInertia).find("did you mean 'kg*m^2'?"), std::string::npos) << reason("5 kgm2", kInertia);
+  EXPECT_NE(reason("5 M", kLength).find("did you mean 'm'?"), std::string::npos) << reason("5 M", kLength);
+  EXPECT_EQ(reason("5 M", kForce).find("'m'"), std::string::npos) << reason("5 M", kForce);  // no length for a force
+  EXPECT_NE(reason("86 lbs/ft", kStiffness).find("did you mean 'lbf/ft'?"), std::string::npos)
+      << reason("86 lbs/ft", kStiffness);
+  EXPECT_NE(reason("3 slugg", kMass).find("did you mean 'slug'?"), std::string::npos);
+  // common spellings that are already units still work
+  expect_rel(to_si("2 kg*m^2", kInertia), 2.0);
+  EXPECT_NE(reason("10 lbf", kMass).find("'lbm'"), std::string::npos) << reason("10 lbf", kMass);
+}
+
+TEST(Units, MissingUnitReasonGivesTwoExamplesOfTheSameAmount) {
+  EXPECT_EQ(missing_angular_speed_unit_reason(30).find("needs a unit of angular rate or frequency, e.g. '30 Hz' or '1800 rpm'"),
+            0u);
+  // 0.5 m = 1.64042 ft
+  EXPECT_EQ(missing_unit_reason(0.5, kLength), "needs a unit of length, e.g. '0.5 m' or '1.64042 ft'");
+  // 100 N = 22.4809 lbf
+  EXPECT_EQ(missing_unit_reason(100, kForce), "needs a unit of force, e.g. '100 N' or '22.4809 lbf'");
+}
+
+TEST(Units, ListHasEveryNameOnceWithItsFactor) {
+  const auto& list = unit_list();
+  EXPECT_GE(list.size(), 30u);
+  for (const auto& e : list) {
+    expect_rel(unit_factor(e.name, e.value.dim), e.value.factor);
+    int n = 0;
+    for (const auto& f : list) n += f.name == e.name;
+    EXPECT_EQ(n, 1) << e.name;
+  }
+  bool slug = false;
+  for (const auto& e : list)
+    if (e.name == "slug") slug = true, expect_rel(e.value.factor, kSlug);
+  EXPECT_TRUE(slug);
+}

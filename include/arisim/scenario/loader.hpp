@@ -8,10 +8,13 @@
 //
 // The keys, their types, units, defaults and descriptions: the schema table,
 // include/arisim/scenario/schema.hpp (schema_reference_markdown() prints it).
-// Value forms: scalar "86.4 lbf/ft" or a bare number (SI) or {value: 86.4, unit: lbf/ft};
+// A dimensional value needs its unit (a bare number is an error naming the key,
+// the dimension and two examples) unless the file's top level says
+// bare_numbers: si; zero needs none.
+// Value forms: scalar "86.4 lbf/ft" or {value: 86.4, unit: lbf/ft};
 // vector [a, b, c] of scalars or {value: [..], unit: U}; 3x3 matrix [[..],[..],[..]] or
 // {value: [[..]..], unit: U} or {diagonal: [..], unit: U}; 6x6 {value: 6x6, units: thesis|si}
-// (per-block dimensions) or plain 6x6 numbers (SI).
+// (per-block dimensions), or 6x6 quantities.
 #pragma once
 
 #include <string>

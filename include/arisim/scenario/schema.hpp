@@ -74,6 +74,12 @@ std::string unit_of(const std::string& pattern);
 
 // The key reference as a Markdown document: one table per top-level section
 // with key, type, unit or values, default and description.
+// It also explains the value forms and units, the CSV input (with an
+// example) and the sweep file format; docs/scenario-reference.md is this text.
 std::string schema_reference_markdown();
+// The keys whose pattern starts with `prefix` ("" = all), as plain text: one
+// key a line with its type, units or values and default, then its description.
+// std::invalid_argument when no key matches.
+std::string schema_reference_text(const std::string& prefix);
 
 }  // namespace arisim::schema

@@ -3,7 +3,9 @@
 // A quantity is a number followed by a unit expression: unit names joined by
 // '*', '/' or spaces (a product), with integer powers '^N' and optional
 // parentheses.  '/' divides by the next factor only, left to right:
-// "N s/m" = (N*s)/m, "W/m^2/Hz" = W/(m^2*Hz).  A bare number is taken as SI.
+// "N s/m" = (N*s)/m, "W/m^2/Hz" = W/(m^2*Hz).  A bare number is taken as SI
+// here; the scenario loader refuses one for a dimensional key unless the file
+// opts in (bare_numbers: si).
 //
 // Dimensions are exponent vectors over (mass, length, time, angle).  Angle is a
 // dimension of its own, so "Hz" (cycles per second, 1/s) is never silently
@@ -21,6 +23,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace arisim::units {
@@ -136,6 +139,12 @@ const std::vector<UnitEntry>& unit_list();
 std::string missing_unit_reason(double bare_value, const Dimension& d);
 // Same for a rotor speed (angular rate or frequency): "e.g. '30 Hz' or '1800 rpm'".
 std::string missing_angular_speed_unit_reason(double bare_value);
+
+// The unit names of the table with dimension exactly d ("kg, g, slug, lbm").
+std::vector<std::string> unit_names_of(const Dimension& d);
+// Two unit expressions of dimension d, SI first ("N/m", "lbf/ft"); for an
+// unlisted dimension its SI spelling twice.
+std::pair<std::string, std::string> example_units(const Dimension& d);
 
 // Levenshtein distance (for "did you mean" suggestions; the loader uses it too).
 int edit_distance(const std::string& a, const std::string& b);
