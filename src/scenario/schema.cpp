@@ -649,7 +649,7 @@ std::string schema_reference_markdown() {
        "Every key a scenario file may hold, generated from the schema table "
        "(`include/arisim/scenario/schema.hpp`; `arisim keys [PREFIX]` prints the same). `racks[].mass` is the key "
        "`mass` of each entry of the list `racks`. Keys marked *output* appear only in the resolved JSON "
-       "(`arisim validate --json`); `arisim template passive|aris|disturber` prints a commented scenario to start "
+       "(which `arisim validate` prints); `arisim template passive|aris|disturber` prints a commented scenario to start "
        "from.\n"
     << kValueForms;
   std::string section = "-";
