@@ -37,7 +37,7 @@ TEST(Cli, VersionAndHelp) {
 
 TEST(Cli, BadScenarioNamesFileLineKeyAndExits2) {
   const std::string f = tmp("bad.yaml");
-  std::ofstream(f) << "orbit:\n  altitude: 400 km\nracks:\n  - name: rack\n    mas: 10 kg\n    inertia: [[1,0,0],[0,1,0],[0,0,1]]\n";
+  std::ofstream(f) << "orbit:\n  altitude: 400 km\nracks:\n  - name: rack\n    mas: 10 kg\n    inertia: {diagonal: [1, 1, 1], unit: kg*m^2}\n";
   const std::string out = tmp("bad.h5");
   const CommandResult r = run_arisim("run " + f + " -o " + out + " --no-progress");
   EXPECT_EQ(r.status, 2) << r.output();

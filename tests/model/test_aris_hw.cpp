@@ -63,7 +63,7 @@ TEST(ArisKeys, TransferFunctionReachesTheController) {
   // accel_filter given as zeros/poles/gain with a complex pair: the controller's
   // accel -> force response changes by exactly H_new / H_default at every frequency
   const std::vector<std::string> set = {
-      "aris.controller.accel_filter={zeros: [], poles: [[-100, 150]], gain: 32500}"};
+      "aris.controller.accel_filter={zeros: [], poles: [[-100 rad/s, 150 rad/s]], gain: 32500}"};
   const Scenario s0 = load("baseline_aris.yaml"), s1 = load("baseline_aris.yaml", set);
   const aris::TransferFunction& h = s1.aris.front().controller.accel_filter;
   ASSERT_EQ(h.poles().size(), 2u);  // the conjugate is added
@@ -81,7 +81,7 @@ TEST(ArisKeys, TransferFunctionReachesTheController) {
   }
   // num/den form, the PID and the loop switches
   const Scenario s2 = load("baseline_aris.yaml", {"aris.controller.lag={num: [1, 2], den: [1, 4]}",
-                                                 "aris.controller.pid={p: 0.05, i: 0.01, d: 5, derivative_pole: 100}",
+                                                 "aris.controller.pid={p: 0.05, i: 0.01, d: 5, derivative_pole: 100 rad/s}",
                                                  "aris.controller.position_loop=false"});
   EXPECT_NEAR(std::abs(s2.aris.front().controller.lag.freq_hz(0.0)), 0.5, 1e-15);
   EXPECT_EQ(s2.aris.front().controller.kp, 0.05);
@@ -122,13 +122,13 @@ TEST(ArisKeys, BrokenInputsNameTheKey) {
   std::string e = load_error({"aris.controller.lag={num: [1, 0, 0], den: [1, 1]}"});
   EXPECT_NE(e.find("aris.controller.lag"), std::string::npos) << e;
   EXPECT_NE(e.find("improper"), std::string::npos) << e;
-  e = load_error({"aris.controller.accel_comp={zeros: [1], poles: [2]}"});
+  e = load_error({"aris.controller.accel_comp={zeros: [1 rad/s], poles: [2 rad/s]}"});
   EXPECT_NE(e.find("aris.controller.accel_comp.gain"), std::string::npos) << e;
   e = load_error({"aris.controller.elliptic={elliptic: {order: 8, passband: 25 Hz, ripple: 3 dB, stopband: 2 dB}}"});
   EXPECT_NE(e.find("aris.controller.elliptic.elliptic.stopband"), std::string::npos) << e;
   e = load_error({"aris.controller.pk={zero: [[6, 1]]}"});
   EXPECT_NE(e.find("aris.controller.pk.zero"), std::string::npos) << e;
-  e = load_error({"aris.force_limit=[1, 2]"});
+  e = load_error({"aris.force_limit=[1 N, 2 N]"});
   EXPECT_NE(e.find("aris.force_limit"), std::string::npos) << e;
   // three actuators out leave a rank-deficient Tutox: refused at load
   e = load_error({"aris.failed_actuators=[1, 2, 3]"});
@@ -219,9 +219,9 @@ TEST(ArisDiscrete, NonlinearRunAtOneKilohertzMatchesTheContinuousRun) {
   };
   // DOPRI5 for both: a 1 kHz controller restarts the integrator every 1 ms, and
   // each CVODE restart recomputes its Jacobian (11x slower here, docs/aris.md)
-  const std::vector<double> c = series(load("baseline_aris.yaml", {"duration=20", "integrator.method=dopri5"}));
+  const std::vector<double> c = series(load("baseline_aris.yaml", {"duration=20 s", "integrator.method=dopri5"}));
   const std::vector<double> d = series(
-      load("baseline_aris.yaml", {"duration=20", "integrator.method=dopri5", "aris.controller.sample_rate=1 kHz"}));
+      load("baseline_aris.yaml", {"duration=20 s", "integrator.method=dopri5", "aris.controller.sample_rate=1 kHz"}));
   ASSERT_EQ(c.size(), d.size());
   double dmax = 0.0, cmax = 0.0;
   for (size_t i = 0; i < c.size(); ++i) {
@@ -237,7 +237,7 @@ TEST(ArisDiscrete, NonlinearRunAtOneKilohertzMatchesTheContinuousRun) {
 TEST(ArisLimits, TinyLimitHoldsAndIsCounted) {
   const std::string out = std::string(ARISIM_BINARY_DIR) + "/aris_limit_test.h5";
   const double limit = 8e-4;  // N; the shipped run reaches 2.0 mN in its first 20 s (0.023 N over 100 s)
-  const Scenario s = load("baseline_aris.yaml", {"duration=20", "aris.force_limit=8e-4 N"});
+  const Scenario s = load("baseline_aris.yaml", {"duration=20 s", "aris.force_limit=8e-4 N"});
   RunOptions opt;
   opt.output_path = out;
   const RunResult r = run_to_file(s, opt);
@@ -253,7 +253,7 @@ TEST(ArisLimits, TinyLimitHoldsAndIsCounted) {
   std::printf("force limit %.3g N: max |u| %.4g N, %ld of %ld samples saturated\n", limit, max_abs(u),
               r.aris_saturated_samples, r.stats.samples);
   // no limit: never saturated, and the forces exceed the tiny limit (so the test above means something)
-  const RunResult r0 = run_to_file(load("baseline_aris.yaml", {"duration=20"}), opt);
+  const RunResult r0 = run_to_file(load("baseline_aris.yaml", {"duration=20 s"}), opt);
   EXPECT_EQ(r0.aris_saturated_samples, 0);
   std::printf("no limit: max |u| %.4g N\n", max_abs(h5_read_matrix(out, "/aris/actuator_force")));
   EXPECT_GT(max_abs(h5_read_matrix(out, "/aris/actuator_force")), 2 * limit);
@@ -283,7 +283,7 @@ TEST(ArisSensors, HeadsAndCmAgreeWithTheOrbitalTermsOff) {
   // the 0.1 ug, 0.1 Hz station sine of the shipped scenario, 20 s, every orbital term off:
   // the heads read the rigid-body transfer of the CM's acceleration (Txtow), up to w x (w x r)
   // (a tight explicit integration, so that the comparison sees the sensors, not the tolerance)
-  const std::vector<std::string> tight = {"duration=20", "integrator.method=dopri5", "integrator.accuracy=1e-9"};
+  const std::vector<std::string> tight = {"duration=20 s", "integrator.method=dopri5", "integrator.accuracy=1e-9"};
   auto with = [&](const char* loc) {
     std::vector<std::string> o = tight;
     o.push_back(std::string("aris.sensors.accelerometers.location=") + loc);
@@ -340,7 +340,7 @@ TEST(ArisSensors, NoiseHasItsDensityAndIsReproducible) {
   const double nd = 10 * kMicroG;  // 10 ug/sqrt(Hz)
   auto run = [&](long seed) {
     // (DOPRI5: held noise restarts the integrator every 2 ms, see ArisDiscrete above)
-    const Scenario s = load("baseline_aris.yaml", {"duration=2", "output.rate=500 Hz", "aris.record_states=true",
+    const Scenario s = load("baseline_aris.yaml", {"duration=2 s", "output.rate=500 Hz", "aris.record_states=true",
                                                    "integrator.method=dopri5",
                                                    "aris.sensors.accelerometers.noise_density=10 ug",
                                                    "aris.sensors.accelerometers.noise_rate=500 Hz",
@@ -395,7 +395,7 @@ TEST(ArisRme, TotalStiffnessAtTheCmIsKmuAndBothRun) {
       503, -29, -54, -194, -12, 11, -29, 662, -86, 31, -17, 5, -54, -86, 72.4;
   const Mat6 kmu = aris::stiffness_from_thesis_units(kmu_thesis);
   for (const char* name : {"rme_high_gain.yaml", "rme_baseline_robust.yaml"}) {
-    Scenario s = load(name, {"duration=5"});
+    Scenario s = load(name, {"duration=5 s"});
     const ArisSetup a = build_aris_setup(s, s.aris.front());
     // the controller's plant stiffness and the model's elements at the CM: both Kmu
     EXPECT_LT((a.K - kmu).cwiseAbs().maxCoeff(), 1e-9 * kmu.cwiseAbs().maxCoeff()) << name;

@@ -17,7 +17,7 @@ TEST(LinearLimit, FullModelWithTermsOffEqualsThesisModelSampleBySample) {
   for (const char* t : {"tidal_gravity", "centripetal", "coriolis", "tangential", "gravity_gradient_torque",
                         "gravity_gradient_force", "rotational_coupling", "external_forces"})
     off.push_back(std::string("terms.") + t + "=false");
-  off.push_back("duration=60");
+  off.push_back("duration=60 s");
   Scenario s = load_scenario(std::string(ARISIM_SOURCE_DIR) + "/scenarios/baseline_passive.yaml", off);
   const auto dir = std::filesystem::temp_directory_path();
   RunOptions full, thesis;

@@ -55,7 +55,7 @@ double swing_ug(const Eigen::MatrixXd& a) {
 
 // baseline_passive plus a 1 N, 0.7 Hz sine force on the rack: smooth inputs
 Scenario smooth_passive() {
-  Scenario s = shipped("baseline_passive", {"duration=20"});
+  Scenario s = shipped("baseline_passive", {"duration=20 s"});
   PointForceSpec f;
   f.name = "shaker";
   f.point = Vec3(0.3, -0.2, 0.5);
@@ -94,7 +94,7 @@ TEST(ThesisRun, ExactSteppingAgreesWithIntegratedAndIsSecondOrder) {
 // A step force between two output times: the interval is split at the jump,
 // so the exact stepping is exact; DOPRI5 at 1e-12 agrees to its tolerance.
 TEST(ThesisRun, StepInsideAnIntervalIsExact) {
-  Scenario s = shipped("baseline_passive", {"duration=5"});
+  Scenario s = shipped("baseline_passive", {"duration=5 s"});
   s.station_motion = StationMotionSpec{};
   PointForceSpec f;
   f.name = "step";
@@ -117,7 +117,7 @@ TEST(ThesisRun, StepInsideAnIntervalIsExact) {
 // The thesis plant closed by the linear ARIS controller (86 stiff states):
 // FOH against DOPRI5 at 1e-11, baseline_aris (0.1 ug station sine at 0.1 Hz).
 TEST(ThesisRun, ArisExactAgreesWithIntegrated) {
-  Scenario s = shipped("baseline_aris", {"duration=20"});
+  Scenario s = shipped("baseline_aris", {"duration=20 s"});
   s.integrator.accuracy = 1e-11;
   const Eigen::MatrixXd ref = run_f(run_thesis_to_file, s, LinearStepping::Dopri5, "arisim_aris_ref.h5");
   const Eigen::MatrixXd z = run_f(run_thesis_to_file, s, LinearStepping::Foh, "arisim_aris_foh.h5");
@@ -133,7 +133,7 @@ TEST(ThesisRun, ArisExactAgreesWithIntegrated) {
 // every sample) to ~1e-6 ug (measured 1.2e-6); the FOH stepping at 100 Hz adds
 // 1.3e-4 ug, ZOH 1.1e-3 ug (both second order: x4 at 50 Hz, printed).
 TEST(LinearizedRun, MatchesFullModelWithTermsOff) {
-  Scenario s = terms_off(shipped("baseline_aris", {"duration=20"}));
+  Scenario s = terms_off(shipped("baseline_aris", {"duration=20 s"}));
   s.station_motion = StationMotionSpec{};
   PointForceSpec f;
   f.name = "shaker";
@@ -171,7 +171,7 @@ TEST(LinearizedRun, MatchesFullModelWithTermsOff) {
 // equilibrium's specific force), so they agree to a small fraction of the
 // response (measured 1.8e-6 of 0.023 ug: 8e-5 of it; asserted 1e-3).
 TEST(LinearizedRun, WithEveryTermOn) {
-  Scenario s = shipped("baseline_aris", {"duration=20"});
+  Scenario s = shipped("baseline_aris", {"duration=20 s"});
   const Eigen::MatrixXd full = run_full_f(s, "arisim_lin_full_on.h5");
   const Eigen::MatrixXd lin = run_f(run_linearized_to_file, s, LinearStepping::Foh, "arisim_lin_foh_on.h5");
   ASSERT_EQ(full.rows(), lin.rows());

@@ -27,7 +27,7 @@ constexpr double kTwoPi = 6.283185307179586;
 // given as the matrix of modal damping zeta on its own K at the CM, moved to
 // its point; a 1 N sine force at the rack CM along x.
 Scenario scenario(double zeta, double f_hz) {
-  Scenario s = load_scenario(std::string(ARISIM_SOURCE_DIR) + "/scenarios/baseline_aris.yaml", {"duration=30"});
+  Scenario s = load_scenario(std::string(ARISIM_SOURCE_DIR) + "/scenarios/baseline_aris.yaml", {"duration=30 s"});
   s.disturbers.clear();
   s.station_motion = StationMotionSpec{};
   UmbilicalSpec& u = s.umbilicals.at(0);
