@@ -56,7 +56,7 @@ TEST(Cli, UnwritableOutputExits2) {
 
 TEST(Cli, RunWritesCompleteFileWithUnitsAndIdenticalDatasetsTwice) {
   const std::string a = tmp("a.h5"), b = tmp("b.h5");
-  const std::string cmd = "run " + kSrc + "/scenarios/baseline_passive.yaml --duration 5 --no-progress --set output.rate=20 -o ";
+  const std::string cmd = "run " + kSrc + "/scenarios/baseline_passive.yaml --duration 5 --no-progress --set 'output.rate=20 Hz' -o ";
   ASSERT_EQ(run_arisim(cmd + a).status, 0);
   ASSERT_EQ(run_arisim(cmd + b).status, 0);
   EXPECT_EQ(arisim::h5_read_number_attribute(a, "/", "complete").value_or(-1), 1.0);
