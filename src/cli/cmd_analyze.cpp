@@ -7,6 +7,7 @@
 #include "arisim/error.hpp"
 #include "arisim/units/units.hpp"
 #include "command.hpp"
+#include "quantity_option.hpp"
 
 namespace arisim::cli {
 namespace {
@@ -55,8 +56,8 @@ Registrar analyze_cmd("analyze", 30, [](CLI::App& app) -> std::function<int()> {
                  "start of the analysis window on /time, with a unit (\"50 s\", \"2 min\"; bare numbers are seconds);\n"
                  "default: the first sample");
   app.add_option("--to", a->to, "end of the analysis window (as --from); default: the last sample");
-  app.add_option("--segment", a->segment,
-                 "Welch segment length in seconds (default: min(100 s, record)); sets the lowest band reported")
+  add_quantity_option(app, "--segment", a->segment, units::kTime,
+                      "Welch segment length (default: min(100 s, record)); sets the lowest band reported")
       ->check(CLI::PositiveNumber);
   app.add_option("--overlap", a->overlap, "fraction of a segment shared with the next, [0, 1) (default 0.5)")
       ->check(CLI::Range(0.0, 0.999999));

@@ -37,7 +37,7 @@ TEST(Cli, VersionAndHelp) {
 
 TEST(Cli, BadScenarioNamesFileLineKeyAndExits2) {
   const std::string f = tmp("bad.yaml");
-  std::ofstream(f) << "orbit:\n  altitude: 400 km\nracks:\n  - name: rack\n    mas: 10 kg\n    inertia: [[1,0,0],[0,1,0],[0,0,1]]\n";
+  std::ofstream(f) << "orbit:\n  altitude: 400 km\nracks:\n  - name: rack\n    mas: 10 kg\n    inertia: {diagonal: [1, 1, 1], unit: kg*m^2}\n";
   const std::string out = tmp("bad.h5");
   const CommandResult r = run_arisim("run " + f + " -o " + out + " --no-progress");
   EXPECT_EQ(r.status, 2) << r.output();
@@ -56,7 +56,7 @@ TEST(Cli, UnwritableOutputExits2) {
 
 TEST(Cli, RunWritesCompleteFileWithUnitsAndIdenticalDatasetsTwice) {
   const std::string a = tmp("a.h5"), b = tmp("b.h5");
-  const std::string cmd = "run " + kSrc + "/scenarios/baseline_passive.yaml --duration 5 --no-progress --set output.rate=20 -o ";
+  const std::string cmd = "run " + kSrc + "/scenarios/baseline_passive.yaml --duration 5 --no-progress --set 'output.rate=20 Hz' -o ";
   ASSERT_EQ(run_arisim(cmd + a).status, 0);
   ASSERT_EQ(run_arisim(cmd + b).status, 0);
   EXPECT_EQ(arisim::h5_read_number_attribute(a, "/", "complete").value_or(-1), 1.0);
