@@ -60,3 +60,4 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)
 endif()
+include(cmake/plot_python.cmake)  # the Python that `arisim plot` runs python/arisim/plot.py with
