@@ -525,6 +525,7 @@ def bands(result, signals=None, title=None, analysis=None):
                 color=EXCEED_COLOR if bad else "black", fontweight="bold" if bad else None,
                 bbox=dict(boxstyle="square,pad=0.15", fc="white", ec="none", alpha=0.8))
     _suptitle(fig, name, "1/3-octave band RMS against the vibratory requirement")
+    fig.arisim_notes = notes
     return _finish(fig)
 
 
@@ -542,6 +543,9 @@ def _read_freqresp_csv(path):
                 m = re.match(r"#\s*input:\s*(\S+),\s*output:\s*(\S+)", line)
                 if m:
                     meta["input"], meta["output"] = m.group(1), m.group(2)
+                m = re.match(r"#\s*scenario:\s*(\S+)", line)
+                if m:
+                    meta["scenario"] = m.group(1)
                 continue
             if header is None:
                 header = line
@@ -664,12 +668,12 @@ def terms(study, signal=None, nbands=8, title=None):
 
     worst = {c: max(ratio(r, c) for r in rows) for c in centers}
     shown = sorted(sorted(centers, key=lambda c: -worst[c])[:nbands])
-    fig, ax = plt.subplots(figsize=(11, 5.4))
+    fig, ax = plt.subplots(figsize=(max(8.0, 1.6 * len(rows) + 3.0), 5.8))
     width = 0.8 / max(1, len(shown))
     cmap = plt.get_cmap("viridis")
     x = np.arange(len(rows))
     for j, c in enumerate(shown):
-        vals = np.array([max(ratio(r, c), 1e-12) for r in rows])
+        vals = np.array([ratio(r, c) if ratio(r, c) > 0 else np.nan for r in rows])  # exactly 0: no bar
         bars = ax.bar(x + (j - len(shown) / 2 + 0.5) * width, vals, width, color=cmap(j / max(1, len(shown) - 1)),
                       label="%.3g Hz" % c)
         for b, v in zip(bars, vals):
@@ -678,17 +682,18 @@ def terms(study, signal=None, nbands=8, title=None):
                 b.set_linewidth(1.8)
     ax.set_yscale("log")
     ax.set_xticks(x)
-    ax.set_xticklabels([r["name"] for r in rows], rotation=25, ha="right")
+    ax.set_xticklabels(["%s\n%s" % (r["name"], "\n".join(textwrap.wrap(str(r.get("verdict", "")), 20)))
+                        for r in rows], fontsize=7)
     ax.axhline(1.0, color=EXCEED_COLOR, lw=1, ls="--", label="requirement")
     for i, r in enumerate(rows):
+        if all(ratio(r, c) <= 0 for c in shown):
+            ax.annotate("no difference", (i, 0.02), xycoords=("data", "axes fraction"), ha="center", fontsize=7,
+                        color="0.4")
         wr = r.get("worst_band_ratio")
         if wr is not None and wr > 1.0:
             ax.annotate("EXCEEDS\n%.3g x" % wr, (i, wr), ha="center", va="bottom", fontsize=7, color=EXCEED_COLOR)
     ax.set_ylabel("band RMS of (term off - all on) / %s requirement" % d.get("requirement", "iss"))
-    verdicts = ["%s: %s" % (r["name"], r.get("verdict", "")) for r in rows if r.get("verdict")]
-    if verdicts:
-        ax.text(1.01, 1.0, "\n".join(verdicts), transform=ax.transAxes, va="top", fontsize=7)
-    ax.legend(ncol=4, fontsize=8, title="1/3-octave band")
+    ax.legend(fontsize=8, title="1/3-octave band", loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax.grid(True, which="both", axis="y", alpha=0.3)
     window = "first %g s discarded" % d.get("discard_s", 0)
     if d.get("from_s") is not None:
@@ -864,6 +869,14 @@ def sweep(table, metric=None, x=None, signals=None, title=None):
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=6.5)
     axs[0].set_ylabel("worst 1/3-octave band RMS / requirement" if metric is None else metric)
+    fig.arisim_notes = ["x axis: %s; one curve per %s" % (xlabel, ", ".join(groups_by) or "table")]
+    for m in metrics:
+        y = t["summary"][m].reshape(len(ok), -1)[:, 0]
+        if m.endswith("_ratio") or "/term_ratio/" in m:
+            bad = np.flatnonzero(ok & (y > 1.0))
+            fig.arisim_notes.append("%s: %d of %d cases EXCEED the requirement%s" % (
+                m, len(bad), int(ok.sum()), (" (" + ", ".join(str(t["name"][i]) for i in bad[:8]) +
+                                             (", ..." if len(bad) > 8 else "") + ")") if len(bad) else ""))
     nfail = int(np.sum(t["status"] != "ok"))
     base = t["attrs"].get("base_scenario", "")
     name = title or (_stem(base) if base else _stem(t["file"]))
@@ -957,6 +970,8 @@ def _save(fig, path, dpi):
     fig.savefig(path, dpi=dpi)
     plt.close(fig)
     print("wrote %s" % path)
+    for n in getattr(fig, "arisim_notes", []):  # what the figure marks, for a reader of the terminal
+        print("  %s" % n)
     return path
 
 

@@ -284,7 +284,8 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
       else write_csv(p, r, header);
     }
     if (a->json) {
-      linear::write_freqresp_json(std::cout, r, {{"model", model_name}, {"loop", loop}, {"rack", sc.racks[ri].name}});
+      linear::write_freqresp_json(std::cout, r, {{"model", model_name}, {"loop", loop}, {"rack", sc.racks[ri].name},
+                                                 {"scenario", sc.name}});
     } else {
       for (const auto& h : header) std::printf("# %s\n", h.c_str());
       std::printf("%14s %16s %12s %12s\n", "frequency_hz", "magnitude", "magnitude_db", "phase_deg");
