@@ -4,7 +4,7 @@
 # reference, max over the run of |f_rack_cm - f_ref| (every axis, every output
 # sample) in micro-g, against the wall time `arisim run` prints itself (and
 # cpu time from /usr/bin/time).  Writes WORK/work_precision_SCENARIO.csv and
-# prints a table; scripts/plot_work_precision.py turns the CSVs into figures.
+# prints a table; `arisim plot CSV` turns the CSVs into figures.
 #
 # usage: benchmarks/work_precision.sh [SCENARIO ...]   (default: baseline_aris)
 # environment:

@@ -1,7 +1,7 @@
 # Study (arisim sweep, docs/studies.md): an onboard fan imbalance on the
 # baseline rack, swept over its speed and its location on the rack, with ARIS
 # on and off.  The worst 1/3-octave band ratio against the ISS requirement is
-# plotted against speed by scripts/plot_sweep.py (docs/validation.md).
+# plotted against speed by `arisim plot TABLE.h5` (docs/validation.md).
 #   arisim sweep scenarios/study_disturber_speed.yaml -o study_disturber_speed.h5 --jobs 2
 base: baseline_aris.yaml        # SIM_BSLN rack, full umbilical set, ARIS controller (thesis Sec. 8.3)
 duration: 30 s                  # short runs: 20 s analysed after the discard below

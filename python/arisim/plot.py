@@ -783,6 +783,8 @@ def _display(key, values, unit):
     unit = _clean_unit(unit)
     if unit in ("rad/s", "rad s^-1"):
         return values / (2 * math.pi), "%s [Hz]" % key
+    if unit in ("m/s^2", "m s^-2"):
+        return values / MICRO_G, "%s [ug]" % key
     return values, "%s [%s]" % (key, unit) if unit else key
 
 
@@ -832,6 +834,10 @@ def sweep(table, metric=None, x=None, signals=None, title=None):
     groups_by = [k for k in varying if k != x]
     xv, xlabel = _display(x, t["param"][x][:, 0], t["param_units"].get(x, ""))
     combos = sorted({tuple(tuple(np.round(t["param"][k][i], 9)) for k in groups_by) for i in np.flatnonzero(ok)})
+    # with two or more grouping parameters: the first sets the line style, the others the colour
+    first_vals = sorted({c[0] for c in combos}) if len(groups_by) > 1 else []
+    rest_vals = sorted({c[1:] for c in combos}) if len(groups_by) > 1 else []
+    styles = ["--s", "-o", "-.^", ":v", "--D", "-P"]
     req = t["attrs"].get("requirement", "")
     fig, axs = plt.subplots(1, len(metrics), figsize=(6.2 * len(metrics), 5.2), sharey=True, squeeze=False)
     axs = axs[0]
@@ -849,7 +855,11 @@ def sweep(table, metric=None, x=None, signals=None, title=None):
             order = np.argsort(xv[sel])
             lab = ", ".join("%s=%s" % (k, _fmt_val(np.array(v), t["param_units"].get(k, "")))
                             for k, v in zip(groups_by, combo)) or "cases"
-            ax.plot(xv[sel][order], y[sel][order], "-o", ms=4, color="C%d" % (ci % 10), label=lab)
+            if first_vals:
+                st, col = styles[first_vals.index(combo[0]) % len(styles)], rest_vals.index(combo[1:]) % 10
+            else:
+                st, col = "-o", ci % 10
+            ax.plot(xv[sel][order], y[sel][order], st, ms=4, color="C%d" % col, label=lab)
             if is_ratio:
                 ex = sel & (y > 1.0)
                 if ex.any():
@@ -912,8 +922,11 @@ def sweep_map(table, metric, x, y, title=None):
             v = grid[a, b]
             if np.isfinite(v):
                 bad = is_ratio and v > 1
-                ax.text(b, a, "%.3g" % v, ha="center", va="center", fontsize=7,
-                        color=EXCEED_COLOR if bad else "white", fontweight="bold" if bad else None)
+                ax.text(b, a, "%.3g" % v, ha="center", va="center", fontsize=7.5,
+                        color=EXCEED_COLOR if bad else "white", fontweight="bold" if bad else None,
+                        bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="none") if bad else None)
+                if bad:
+                    ax.add_patch(plt.Rectangle((b - 0.5, a - 0.5), 1, 1, fill=False, ec=EXCEED_COLOR, lw=2))
     ax.set_xticks(range(len(xs)))
     ax.set_xticklabels(["%.3g" % v for v in xs], rotation=45)
     ax.set_yticks(range(len(ys)))
@@ -932,6 +945,9 @@ def _fmt_val(v, unit):
     if unit in ("rad/s",):
         v = v / (2 * math.pi)
         unit = "Hz"
+    elif unit in ("m/s^2", "m s^-2"):
+        v = v / MICRO_G
+        unit = "ug"
     s = "%.3g" % v[0] if v.size == 1 else "(" + ", ".join("%.3g" % e for e in v) + ")"
     return s + (" " + unit if unit and unit != "1" else "")
 

@@ -131,7 +131,8 @@ Registrar plot_cmd("plot", 50, [](CLI::App& app) -> std::function<int()> {
   app.add_option("files", a->files, "output file(s) to plot")->required()->take_all();
   app.add_option("-o,--output-dir", a->outdir, "directory for the PNG files (created; default: .)");
   app.add_option("--name", a->name, "file name stem of the PNGs (default: the first file's stem)");
-  app.add_option("--signal", a->signals, "signal to draw, e.g. /rack/specific_force_cm; repeatable")->take_all();
+  app.add_option("--signal", a->signals, "signal to draw, e.g. /rack/specific_force_cm; repeatable")
+      ->allow_extra_args(false);
   app.add_option("--requirement", a->requirement,
                  "requirement curve for a run analysed here (as `arisim analyze --requirement`; "
                  "default: the file's /analysis, else iss)");
@@ -142,7 +143,8 @@ Registrar plot_cmd("plot", 50, [](CLI::App& app) -> std::function<int()> {
                  "sweep: summary column, e.g. rack/worst_band_ratio (default: every SIG/worst_band_ratio)");
   app.add_flag("--magnitude-only", a->magnitude_only, "Bode: magnitude only");
   app.add_flag("--phase-only", a->phase_only, "Bode: phase only");
-  app.add_option("--hline", a->hlines, "Bode: reference line on the magnitude, DB[:LABEL]; repeatable")->take_all();
+  app.add_option("--hline", a->hlines, "Bode: reference line on the magnitude, DB[:LABEL]; repeatable")
+      ->allow_extra_args(false);
   app.add_option("--fmin", a->fmin, "Bode: lowest frequency shown (Hz, or with a unit)");
   app.add_option("--fmax", a->fmax, "Bode: highest frequency shown (Hz, or with a unit)");
   app.add_option("--dpi", a->dpi, "resolution of the PNGs (default 120)")->check(CLI::Range(20, 1200));
@@ -163,8 +165,8 @@ Registrar plot_cmd("plot", 50, [](CLI::App& app) -> std::function<int()> {
     std::vector<std::string> args = {py, script()};
     for (const auto& f : a->files) args.push_back(f);
     args.insert(args.end(), {"-o", a->outdir, "--dpi", std::to_string(a->dpi)});
-    auto opt = [&](const char* flag, const std::string& v) {
-      if (!v.empty()) args.insert(args.end(), {flag, v});
+    auto opt = [&](const char* flag, const std::string& v) {  // --flag=VALUE: a value may start with '-'
+      if (!v.empty()) args.push_back(std::string(flag) + "=" + v);
     };
     opt("--name", a->name);
     opt("--title", a->title);
