@@ -56,7 +56,7 @@ QUASI_STEADY_LIMIT_UG = 1.0  # ISS quasi-steady requirement at a science point [
 AXES = ("x", "y", "z")
 EXCEED_COLOR = "red"
 
-__all__ = ["open", "H5Result", "detect", "plot_file", "time_history", "psd", "bands", "bode", "terms", "rme",
+__all__ = ["open_result", "H5Result", "detect", "plot_file", "time_history", "psd", "bands", "bode", "terms", "rme",
            "sweep", "work_precision", "analyses", "scenario_name"]
 
 
@@ -148,7 +148,7 @@ class H5Result:
             return {}
 
 
-def open(path):  # noqa: A001 - the package's arisim.open has the same name
+def open_result(path):
     """An HDF5 output behind the Result interface."""
     return H5Result(path)
 
@@ -186,6 +186,11 @@ def _json(path):
             return json.load(f)
     except ValueError as e:
         raise InputError("%s: not JSON: %s" % (path, e))
+
+
+def _is_hdf5(path):
+    with _builtin_open(str(path), "rb") as f:
+        return f.read(8).startswith(b"\x89HDF")
 
 
 def detect(path):
@@ -272,6 +277,13 @@ def _desc_field(desc, key):
     return None
 
 
+def _attrs_of(r, name):
+    try:
+        return r.attrs(name) or {}
+    except (KeyError, ValueError, TypeError):
+        return {}
+
+
 def _analyses_from_result(r):
     names = _names(r)
     groups = sorted({n.split("/")[1] for n in names if n.startswith("analysis/") and n.count("/") >= 2})
@@ -280,9 +292,8 @@ def _analyses_from_result(r):
         base = "analysis/" + g + "/"
         if base + "band_rms_ug" not in names:
             continue
-        desc = r.attrs(base + "band_rms_ug").get("description", "")
-        sig = _desc_field(desc, "signal") or "/" + g
-        req = _desc_field(r.attrs(base + "requirement_ug").get("description", ""), "requirement") or "?"
+        sig = _desc_field(_attrs_of(r, base + "band_rms_ug").get("description", ""), "signal") or "/" + g
+        req = _desc_field(_attrs_of(r, base + "requirement_ug").get("description", ""), "requirement") or "?"
         get = (lambda k: r[base + k] if base + k in names else None)
         out.append(Analysis(sig, get("band_center_hz"), get("band_rms_ug"), get("requirement_ug"),
                             lower=get("band_lower_hz"), upper=get("band_upper_hz"), axes=get("band_rms_axes_ug"),
@@ -298,13 +309,16 @@ def _analyses_from_json(d):
         axes = s.get("band_rms_axes_ug")
         if axes is not None:
             axes = np.array([_arr(a) for a in axes]).T if len(axes) else None
-        psd_ = s.get("psd_g2_per_hz")
+        freq, psd_ = s.get("frequency_hz"), s.get("psd_g2_per_hz")
+        if freq is not None and psd_ is not None:  # frequencies x axes, or axes x frequencies as in band_rms_axes_ug
+            psd_ = np.asarray(psd_, dtype=float)
+            if psd_.ndim == 2 and psd_.shape[0] != len(freq) and psd_.shape[1] == len(freq):
+                psd_ = psd_.T
         out.append(Analysis(s.get("name", "?"), s.get("band_center_hz", []), s.get("band_rms_ug", []),
                             s.get("requirement_ug", []), lower=s.get("band_lower_hz"), upper=s.get("band_upper_hz"),
                             axes=axes, ratio=s.get("ratio"), exceeds=s.get("exceeds"),
                             requirement_name=d.get("requirement", ""), frequency=s.get("frequency_hz"),
-                            psd_g2=None if psd_ is None else np.asarray(psd_, dtype=float).T
-                            if np.ndim(psd_) == 2 and len(psd_) <= 3 and len(psd_[0]) != 3 else psd_,
+                            psd_g2=psd_ if freq is not None else None,
                             mean_ug=s.get("mean_ug"), frame=s.get("frame", "")))
     return out
 
@@ -313,8 +327,7 @@ def analyses(source, signals=None):
     """The analysed signals of a run (Result or path with /analysis), an analyze JSON path or dict."""
     if isinstance(source, dict):
         out = _analyses_from_json(source)
-    elif isinstance(source, (str, os.PathLike)) and not str(source).endswith((".h5", ".hdf5")) and \
-            detect(source) == "analyze":
+    elif isinstance(source, (str, os.PathLike)) and not _is_hdf5(source):  # analyze JSON
         out = _analyses_from_json(_json(str(source)))
     else:
         r, own = _as_result(source)
@@ -444,7 +457,7 @@ def _name_of(x):
     if isinstance(x, (str, os.PathLike)):
         p = str(x)
         try:
-            if detect(p) in ("run", "freqresp") and p.endswith((".h5", ".hdf5")) or detect(p) == "run":
+            if detect(p) == "run":
                 with H5Result(p) as r:
                     return scenario_name(r)
         except (InputError, OSError):
