@@ -123,6 +123,7 @@ Registrar plot_cmd("plot", 50, [](CLI::App& app) -> std::function<int()> {
       "  sweep table (`arisim sweep`)  worst band ratio over the table's own parameter columns (--x, --y)\n"
       "  freqresp (JSON, CSV, HDF5)    Bode magnitude and phase; several files overlay, FILE:LABEL names a curve\n"
       "  rme, terms, analyze (--json)  isolation against flight, term chart, band RMS\n"
+      "  work-precision CSV            cpu time against error (benchmarks/work_precision.sh)\n"
       "The scenario's name heads every figure; bands and cases above the requirement are marked in red.\n"
       "Files: DIR/STEM_FIGURE.png (STEM: --name, else the first file's stem); with --name and one figure,\n"
       "DIR/NAME.png.  Drawn by python/arisim/plot.py with the Python found when arisim was built\n"
@@ -180,11 +181,11 @@ Registrar plot_cmd("plot", 50, [](CLI::App& app) -> std::function<int()> {
     if (a->magnitude_only) args.push_back("--magnitude-only");
     if (a->phase_only) args.push_back("--phase-only");
 
-    // A run without /analysis (or with another requirement asked for): analyse it into a temporary file.
+    // A run without /analysis, or with another requirement or signals asked for: analysed into a temporary file.
     TempFile tmp;
     const std::string first = file_part(a->files.front());
     if (a->files.size() == 1 && is_hdf5(first) && h5_exists(first, "/time") && !h5_exists(first, "/cases") &&
-        (!h5_exists(first, "/analysis") || !a->requirement.empty())) {
+        (!h5_exists(first, "/analysis") || !a->requirement.empty() || !a->signals.empty())) {
       tmp.path = (std::filesystem::temp_directory_path() /
                   ("arisim-plot-" + std::to_string(static_cast<long>(getpid())) + "-analysis.h5"))
                      .string();
