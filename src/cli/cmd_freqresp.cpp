@@ -290,7 +290,8 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
       else write_csv(p, r, header);
     }
     if (a->json) {
-      linear::write_freqresp_json(std::cout, r, {{"model", model_name}, {"loop", loop}, {"rack", sc.racks[ri].name}});
+      linear::write_freqresp_json(std::cout, r, {{"model", model_name}, {"loop", loop}, {"rack", sc.racks[ri].name},
+                                                 {"scenario", sc.name}});
     } else if (!a->out_file.empty()) {  // the table is in the file: a summary here
       size_t peak = 0;
       for (size_t k = 1; k < r.magnitude.size(); ++k)
