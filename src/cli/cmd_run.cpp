@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "arisim/error.hpp"
+#include "arisim/scenario/check_sampling.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/run_scenario.hpp"
 #include "command.hpp"
@@ -116,13 +117,17 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
 
 Registrar validate_cmd("validate", 20, [](CLI::App& app) -> std::function<int()> {
   auto a = std::make_shared<RunArgs>();
-  app.description("Check a scenario and print it resolved in SI units (JSON). Exit status 2 on bad input.");
+  app.description(
+      "Check a scenario and print it resolved in SI units (JSON). Exit status 2 on bad input, also when a known\n"
+      "excitation is at or above the output Nyquist frequency output.rate/2 (unless output.allow_aliasing: true).");
   app.add_option("scenario", a->scenario, "scenario YAML file")->required();
   app.add_option("--set", a->sets, "override a scenario value: key.path=value")->take_all();
   return [a]() {
     Scenario sc = load_scenario(a->scenario, a->sets);
+    const std::vector<std::string> notes = check_sampling(sc);  // refuses aliased excitations
     std::cout << scenario_to_json(sc) << "\n";
     std::cerr << scenario_summary(sc) << "\n";
+    for (const std::string& n : notes) std::cerr << n << "\n";
     return 0;
   };
 });

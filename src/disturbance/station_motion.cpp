@@ -20,17 +20,28 @@ double interp_psd(const RandomSpec& r, double f) {
   return fy[k - 1] + u * (fy[k] - fy[k - 1]);
 }
 
-void add_sine(Kinematics3& k, const Vec3& axis, double amp, double omega, double phase, double t) {
+// The periodic solution times the envelope E, and its exact derivatives.
+void add_sine(Kinematics3& k, const Vec3& axis, double amp, double omega, double phase, const Envelope& env,
+              double t) {
   const double arg = omega * t + phase;
-  k.a += axis * (amp * std::sin(arg));
-  k.v += axis * (-amp / omega * std::cos(arg));
-  k.x += axis * (-amp / (omega * omega) * std::sin(arg));
+  const double a = amp * std::sin(arg), v = -amp / omega * std::cos(arg), x = -amp / (omega * omega) * std::sin(arg);
+  if (env.always_on()) {
+    k.a += axis * a;
+    k.v += axis * v;
+    k.x += axis * x;
+    return;
+  }
+  const double e = env.value(t), e1 = env.rate(t), e2 = env.curvature(t);
+  k.a += axis * (e2 * x + 2.0 * e1 * v + e * a);
+  k.v += axis * (e1 * x + e * v);
+  k.x += axis * (e * x);
 }
 }  // namespace
 
 StationMotion::StationMotion(const StationMotionSpec& spec) {
   for (const auto& s : spec.sines)
-    sines_.push_back({s.kind == "rotation", s.axis.normalized(), s.amplitude, kTwoPi * s.frequency, s.phase});
+    sines_.push_back({s.kind == "rotation", s.axis.normalized(), s.amplitude, kTwoPi * s.frequency, s.phase,
+                      Envelope{s.start, s.ramp}});
   for (const auto& r : spec.random) {
     std::mt19937 gen(r.seed);
     std::uniform_real_distribution<double> phase(0.0, kTwoPi);
@@ -39,7 +50,7 @@ StationMotion::StationMotion(const StationMotionSpec& spec) {
     for (int k = 0; k < n; ++k) {
       const double f = r.f_min + (k + 0.5) * df;
       const double amp = std::sqrt(2.0 * interp_psd(r, f) * df);
-      sines_.push_back({r.kind == "rotation", r.axis.normalized(), amp, kTwoPi * f, phase(gen)});
+      sines_.push_back({r.kind == "rotation", r.axis.normalized(), amp, kTwoPi * f, phase(gen), Envelope{}});
     }
   }
   if (spec.csv) add_csv(*spec.csv);
@@ -86,7 +97,7 @@ Kinematics3 StationMotion::csv_at(double t) const {
 void StationMotion::evaluate(double t) const {
   if (cached_ && t == cached_t_) return;
   Kinematics3 x = csv_at(t), r;
-  for (const auto& s : sines_) add_sine(s.rotation ? r : x, s.axis, s.amplitude, s.omega, s.phase, t);
+  for (const auto& s : sines_) add_sine(s.rotation ? r : x, s.axis, s.amplitude, s.omega, s.phase, s.envelope, t);
   cached_translation_ = x;
   cached_rotation_ = r;
   cached_t_ = t;

@@ -277,6 +277,18 @@ void write_double_attribute(hid_t obj, const std::string& name, double value, co
   write_numeric_attribute(obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value, fname, where);
 }
 
+// A 1-D float64 attribute of n values (n = 1: still a 1-element array).
+void write_double_array_attribute(hid_t obj, const std::string& name, const std::vector<double>& v,
+                                  const std::string& fname, const std::string& where) {
+  const std::string what = "cannot write attribute '" + name + "' on '" + where + "'";
+  delete_attribute_if_present(obj, name, fname, where);
+  const hsize_t n = v.size();
+  Handle space = make(H5Screate_simple(1, &n, nullptr), H5Sclose, fname, what);
+  Handle attr = make(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                     fname, what);
+  check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, v.data()), fname, what);
+}
+
 std::string iso_now_utc() {
   std::time_t t = std::time(nullptr);
   std::tm tm{};
@@ -659,6 +671,18 @@ void Recorder::set_attribute(const std::string& object_path, const std::string& 
   m.flush_file();
 }
 
+void Recorder::set_attribute(const std::string& object_path, const std::string& name, const std::vector<double>& value) {
+  quiet_hdf5();
+  Impl& m = *impl_;
+  m.require_open("set_attribute");
+  const std::string p = norm_path(object_path);
+  if (!object_exists(m.file, p, m.path)) ensure_group(m.file, p, m.path);
+  Handle obj = make(H5Oopen(m.file, p.c_str(), H5P_DEFAULT), H5Oclose, m.path, "cannot open '" + p + "'");
+  write_double_array_attribute(obj.get(), name, value, m.path, p);
+  obj.reset();
+  m.flush_file();
+}
+
 void Recorder::finish(bool complete, const std::string& status) {
   quiet_hdf5();
   Impl& m = *impl_;
@@ -815,6 +839,23 @@ std::optional<double> h5_read_number_attribute(const std::string& file, const st
     return std::nullopt;
   double v = 0;
   check(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v), file, what);
+  return v;
+}
+
+std::vector<double> h5_read_numbers_attribute(const std::string& file, const std::string& object_path,
+                                              const std::string& name) {
+  Handle f = open_for_reading(file, object_path);
+  Handle attr = open_attribute(f.get(), file, object_path, name);
+  if (attr.get() < 0) return {};
+  const std::string what = "cannot read attribute '" + name + "' on '" + norm_path(object_path) + "'";
+  Handle type = make(H5Aget_type(attr.get()), H5Tclose, file, what);
+  Handle space = make(H5Aget_space(attr.get()), H5Sclose, file, what);
+  const H5T_class_t cls = H5Tget_class(type.get());
+  if (cls != H5T_INTEGER && cls != H5T_FLOAT) return {};
+  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  if (n <= 0) return {};
+  std::vector<double> v(static_cast<size_t>(n));
+  check(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, v.data()), file, what);
   return v;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "arisim/disturbance/envelope.hpp"
 #include "arisim/elements/stiffness.hpp"
 #include "arisim/error.hpp"
 #include "arisim/elements/convert.hpp"
@@ -44,6 +45,23 @@ class StationMotionImpl : public SimTK::Motion::Custom::Implementation {
   const bool* quiet_;  // true while the equilibrium is solved: the station rests at its TEA
 };
 
+// A rotor's prescribed speed u = Omega(t) (disturbance/envelope.hpp): its angle
+// is integrated, so that it starts from the phase the model sets.
+class RotorSpinImpl : public SimTK::Motion::Custom::Implementation {
+ public:
+  explicit RotorSpinImpl(const DisturberSpec& d) : d_(d) {}
+  SimTK::Motion::Level getLevel(const SimTK::State&) const override { return SimTK::Motion::Velocity; }
+  void calcPrescribedVelocity(const SimTK::State& s, int, SimTK::Real* u) const override {
+    u[0] = disturber_spin(d_, s.getTime()).rate;
+  }
+  void calcPrescribedVelocityDot(const SimTK::State& s, int, SimTK::Real* udot) const override {
+    udot[0] = disturber_spin(d_, s.getTime()).acceleration;
+  }
+
+ private:
+  DisturberSpec d_;
+};
+
 }  // namespace
 
 // Time-dependent loads (point forces, prescribed imbalance forces, the free
@@ -61,10 +79,7 @@ struct OrbitalModel::Control : SimTK::Force::Custom::Implementation {
       if (!loads) break;
       const int bi = model->body_index(f.body);
       const auto& mb = model->bodies_[bi].term.mobod;
-      double mag = 0.0;
-      if (f.shape == "sine") mag = f.amplitude * std::sin(kTwoPi * f.frequency * t + f.phase);
-      else if (f.shape == "step") mag = t >= f.start ? f.amplitude : 0.0;
-      else if (f.shape == "impulse") mag = (t >= f.start && t < f.start + f.duration) ? f.amplitude / f.duration : 0.0;
+      const double mag = point_force_magnitude(f, t);
       if (!std::isfinite(mag))
         throw RunError("NaN or Inf in load '" + f.name + "' on body '" + f.body + "' at t = " + std::to_string(t) + " s");
       const SimTK::Vec3 F_G = mb.getBodyRotation(s) * to_simtk(Vec3(mag * f.direction.normalized()));
@@ -74,10 +89,7 @@ struct OrbitalModel::Control : SimTK::Force::Custom::Implementation {
       if (d.model != "force" || !loads) continue;
       const int bi = model->body_index(d.body);
       const auto& mb = model->bodies_[bi].term.mobod;
-      const Vec3 ax = d.axis.normalized();
-      const Vec3 u1 = ax.unitOrthogonal(), u2 = ax.cross(u1);
-      const double ang = d.speed * t + d.phase;
-      const Vec3 F_B = d.imbalance_mass * d.eccentricity * d.speed * d.speed * (std::cos(ang) * u1 + std::sin(ang) * u2);
+      const Vec3 F_B = imbalance_force(d, t);
       mb.applyForceToBodyPoint(s, to_simtk(d.position), mb.getBodyRotation(s) * to_simtk(F_B), bf);
     }
     if (station >= 0 && !model->bodies_[station].prescribed) {
@@ -227,15 +239,18 @@ void OrbitalModel::build() {
     const Vec3 com(m > 0 ? d.imbalance_mass * e / m : 0.0, 0, 0);
     Body::Rigid body(MassProperties(m, to_simtk(com), Inertia(to_simtk(I_origin))));
     const Vec3 ax = d.axis.normalized();
-    const Vec3 u1 = ax.unitOrthogonal(), u2 = ax.cross(u1);
+    Vec3 u1, u2;
+    rotor_axes(ax, u1, u2);
     Mat3 R_HF;
     R_HF.col(0) = u1;
     R_HF.col(1) = u2;
     R_HF.col(2) = ax;
     MobilizedBody::Pin mb(bodies_[hi].term.mobod, Transform(Rotation(to_simtk(R_HF)), to_simtk(d.position)), body,
                           Transform());
-    Motion::Steady(mb, d.speed);
+    if (d.start > 0.0 || d.ramp > 0.0) Motion::Custom(mb, new RotorSpinImpl(d));
+    else Motion::Steady(mb, d.speed);
     BodyEntry be;
+    be.disturber = static_cast<int>(&d - sc_.disturbers.data());
     be.name = "rotor_" + d.name;
     be.kind = "rotor";
     be.term.mobod = mb;
@@ -297,9 +312,11 @@ void OrbitalModel::build() {
 std::vector<double> OrbitalModel::load_breakpoints(double t_end) const {
   std::vector<double> bp;
   for (const auto& f : sc_.forces) {
-    if (f.shape == "step" || f.shape == "impulse") bp.push_back(f.start);
+    if (f.shape == "impulse" || f.ramp <= 0.0) bp.push_back(f.start);  // a jump (none at a smooth start)
     if (f.shape == "impulse") bp.push_back(f.start + f.duration);
   }
+  for (const auto& d : sc_.disturbers)
+    if (d.ramp <= 0.0) bp.push_back(d.start);  // an abrupt spin-up
   std::sort(bp.begin(), bp.end());
   bp.erase(std::unique(bp.begin(), bp.end()), bp.end());
   bp.erase(std::remove_if(bp.begin(), bp.end(), [&](double t) { return t <= 0.0 || t >= t_end; }), bp.end());
@@ -390,8 +407,8 @@ void OrbitalModel::set_prescribed_udot(const SimTK::State& s, SimTK::Vector& udo
   for (const auto& b : bodies_) {
     const SimTK::MobilizedBody& mb = b.term.mobod;
     const int u0 = mb.getFirstUIndex(s);
-    if (b.kind == "rotor") {  // Motion::Steady: constant speed
-      for (int j = 0; j < mb.getNumU(s); ++j) udot[u0 + j] = 0.0;
+    if (b.kind == "rotor") {  // the prescribed spin: Omega E'(t) (zero at constant speed)
+      udot[u0] = disturber_spin(sc_.disturbers[b.disturber], s.getTime()).acceleration;
     } else if (b.kind == "station" && b.prescribed) {  // Bushing (u = q'): q'' of StationMotionImpl
       const double t = s.getTime();
       const Vec3 ra = quiet_ ? Vec3::Zero() : Vec3(station_motion_->rotation(t).a);

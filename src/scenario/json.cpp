@@ -17,9 +17,9 @@ Json units_note() {
   Json j;
   j["note"] = "SI throughout; angles in rad; frequencies in Hz (cycles/s); rotor speeds in rad/s";
   const char* table[][2] = {
-      {"duration, start, time_scale, max_step, checkpoint_interval, t", "s"}, {"mass, imbalance_mass, rotor_mass", "kg"},
+      {"duration, start, ramp, time_scale, max_step, checkpoint_interval, t", "s"}, {"mass, imbalance_mass, rotor_mass", "kg"},
       {"inertia, axial_inertia, transverse_inertia", "kg m^2"},
-      {"position, point, semi_major_axis, earth_radius, eccentricity (disturber), rotor_radius, length_scale", "m"},
+      {"position, point, semi_major_axis, earth_radius, eccentricity (disturber), rotor_radius, length_scale, sway_limit", "m"},
       {"attitude, true_anomaly, phase, initial_rotation, angle_scale", "rad"},
       {"initial_velocity", "m/s"}, {"initial_angular_velocity, speed", "rad/s"},
       {"external_force, amplitude (force)", "N"}, {"amplitude (impulse)", "N s"},
@@ -65,6 +65,7 @@ Json output(const OutputSpec& o) {
   j["specific_force"] = o.specific_force;
   if (o.checkpoint_interval > 0) j["checkpoint_interval"] = o.checkpoint_interval;  // only when set
   if (o.accelerations != "evaluated") j["accelerations"] = o.accelerations;        // only when set
+  j["allow_aliasing"] = o.allow_aliasing;
   return j;
 }
 
@@ -91,6 +92,7 @@ Json rack(const RackSpec& r) {
   j["initial_rotation"] = array(r.initial_rotation);
   j["initial_velocity"] = array(r.initial_velocity);
   j["initial_angular_velocity"] = array(r.initial_angular_velocity);
+  j["sway_limit"] = r.sway_limit;
   return j;
 }
 
@@ -127,6 +129,8 @@ Json disturber(const DisturberSpec& d) {
   j["transverse_inertia"] = d.transverse_inertia;
   j["phase"] = d.phase;
   j["model"] = d.model;
+  j["start"] = d.start;
+  j["ramp"] = d.ramp;
   return j;
 }
 
@@ -137,6 +141,8 @@ Json sine(const SineSpec& s) {
   j["amplitude"] = s.amplitude;
   j["frequency"] = s.frequency;
   j["phase"] = s.phase;
+  j["start"] = s.start;
+  j["ramp"] = s.ramp;
   return j;
 }
 
@@ -189,6 +195,7 @@ Json force(const PointForceSpec& f) {
   j["phase"] = f.phase;
   j["start"] = f.start;
   j["duration"] = f.duration;
+  j["ramp"] = f.ramp;
   return j;
 }
 

@@ -127,6 +127,13 @@ void read_output(const Ctx& c, OutputSpec& s) {
   if (auto v = m.get("specific_force")) s.specific_force = read_enum(*v);
   if (auto v = m.get("checkpoint_interval")) s.checkpoint_interval = read_positive(*v, u::kTime);
   if (auto v = m.get("accelerations")) s.accelerations = read_enum(*v);
+  if (auto v = m.get("allow_aliasing")) s.allow_aliasing = read_bool(*v);
+}
+
+// start: and ramp: of an excitation (disturbance/envelope.hpp), both >= 0.
+void read_envelope(const MapView& m, double& start, double& ramp) {
+  if (auto v = m.get("start")) start = read_nonnegative(*v, u::kTime);
+  if (auto v = m.get("ramp")) ramp = read_nonnegative(*v, u::kTime);
 }
 
 Vec3 read_gains(const Ctx& c, const u::Dimension& d) {
@@ -170,6 +177,7 @@ RackSpec read_rack(const Ctx& c, std::set<std::string>& names, std::optional<Ctx
   if (auto v = m.get("initial_rotation")) r.initial_rotation = read_vec3(*v, u::kAngle);
   if (auto v = m.get("initial_velocity")) r.initial_velocity = read_vec3(*v, u::kVelocity);
   if (auto v = m.get("initial_angular_velocity")) r.initial_angular_velocity = read_vec3(*v, u::kAngularRate);
+  if (auto v = m.get("sway_limit")) r.sway_limit = read_positive(*v, u::kLength);
   return r;
 }
 
@@ -260,6 +268,7 @@ DisturberSpec read_disturber(const Ctx& c, const Bodies& bodies, std::set<std::s
   if (auto v = m.get("transverse_inertia")) d.transverse_inertia = read_nonnegative(*v, u::kInertia);
   if (auto v = m.get("phase")) d.phase = read_scalar(*v, u::kAngle);
   if (auto v = m.get("model")) d.model = read_enum(*v);
+  read_envelope(m, d.start, d.ramp);
   return d;
 }
 
@@ -277,6 +286,10 @@ SineSpec read_sine(const Ctx& c) {
                             s.kind == "rotation" ? u::kAngularAcceleration : u::kAcceleration);
   s.frequency = read_positive(m.require("frequency"), u::kFrequency);
   if (auto v = m.get("phase")) s.phase = read_scalar(*v, u::kAngle);
+  read_envelope(m, s.start, s.ramp);
+  if (s.start > 0.0 && s.ramp <= 0.0)
+    m.require("start").fail("a station sine that starts later needs a ramp > 0 (e.g. 'ramp: 10 s'): without one "
+                            "the prescribed station position would jump at the start");
   return s;
 }
 
@@ -356,6 +369,10 @@ PointForceSpec read_force(const Ctx& c, const Bodies& bodies, std::set<std::stri
   if (auto v = m.get("phase")) f.phase = read_scalar(*v, u::kAngle);
   if (auto v = m.get("start")) f.start = read_nonnegative(*v, u::kTime);
   if (auto v = m.get("duration")) f.duration = read_positive(*v, u::kTime);
+  if (auto v = m.get("ramp")) {
+    f.ramp = read_nonnegative(*v, u::kTime);
+    if (f.shape == "impulse") v->fail("an impulse has no ramp (it lasts 'duration'); ramps are for sine and step forces");
+  }
   return f;
 }
 

@@ -143,6 +143,9 @@ void integrator_output(Table& t) {
   t.choice("output.accelerations", {"evaluated", "interpolated"}, o.accelerations,
            "a sample's accelerations: dynamics evaluated at the sample, or the integrator's interpolant "
            "(in the JSON only when not the default)");
+  t.boolean("output.allow_aliasing", o.allow_aliasing,
+            "record even when a known excitation is at or above the Nyquist frequency rate/2 (its samples alias); "
+            "without it validate and run refuse such a scenario");
 }
 
 void station(Table& t) {
@@ -184,6 +187,8 @@ void racks(Table& t) {
             "CM velocity relative to LVLH at t = 0, rack axes [m/s]");
   t.vector3("racks[].initial_angular_velocity", u::kAngularRate, vec(r.initial_angular_velocity, u::kAngularRate),
             "angular velocity relative to LVLH at t = 0, rack axes [rad/s]");
+  t.number("racks[].sway_limit", u::kLength, "0 (none)",
+           "sway space [m]: a run flags samples whose relative_position norm exceeds it");
   aris(t, "racks[].aris");
 }
 
@@ -237,6 +242,9 @@ void disturbers(Table& t) {
   t.number("disturbers[].phase", u::kAngle, num(d.phase, u::kAngle), "rotor angle at t = 0 [rad]");
   t.choice("disturbers[].model", {"body", "force"}, d.model,
            "body: a rotor body in the multibody model; force: the prescribed m e W^2 force");
+  t.number("disturbers[].start", u::kTime, num(d.start, u::kTime), "time the rotor starts to spin [s]");
+  t.number("disturbers[].ramp", u::kTime, num(d.ramp, u::kTime),
+           "spin-up time [s]: the speed rises smoothly (C2 quintic) from 0 to speed; 0: at once");
 }
 
 void disturbances(Table& t) {
@@ -251,6 +259,10 @@ void disturbances(Table& t) {
             "amplitude [m/s^2] (translation) or [rad/s^2] (rotation)"));
   req(t.number("disturbances.station.sines[].frequency", u::kFrequency, "", "frequency [Hz]"));
   t.number("disturbances.station.sines[].phase", u::kAngle, num(s.phase, u::kAngle), "phase [rad]");
+  t.number("disturbances.station.sines[].start", u::kTime, num(s.start, u::kTime),
+           "time the sine begins [s] (needs a ramp when > 0)");
+  t.number("disturbances.station.sines[].ramp", u::kTime, num(s.ramp, u::kTime),
+           "amplitude rise time [s] (C2 quintic envelope; position, velocity and acceleration stay consistent)");
 
   const RandomSpec r;
   t.list("disturbances.station.random", "band-limited random station accelerations from a one-sided PSD");
@@ -293,8 +305,11 @@ void disturbances(Table& t) {
             "amplitude [N] (impulse: area [N s])"));
   t.number("disturbances.forces[].frequency", u::kFrequency, "", "frequency [Hz] (required for a sine)");
   t.number("disturbances.forces[].phase", u::kAngle, num(f.phase, u::kAngle), "phase [rad] (sine)");
-  t.number("disturbances.forces[].start", u::kTime, num(f.start, u::kTime), "step or impulse time [s]");
+  t.number("disturbances.forces[].start", u::kTime, num(f.start, u::kTime),
+           "step or impulse time [s]; a sine is zero before it");
   t.number("disturbances.forces[].duration", u::kTime, num(f.duration, u::kTime), "impulse width [s]");
+  t.number("disturbances.forces[].ramp", u::kTime, num(f.ramp, u::kTime),
+           "sine or step: amplitude rise time from start [s] (C2 quintic envelope; 0: at once)");
 }
 
 void points(Table& t) {

@@ -1,7 +1,11 @@
 #include "arisim/sim/outputs.hpp"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "arisim/model/aris_force.hpp"
 #include "arisim/elements/convert.hpp"
+#include "arisim/elements/umbilical.hpp"
 
 namespace arisim {
 
@@ -29,6 +33,20 @@ Vec3 point_specific_force(const OrbitalModel& m, int body, const Vec3& point_B, 
   return point_specific_force(b, point_B, s.motion(b.mobod), fs, on);
 }
 
+RelativePose relative_pose(const OrbitalModel& m, int rack_body, const RackSpec& r, const Sample& smp) {
+  const BodyMotion& st = smp.motion(m.bodies()[0].term.mobod);
+  const TermBody& rb = m.bodies()[rack_body].term;
+  const BodyMotion& rk = smp.motion(rb.mobod);
+  const Mat3 R_GS = to_eigen(st.R().asMat33()), R_GR = to_eigen(rk.R().asMat33());
+  const Mat3 R_SI = to_eigen(rotation_123(r.attitude).asMat33());  // the interface: the rack's nominal axes
+  const Vec3 cm_G = to_eigen(rk.station_location(to_simtk(rb.com_B)));
+  const Vec3 cm_S = R_GS.transpose() * (cm_G - to_eigen(st.X_GB.p()));
+  RelativePose p;
+  p.position = R_SI.transpose() * (cm_S - r.position);
+  p.rotation = rotation_vector(R_SI.transpose() * R_GS.transpose() * R_GR);
+  return p;
+}
+
 std::string aris_output_group(size_t controllers, const std::string& rack) {
   return controllers == 1 ? std::string("/aris") : "/aris/" + rack;
 }
@@ -43,31 +61,56 @@ OutputWriter::OutputWriter(const OrbitalModel& model, Recorder& rec)
     const std::string g = "/" + b.name;
     BodyIds ids;
     ids.body = static_cast<int>(i);
+    const std::string body = body_frame(b.name);
     ids.pos = rec_.add_series(g + "/position", 3, "m", "LVLH", "CM position from the composite CM");
     ids.vel = rec_.add_series(g + "/velocity", 3, "m/s", "LVLH", "CM velocity relative to LVLH");
-    ids.att = rec_.add_series(g + "/attitude", 4, "1", "LVLH->body",
-                              "quaternion w,x,y,z of the rotation taking body components to LVLH ones");
-    ids.w = rec_.add_series(g + "/angular_velocity", 3, "rad/s", "body", "angular velocity relative to LVLH");
-    ids.f = rec_.add_series(g + "/specific_force_cm", 3, "m/s^2", "body",
+    ids.att = rec_.add_series(g + "/attitude", 4, "1", body + "->LVLH",
+                              "quaternion w,x,y,z that rotates " + body + " components into LVLH components "
+                              "(v_LVLH = q v_body q*): the attitude of " + body + " relative to LVLH");
+    ids.w = rec_.add_series(g + "/angular_velocity", 3, "rad/s", body, "angular velocity relative to LVLH");
+    ids.f = rec_.add_series(g + "/specific_force_cm", 3, "m/s^2", body,
                             "specific force at the CM (what an accelerometer reads), mode " + fmode);
-    ids.alpha = rec_.add_series(g + "/angular_acceleration", 3, "rad/s^2", "body", "angular acceleration, inertial (relative to LVLH when rotational_coupling is off in consistent mode)");
+    ids.alpha = rec_.add_series(g + "/angular_acceleration", 3, "rad/s^2", body, "angular acceleration, inertial (relative to LVLH when rotational_coupling is off in consistent mode)");
     bodies_.push_back(ids);
+    if (b.kind == "rack") {
+      const RackSpec* spec = nullptr;
+      for (const auto& r : model.scenario().racks)
+        if (r.name == b.name) spec = &r;
+      RackIds rk;
+      rk.body = static_cast<int>(i);
+      rk.spec = spec;
+      const std::string in = "interface:" + b.name;
+      rk.pos = rec_.add_series(g + "/relative_position", 3, "m", in,
+                               "CM displacement from the station interface frame (the rack's nominal pose fixed "
+                               "in the station), interface axes: the sway an ARIS analyst checks");
+      rk.rot = rec_.add_series(g + "/relative_rotation", 3, "rad", in,
+                               "rotation vector of the rack frame relative to the station interface frame, "
+                               "interface axes");
+      rk.sway = SwayMonitor{b.name, spec ? spec->sway_limit : 0.0};
+      rk.sway.declare(rec_);
+      racks_.push_back(rk);
+    }
   }
   for (const auto& p : model.scenario().points) {
     const int bi = m_.body_index(p.body);
     const int id = rec_.add_series("/points/" + p.name + "/specific_force", 3, "m/s^2", "body:" + p.body,
                                    "specific force at the point (what an accelerometer reads), mode " + fmode);
-    rec_.set_attribute("/points/" + p.name, "position_body_m", std::to_string(p.position.x()) + "," +
-                                                                 std::to_string(p.position.y()) + "," +
-                                                                 std::to_string(p.position.z()));
+    rec_.set_attribute("/points/" + p.name, "position_body_m",
+                       std::vector<double>{p.position.x(), p.position.y(), p.position.z()});
     points_.push_back({bi, id, p.position});
   }
   for (const auto& u : m_.umbilicals())
     elements_.push_back(rec_.add_series("/elements/" + u.name + "/force_torque", 6, "N,N,N,N*m,N*m,N*m",
                                         "umbilical F (station side, rack equilibrium axes)",
                                         "wrench on the rack at the connection point [force; torque]"));
+  if (!m_.aris_elements().empty()) {  // the units of the attributes written at the end of a run
+    rec_.set_attribute("/aris", "saturated_samples_units", "1 (a count of output samples)");
+    rec_.set_attribute(aris_output_group(m_.aris_elements().size(), m_.aris_elements()[0]->rack()),
+                       "sample_rate_units", "Hz");
+  }
   for (const ArisForceImpl* a : m_.aris_elements()) {
     const std::string g = aris_output_group(m_.aris_elements().size(), a->rack());
+    if (m_.aris_elements().size() > 1) rec_.set_attribute(g, "sample_rate_units", "Hz");
     ArisIds ids{a, -1, -1};
     ids.force = rec_.add_series(g + "/actuator_force", 8, "N", "along each pushrod (rdnorm_j, rack axes)",
                                 "force each ARIS actuator pushes on rack '" + a->rack() + "', after the force limit");
@@ -90,6 +133,13 @@ void OutputWriter::write(const Sample& smp) {
     rec_.append(ids.w, o.angular_velocity.data());
     rec_.append(ids.f, o.specific_force_cm.data());
     rec_.append(ids.alpha, o.angular_acceleration.data());
+  }
+  for (auto& rk : racks_) {
+    if (!rk.spec) continue;
+    const RelativePose p = relative_pose(m_, rk.body, *rk.spec, smp);
+    rec_.append(rk.pos, p.position.data());
+    rec_.append(rk.rot, p.rotation.data());
+    rk.sway.add(p.position);
   }
   for (const auto& p : points_) {
     const Vec3 f = point_specific_force(m_, p.body, p.point, smp, fs, f_terms_);
@@ -114,5 +164,43 @@ void OutputWriter::write(const Sample& smp) {
   }
   if (saturated) ++saturated_;
 }
+
+std::vector<std::string> OutputWriter::finish() {
+  std::vector<std::string> notes;
+  for (const auto& rk : racks_)
+    if (const std::string w = rk.sway.finish(rec_); !w.empty()) notes.push_back(w);
+  return notes;
+}
+
+void SwayMonitor::add(const Vec3& relative_position) {
+  const double n = relative_position.norm();
+  max_norm = std::max(max_norm, n);
+  if (limit > 0.0 && n > limit) ++exceeded;
+}
+
+void SwayMonitor::declare(Recorder& rec) const {
+  if (limit <= 0.0) return;
+  const std::string ds = "/" + rack + "/relative_position";
+  rec.set_attribute(ds, "sway_limit", limit);
+  rec.set_attribute(ds, "sway_limit_units", "m");
+}
+
+std::string SwayMonitor::finish(Recorder& rec) const {
+  const std::string ds = "/" + rack + "/relative_position";
+  rec.set_attribute(ds, "max_norm", max_norm);
+  rec.set_attribute(ds, "max_norm_units", "m");
+  if (limit <= 0.0) return "";
+  rec.set_attribute(ds, "sway_limit_exceeded", exceeded > 0 ? 1.0 : 0.0);
+  rec.set_attribute(ds, "sway_limit_exceeded_samples", static_cast<double>(exceeded));
+  if (exceeded == 0) return "";
+  char b[320];
+  std::snprintf(b, sizeof b,
+                "warning: rack '%s' leaves its sway space: |relative_position| up to %.4g m against "
+                "racks[].sway_limit %.4g m in %ld samples (%s attribute sway_limit_exceeded)",
+                rack.c_str(), max_norm, limit, exceeded, ds.c_str());
+  return b;
+}
+
+std::string body_frame(const std::string& body) { return "body:" + body; }
 
 }  // namespace arisim

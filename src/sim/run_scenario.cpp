@@ -7,6 +7,7 @@
 #include "arisim/error.hpp"
 #include "arisim/linear/linearize_full.hpp"
 #include "arisim/model/aris_stability.hpp"
+#include "arisim/scenario/check_sampling.hpp"
 
 namespace arisim {
 
@@ -32,6 +33,7 @@ RunResult run_scenario(const Scenario& sc, const ScenarioRun& how, const RunOpti
                          std::to_string(sc.racks.size()) + ": use --model full or --model linearized");
   if (how.model != RunModel::Full && sc.output.checkpoint_interval > 0)
     throw InputError(sc.source_file, 0, "output.checkpoint_interval", "checkpoints are written by --model full only");
+  for (const std::string& n : check_sampling(sc)) notice(n);  // refuses aliased excitations
   if (const std::vector<const ArisSpec*> on = enabled_aris(sc); !on.empty()) {
     // refuse an unstable controller before spending the run on it
     const LoopStability st = aris_loop_stability(sc);
@@ -54,12 +56,11 @@ RunResult run_scenario(const Scenario& sc, const ScenarioRun& how, const RunOpti
              "instant, and each restart of " + m + " recomputes its Jacobian; dopri5 is much faster here "
              "(--integrator dopri5; docs/aris.md)");
   }
-  switch (how.model) {
-    case RunModel::Thesis: return run_thesis_to_file(sc, opt, how.stepping);
-    case RunModel::Linearized: return run_linearized_to_file(sc, opt, how.stepping);
-    case RunModel::Full: break;
-  }
-  return run_to_file(sc, opt);
+  RunResult r = how.model == RunModel::Thesis       ? run_thesis_to_file(sc, opt, how.stepping)
+                : how.model == RunModel::Linearized ? run_linearized_to_file(sc, opt, how.stepping)
+                                                    : run_to_file(sc, opt);
+  for (const std::string& n : r.notes) notice(n);
+  return r;
 }
 
 }  // namespace arisim

@@ -492,6 +492,7 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
       rec.set_attribute(aris_output_group(model.aris_elements().size(), a->rack()), "sample_rate",
                         a->setup().controller.spec.sample_rate);
   }
+  res.notes = out.finish();  // sway-space attributes and warnings
   rec.finish(true, res.status);
   if (!opt.memory) std::remove(ckpt_path.c_str());  // the run is whole: nothing left to resume
   return res;

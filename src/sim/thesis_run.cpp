@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "arisim/aris/controller.hpp"
+#include "arisim/disturbance/envelope.hpp"
 #include "arisim/disturbance/station_motion.hpp"
 #include "arisim/elements/stiffness.hpp"
 #include "arisim/error.hpp"
@@ -20,12 +21,12 @@
 #include "arisim/elements/convert.hpp"
 #include "arisim/model/orbital_model.hpp"
 #include "arisim/orbit/terms.hpp"
+#include "arisim/sim/outputs.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/version.hpp"
 
 namespace arisim {
 namespace {
-constexpr double kTwoPi = 6.283185307179586;
 
 // One onboard force on the rack: its point and its value in rack axes at t.
 struct OnboardForce {
@@ -38,24 +39,11 @@ std::vector<OnboardForce> rack_forces(const Scenario& sc) {
   const std::string& rack = sc.racks[0].name;
   for (const auto& f : sc.forces) {
     if (f.body != rack) continue;
-    out.push_back({f.point, [f](double t) {
-                     double mag = 0.0;
-                     if (f.shape == "sine") mag = f.amplitude * std::sin(kTwoPi * f.frequency * t + f.phase);
-                     else if (f.shape == "step") mag = t >= f.start ? f.amplitude : 0.0;
-                     else if (f.shape == "impulse")
-                       mag = (t >= f.start && t < f.start + f.duration) ? f.amplitude / f.duration : 0.0;
-                     return Vec3(mag * f.direction.normalized());
-                   }});
+    out.push_back({f.point, [f](double t) { return Vec3(point_force_magnitude(f, t) * f.direction.normalized()); }});
   }
   for (const auto& d : sc.disturbers) {
     if (d.body != rack) continue;
-    out.push_back({d.position, [d](double t) {
-                     const Vec3 ax = d.axis.normalized();
-                     const Vec3 u1 = ax.unitOrthogonal(), u2 = ax.cross(u1);
-                     const double ang = d.speed * t + d.phase;
-                     return Vec3(d.imbalance_mass * d.eccentricity * d.speed * d.speed *
-                                 (std::cos(ang) * u1 + std::sin(ang) * u2));
-                   }});
+    out.push_back({d.position, [d](double t) { return imbalance_force(d, t); }});
   }
   return out;
 }
@@ -337,12 +325,15 @@ RunResult run_linear_to_file(const Scenario& sc, const LinearSystem& ls, const R
   rec.set_attribute("/", "linear_stepping", std::string(linear_stepping_name(stepping)));
   const std::string g = "/" + sc.racks[0].name;
   const int id_t = rec.add_series("/time", 1, "s", "", "simulation time since the start of the run");
-  const int id_f = rec.add_series(g + "/specific_force_cm", 3, "m/s^2", "body",
+  const std::string body = body_frame(sc.racks[0].name), in = "interface:" + sc.racks[0].name;
+  const int id_f = rec.add_series(g + "/specific_force_cm", 3, "m/s^2", body,
                                   "specific force at the CM, " + ls.label + " + quasi-steady constants");
-  const int id_w = rec.add_series(g + "/angular_acceleration", 3, "rad/s^2", "body", "angular acceleration, " + ls.label);
-  const int id_p = rec.add_series(g + "/relative_position", 3, "m", "body",
+  const int id_w = rec.add_series(g + "/angular_acceleration", 3, "rad/s^2", body, "angular acceleration, " + ls.label);
+  const int id_p = rec.add_series(g + "/relative_position", 3, "m", in,
                                   "CM displacement relative to the station interface, " + ls.label);
-  const int id_r = rec.add_series(g + "/relative_rotation", 3, "rad", "body", "small rotation relative to the station");
+  const int id_r = rec.add_series(g + "/relative_rotation", 3, "rad", in, "small rotation relative to the station");
+  SwayMonitor sway{sc.racks[0].name, sc.racks[0].sway_limit};
+  sway.declare(rec);
   std::vector<int> pts;
   for (const auto& p : sc.points) {
     if (p.body != sc.racks[0].name) continue;
@@ -357,6 +348,7 @@ RunResult run_linear_to_file(const Scenario& sc, const LinearSystem& ls, const R
     rec.append(id_w, w.data());
     const Vec3 pz = y.segment<3>(ls.o_p), rz = y.segment<3>(ls.o_r);
     rec.append(id_p, pz.data());
+    sway.add(pz);
     rec.append(id_r, rz.data());
     for (size_t k = 0; k < pts.size(); ++k) {
       const Vec3 fp = f + w.cross(ls.point_pos[k]) + ls.point_dc[k];
@@ -421,6 +413,7 @@ RunResult run_linear_to_file(const Scenario& sc, const LinearSystem& ls, const R
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.complete = true;
   res.status = "complete: " + ls.model + " model, " + std::to_string(res.stats.samples) + " samples";
+  if (const std::string w = sway.finish(rec); !w.empty()) res.notes.push_back(w);
   rec.finish(true, res.status);
   return res;
 }

@@ -61,7 +61,7 @@ TEST(Cli, RunWritesCompleteFileWithUnitsAndIdenticalDatasetsTwice) {
   ASSERT_EQ(run_arisim(cmd + b).status, 0);
   EXPECT_EQ(arisim::h5_read_number_attribute(a, "/", "complete").value_or(-1), 1.0);
   EXPECT_EQ(arisim::h5_read_string_attribute(a, "/rack/specific_force_cm", "units"), "m/s^2");
-  EXPECT_EQ(arisim::h5_read_string_attribute(a, "/rack/specific_force_cm", "frame"), "body");
+  EXPECT_EQ(arisim::h5_read_string_attribute(a, "/rack/specific_force_cm", "frame"), "body:rack");
   EXPECT_FALSE(arisim::h5_read_string_attribute(a, "/", "scenario_json").empty());
   for (const char* ds : {"/time", "/rack/position", "/rack/attitude", "/rack/specific_force_cm",
                          "/rack/angular_acceleration", "/points/experiment/specific_force",

@@ -6,7 +6,11 @@
 // Each source is an acceleration a(t); position and velocity are its exact
 // integrals:
 //   sine  a = A sin(2 pi f t + phi)  ->  v = -A/w cos(.),  x = -A/w^2 sin(.)
-//         (the periodic solution: no drift; the station starts with v(0) = -A/w cos(phi))
+//         (the periodic solution: no drift; the station starts with v(0) = -A/w cos(phi)).
+//         With a start or ramp (disturbance/envelope.hpp) the position is
+//         E(t) x_p(t), x_p the periodic one, and v, a its exact derivatives:
+//         v = E' x_p + E v_p,  a = E'' x_p + 2 E' v_p + E a_p; the station rests
+//         until start and moves as the periodic solution after the ramp.
 //   PSD   sum of N sines at f_k spread over [f_min, f_max] with amplitude
 //         sqrt(2 S(f_k) df_k) and phases drawn from std::mt19937(seed)
 //   CSV   acceleration linear between samples (zero before the first and held
@@ -15,6 +19,7 @@
 
 #include <vector>
 
+#include "arisim/disturbance/envelope.hpp"
 #include "arisim/scenario/scenario.hpp"
 
 namespace arisim {
@@ -38,6 +43,7 @@ class StationMotion {
     bool rotation;
     Vec3 axis;
     double amplitude, omega, phase;
+    Envelope envelope;
   };
   std::vector<Sine> sines_;
   std::vector<double> csv_t_;

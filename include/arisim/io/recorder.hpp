@@ -67,6 +67,8 @@ class Recorder {
   // String / numeric attributes on a dataset or group (created if missing).
   void set_attribute(const std::string& object_path, const std::string& name, const std::string& value);
   void set_attribute(const std::string& object_path, const std::string& name, double value);
+  // A numeric array attribute (float64, 1-D): e.g. a point's position [x, y, z].
+  void set_attribute(const std::string& object_path, const std::string& name, const std::vector<double>& value);
   // Flushes, then writes complete (1 if `complete`) and status.  Idempotent.
   void finish(bool complete, const std::string& status);
   // Number of rows appended so far to series `id`.
@@ -101,6 +103,10 @@ std::vector<std::string> h5_list_group(const std::string& file, const std::strin
 // the attribute is missing or not numeric.  E.g. the root "complete" flag.
 std::optional<double> h5_read_number_attribute(const std::string& file, const std::string& object_path,
                                                const std::string& name);
+// Reads a numeric attribute of any length (a scalar gives one value); empty
+// when the object or the attribute is missing or not numeric.
+std::vector<double> h5_read_numbers_attribute(const std::string& file, const std::string& object_path,
+                                              const std::string& name);
 // True when `path` names an existing object (group or dataset) in `file`;
 // false when it, or the file, does not exist.
 bool h5_exists(const std::string& file, const std::string& path);

@@ -33,6 +33,7 @@ struct BodyEntry {
   std::string kind;       // station | rack | rotor
   TermBody term;          // mobilized body, mass, CM, inertia, external force
   bool prescribed = false;
+  int disturber = -1;     // rotor: its index in the scenario's disturbers
 };
 
 struct UmbilicalEntry {

@@ -86,6 +86,9 @@ struct OutputSpec {
   // integrators always evaluate), about 3x cheaper per sample, its accuracy
   // that of the interpolant (docs/performance.md).
   std::string accelerations = "evaluated";
+  // output.allow_aliasing: record a scenario whose known excitations lie at or
+  // above the Nyquist frequency rate/2 (their samples alias); refused otherwise.
+  bool allow_aliasing = false;
 };
 
 // YAML: station:
@@ -111,6 +114,9 @@ struct RackSpec {
   Vec3 initial_rotation = Vec3::Zero();  // racks[i].initial_rotation: rotation vector from equilibrium, rack axes [rad]
   Vec3 initial_velocity = Vec3::Zero();  // racks[i].initial_velocity: CM velocity relative to LVLH, rack axes [m/s]
   Vec3 initial_angular_velocity = Vec3::Zero();  // racks[i].initial_angular_velocity: rel. LVLH, rack axes [rad/s]
+  // racks[i].sway_limit [m]: the rack's sway space; a run flags samples whose
+  // CM displacement from the station interface exceeds it (0: none).
+  double sway_limit = 0.0;
 };
 
 // YAML: umbilicals[i].amplitude_dependence: {small_motion_factor: 2, transition: 1 mm,
@@ -158,6 +164,10 @@ struct DisturberSpec {
   double transverse_inertia = 0.0;  // disturbers[i].transverse_inertia [kg m^2]
   double phase = 0.0;               // disturbers[i].phase: initial rotor angle [rad]
   std::string model = "body";       // disturbers[i].model: body (rotor body in Simbody) | force (prescribed m e W^2 force)
+  // Spin-up (disturbance/envelope.hpp): at rest before `start`, the speed rises
+  // from 0 to `speed` over `ramp` seconds along a C2 profile (0: at once).
+  double start = 0.0;               // disturbers[i].start [s]
+  double ramp = 0.0;                // disturbers[i].ramp [s]
 };
 
 // One sinusoidal component.  YAML: disturbances.station.sines[i]
@@ -167,6 +177,9 @@ struct SineSpec {
   double amplitude = 0.0;            // [m/s^2] or [rad/s^2]
   double frequency = 0.0;            // [Hz]
   double phase = 0.0;                // [rad]
+  // Amplitude envelope (disturbance/envelope.hpp): zero before start, a C2 rise over ramp.
+  double start = 0.0;                // [s]
+  double ramp = 0.0;                 // [s]
 };
 
 // Band-limited random acceleration from a one-sided PSD.
@@ -207,8 +220,9 @@ struct PointForceSpec {
   double amplitude = 0.0;         // [N] (impulse: [N s])
   double frequency = 0.0;         // [Hz] (sine)
   double phase = 0.0;             // [rad] (sine)
-  double start = 0.0;             // [s] step / impulse time
+  double start = 0.0;             // [s] step / impulse time; a sine is zero before it
   double duration = 1e-3;         // [s] impulse width (a rectangle of area amplitude)
+  double ramp = 0.0;              // [s] sine / step: C2 rise of the amplitude from start (disturbance/envelope.hpp)
 };
 
 // Science points where specific force is recorded.  YAML: points[i]

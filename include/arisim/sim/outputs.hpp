@@ -35,6 +35,32 @@ BodySample sample_body(const OrbitalModel& m, int body, const Sample& s, const F
 Vec3 point_specific_force(const OrbitalModel& m, int body, const Vec3& point_B, const Sample& s,
                           const FrameState& fs, const TermSwitches& f_terms);
 
+// The "frame" attribute of a quantity in a body's axes: "body:rack", "body:station".
+std::string body_frame(const std::string& body);
+
+// A rack's pose relative to its station interface frame I (the rack's nominal
+// pose, fixed in the station: origin at racks[i].position, axes racks[i].attitude):
+// CM displacement in I axes [m] and the rotation vector of R_IR [rad].
+struct RelativePose {
+  Vec3 position = Vec3::Zero(), rotation = Vec3::Zero();
+};
+RelativePose relative_pose(const OrbitalModel& m, int rack_body, const RackSpec& r, const Sample& s);
+
+// A rack's sway against racks[i].sway_limit over the samples of a run: add()
+// each sample's relative_position; finish() writes the attributes of
+// /RACK/relative_position (max_norm [m]; with a limit, sway_limit [m],
+// sway_limit_exceeded 1/0 and sway_limit_exceeded_samples) and returns a
+// warning when the limit was exceeded ("" otherwise).
+struct SwayMonitor {
+  std::string rack;
+  double limit = 0.0;     // [m], 0: none
+  double max_norm = 0.0;  // largest |relative_position| [m]
+  long exceeded = 0;      // samples above the limit
+  void add(const Vec3& relative_position);
+  void declare(Recorder& rec) const;  // the limit's attributes, when the dataset is declared
+  std::string finish(Recorder& rec) const;
+};
+
 // The HDF5 group of the datasets and attributes of rack `rack`'s ARIS
 // controller in a run with `controllers` of them: "/aris" when it is the only
 // one, "/aris/RACK" when there are several.
@@ -50,6 +76,11 @@ class OutputWriter {
   // including those counted before a resume (set_saturated_before).
   long aris_saturated_samples() const { return aris_.empty() ? -1 : saturated_; }
   void set_saturated_before(long n) { saturated_ = n; }
+  // At the end of a run: writes each rack's largest sway (attribute max_norm of
+  // /RACK/relative_position) and, with racks[i].sway_limit, whether and in how
+  // many samples it was exceeded; returns a warning per rack that exceeded it.
+  // (A resumed run counts the samples written since the resume.)
+  std::vector<std::string> finish();
 
  private:
   const OrbitalModel& m_;
@@ -66,6 +97,12 @@ class OutputWriter {
   };
   std::vector<PointIds> points_;
   std::vector<int> elements_;
+  struct RackIds {
+    int body = -1, pos = -1, rot = -1;  // GROUP/relative_position, GROUP/relative_rotation
+    const RackSpec* spec = nullptr;
+    SwayMonitor sway;
+  };
+  std::vector<RackIds> racks_;
   struct ArisIds {
     const ArisForceImpl* element;
     int force, states;  // GROUP/actuator_force, GROUP/controller_states (-1: not recorded)

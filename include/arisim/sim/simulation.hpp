@@ -93,6 +93,7 @@ struct RunResult {
   bool complete = false;
   std::string status;
   long aris_saturated_samples = -1;  // recorded samples with an ARIS actuator at its limit (-1: no ARIS)
+  std::vector<std::string> notes;    // warnings found while recording (a rack beyond its sway limit)
 };
 
 // What the HDF5 root says about a run: version, commit, the scenario as given

@@ -1,0 +1,73 @@
+#include "arisim/disturbance/envelope.hpp"
+
+#include <cmath>
+
+namespace arisim {
+namespace {
+constexpr double kTwoPi = 6.283185307179586;
+}  // namespace
+
+double Envelope::value(double t) const {
+  if (t < start) return 0.0;
+  if (ramp <= 0.0 || t >= start + ramp) return 1.0;
+  const double s = (t - start) / ramp;
+  return s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
+}
+
+double Envelope::rate(double t) const {
+  if (ramp <= 0.0 || t <= start || t >= start + ramp) return 0.0;
+  const double s = (t - start) / ramp;
+  return 30.0 * s * s * (1.0 - s) * (1.0 - s) / ramp;
+}
+
+double Envelope::curvature(double t) const {
+  if (ramp <= 0.0 || t <= start || t >= start + ramp) return 0.0;
+  const double s = (t - start) / ramp;
+  return 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / (ramp * ramp);
+}
+
+double Envelope::integral(double t) const {
+  if (t <= start) return 0.0;
+  if (ramp <= 0.0) return t - start;
+  if (t >= start + ramp) return t - start - 0.5 * ramp;
+  const double s = (t - start) / ramp;
+  return ramp * s * s * s * s * (2.5 + s * (-3.0 + s));
+}
+
+void rotor_axes(const Vec3& axis, Vec3& u1, Vec3& u2) {
+  const Vec3 ax = axis.normalized();
+  u1 = ax.unitOrthogonal();
+  u2 = ax.cross(u1);
+}
+
+Spin disturber_spin(const DisturberSpec& d, double t) {
+  const Envelope e{d.start, d.ramp};
+  Spin s;
+  if (e.always_on()) {
+    s.angle = d.phase + d.speed * t;
+    s.rate = d.speed;
+    return s;
+  }
+  s.angle = d.phase + d.speed * e.integral(t);
+  s.rate = d.speed * e.value(t);
+  s.acceleration = d.speed * e.rate(t);
+  return s;
+}
+
+Vec3 imbalance_force(const DisturberSpec& d, double t) {
+  Vec3 u1, u2;
+  rotor_axes(d.axis, u1, u2);
+  const Spin s = disturber_spin(d, t);
+  const double c = std::cos(s.angle), sn = std::sin(s.angle);
+  const Vec3 radial = c * u1 + sn * u2, tangential = -sn * u1 + c * u2;
+  return d.imbalance_mass * d.eccentricity * (s.rate * s.rate * radial - s.acceleration * tangential);
+}
+
+double point_force_magnitude(const PointForceSpec& f, double t) {
+  if (f.shape == "impulse") return (t >= f.start && t < f.start + f.duration) ? f.amplitude / f.duration : 0.0;
+  const double e = Envelope{f.start, f.ramp}.value(t);
+  if (f.shape == "step") return f.amplitude * e;
+  return e * f.amplitude * std::sin(kTwoPi * f.frequency * t + f.phase);  // sine
+}
+
+}  // namespace arisim

@@ -1,0 +1,46 @@
+// validate and run refuse an excitation at or above the output Nyquist
+// frequency (exit 2, "Nyquist", the key), and run it with output.allow_aliasing.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "arisim/io/recorder.hpp"
+#include "common/cli_run.hpp"
+
+using arisim::test::run_arisim_argv;
+
+namespace {
+const std::string kScenario = std::string(ARISIM_SOURCE_DIR) + "/scenarios/rotating_disturber.yaml";
+bool has(const std::string& s, const std::string& p) { return s.find(p) != std::string::npos; }
+}  // namespace
+
+TEST(Nyquist, EightyHertzFanAtOneHundredHertzExitsTwoInValidateAndRun) {
+  const std::vector<std::string> fan80 = {"--set", "disturbers[0].speed=80 Hz", "--set", "output.rate=100 Hz"};
+  std::vector<std::string> v = {"validate", kScenario};
+  v.insert(v.end(), fan80.begin(), fan80.end());
+  const auto rv = run_arisim_argv(v);
+  EXPECT_EQ(rv.status, 2) << rv.output();
+  EXPECT_TRUE(has(rv.err, "Nyquist")) << rv.err;
+  EXPECT_TRUE(has(rv.err, "disturbers[0].speed")) << rv.err;
+  EXPECT_TRUE(has(rv.err, "160 Hz")) << rv.err;
+
+  const std::string out = ::testing::TempDir() + "/fan80.h5";
+  std::vector<std::string> r = {"run", kScenario, "--duration", "0.5", "--no-progress", "-o", out};
+  r.insert(r.end(), fan80.begin(), fan80.end());
+  const auto rr = run_arisim_argv(r);
+  EXPECT_EQ(rr.status, 2) << rr.output();
+  EXPECT_TRUE(has(rr.err, "Nyquist")) << rr.err;
+  EXPECT_TRUE(has(rr.err, "disturbers[0].speed")) << rr.err;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "nothing written for a refused run";
+
+  // the opt-in: it runs, and says that the fan is aliased
+  r.insert(r.end(), {"--set", "output.allow_aliasing=true"});
+  const auto ok = run_arisim_argv(r);
+  EXPECT_EQ(ok.status, 0) << ok.output();
+  EXPECT_TRUE(has(ok.err, "aliased at 20 Hz")) << ok.err;
+  EXPECT_EQ(arisim::h5_read_number_attribute(out, "/", "complete").value_or(-1), 1.0);
+  v.insert(v.end(), {"--set", "output.allow_aliasing=true"});
+  const auto vok = run_arisim_argv(v);
+  EXPECT_EQ(vok.status, 0) << vok.output();
+  EXPECT_TRUE(has(vok.err, "aliased at 20 Hz")) << vok.err;
+}
