@@ -56,6 +56,10 @@ disturbers:
     # run cheap (fewer steps per second) and is still far above the umbilical
     # modes (0.07-0.5 Hz, Sec. 8.2), in the -40 dB/decade region of Fig. 13.
     speed: 600 rpm          # = 10 Hz (rev/s) = 62.83 rad/s
+    # The fan runs at full speed from t = 0 (an abrupt start). To keep its start-up
+    # transient out of the analysis window, spin it up smoothly instead:
+    #   start: 5 s            # at rest until then
+    #   ramp: 10 s            # C2 rise of the speed from 0 (docs/model.md 7.4)
 
 points:
   - name: experiment        # science point at r_p (Appendix B / F)

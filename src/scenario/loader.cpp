@@ -269,6 +269,9 @@ DisturberSpec read_disturber(const Ctx& c, const Bodies& bodies, std::set<std::s
   if (auto v = m.get("phase")) d.phase = read_scalar(*v, u::kAngle);
   if (auto v = m.get("model")) d.model = read_enum(*v);
   read_envelope(m, d.start, d.ramp);
+  if (d.start > 0.0 && d.ramp <= 0.0 && d.model == "body")
+    m.require("start").fail("a rotor body (model: body) that starts later needs a ramp > 0 (e.g. 'ramp: 10 s'): "
+                            "its speed cannot jump (the drive torque would be an impulse); or use model: force");
   return d;
 }
 

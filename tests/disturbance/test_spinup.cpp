@@ -79,18 +79,23 @@ TEST(SpinUp, RotorAngleIsTheIntegralOfTheSpeedProfileAndTheForceFollows) {
     EXPECT_GT(during, 150) << model;
     EXPECT_EQ(before, 0.0) << model << ": a force before the start";
     EXPECT_LT(worst_force, 1e-6) << model << ": |F| - m e sqrt(w^4 + alpha^2), relative to m e W^2";
-    if (std::string(model) == "body") EXPECT_LT(worst_angle, 1e-6) << "rotor angle [rad] against the analytic integral";
+    if (std::string(model) == "body") {
+      EXPECT_LT(worst_angle, 1e-6) << "rotor angle [rad] against the analytic integral";
+    }
   }
 }
 
-// The low-frequency content of the rack's specific force after the spin-up:
+// The low-frequency content of the rack's specific force after the start:
 // a moving average over exactly one revolution (10 samples of a 10 Hz fan at
 // 100 Hz) removes the fan's line and its harmonics; what is left is the
 // umbilical modes' transient (0.07-0.5 Hz).  Its peak deviation from its mean
-// over t in [20 s, 60 s], in micro-g.
-double low_frequency_peak_ug(double ramp) {
+// over t in [20 s, 60 s], in micro-g.  The fan (model force: the thesis's
+// prescribed imbalance force) starts at 5 s, abruptly or over `ramp`.
+double low_frequency_peak_ug(const std::string& model, double start, double ramp) {
   Scenario s = load_scenario(std::string(ARISIM_SOURCE_DIR) + "/scenarios/rotating_disturber.yaml");
   s.duration = 60.0;
+  s.disturbers[0].model = model;
+  s.disturbers[0].start = start;
   s.disturbers[0].ramp = ramp;
   OrbitalModel m(s);
   Simulator sim(m);
@@ -119,10 +124,21 @@ double low_frequency_peak_ug(double ramp) {
 }
 
 TEST(SpinUp, RampedStartLeavesASmallerLowFrequencyTransient) {
-  const double abrupt = low_frequency_peak_ug(0.0), ramped = low_frequency_peak_ug(10.0);
-  std::printf("rotating_disturber, rack specific_force_cm, one-revolution average, peak over 20-60 s: "
-              "abrupt start %.4g ug, 10 s ramp %.4g ug (ratio %.3g)\n",
+  const double abrupt = low_frequency_peak_ug("force", 5.0, 0.0), ramped = low_frequency_peak_ug("force", 5.0, 10.0);
+  std::printf("rotating_disturber (model force, start 5 s), rack specific_force_cm, one-revolution average, peak over "
+              "20-60 s: abrupt start %.4g ug, 10 s ramp %.4g ug (ratio %.3g)\n",
               abrupt, ramped, ramped / abrupt);
   EXPECT_GT(abrupt, 0.0);
   EXPECT_LT(ramped, 0.1 * abrupt);
+}
+
+// A rotor body that spins up needs a drive torque I_a alpha, which reacts on
+// the rack: the body model shows it (the force model has no rotor inertia).
+TEST(SpinUp, BodyModelSpinUpReactsOnTheRackThroughTheDriveTorque) {
+  const double running = low_frequency_peak_ug("body", 0.0, 0.0);  // at speed from t = 0: no spin-up
+  const double spun_up = low_frequency_peak_ug("body", 5.0, 10.0);
+  std::printf("rotating_disturber (model body), same measure: running from t = 0 %.4g ug, spun up over 10 s from 5 s "
+              "%.4g ug\n",
+              running, spun_up);
+  EXPECT_GT(spun_up, 10 * running);
 }

@@ -103,6 +103,7 @@ TEST(SamplingCheck, CoarseCsvInputIsInterpolatedAndSaysSo) {
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_TRUE(contains(notes[0], "interpolated")) << notes[0];
   EXPECT_TRUE(contains(notes[0], "0.5 s apart")) << notes[0];
-  EXPECT_TRUE(check_sampling(load_scenario_text(text, dir + "/csv.yaml", {"disturbers[0].speed=10 Hz", "output.rate=1 Hz"}))
+  // output every 0.5 s: the CSV is not coarser (and a 0.1 Hz fan is below its 1 Hz Nyquist frequency)
+  EXPECT_TRUE(check_sampling(load_scenario_text(text, dir + "/csv.yaml", {"disturbers[0].speed=0.1 Hz", "output.rate=2 Hz"}))
                   .empty());
 }
