@@ -25,6 +25,7 @@ TEST(Nyquist, EightyHertzFanAtOneHundredHertzExitsTwoInValidateAndRun) {
   EXPECT_TRUE(has(rv.err, "160 Hz")) << rv.err;
 
   const std::string out = ::testing::TempDir() + "/fan80.h5";
+  std::filesystem::remove(out);  // from an earlier run of this test
   std::vector<std::string> r = {"run", kScenario, "--duration", "0.5", "--no-progress", "-o", out};
   r.insert(r.end(), fan80.begin(), fan80.end());
   const auto rr = run_arisim_argv(r);
