@@ -5,9 +5,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "arisim/error.hpp"
+#include "arisim/io/checkpoint.hpp"
+#include "arisim/io/output_lock.hpp"
+#include "arisim/io/recorder.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/run_scenario.hpp"
 #include "command.hpp"
@@ -42,7 +46,12 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
       "Run a scenario in the time domain and write an HDF5 file (/time, /BODY/..., /points/..., /elements/...).\n"
       "Without SCENARIO, runs the shipped scenarios/baseline_passive.yaml.");
   app.add_option("scenario", a->scenario, "scenario YAML file");
-  app.add_option("-o,--output", a->output, "output HDF5 file (default: SCENARIO_NAME.h5 in the current directory)");
+  CLI::Option* out_opt = app.add_option(
+      "-o,--output", a->output,
+      "output HDF5 file (default: the scenario's name, with path separators and control characters replaced by _,\n"
+      "and .h5, in the current directory).  The run writes OUTPUT.partial and renames it onto OUTPUT when complete;\n"
+      "an interrupted run leaves OUTPUT.partial (and OUTPUT.ckpt with checkpoints).  OUTPUT.lock, holding the PID,\n"
+      "keeps a second run, resume or repair off the same output");
   app.add_option("--set", a->sets, "override a scenario value: key.path=value (e.g. racks[0].mass=30 slug)")
       ->take_all();
   app.add_option("--duration", a->duration, "run length in seconds (overrides the scenario's duration)");
@@ -64,9 +73,12 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
   app.add_option("--checkpoint-interval", a->checkpoint_interval,
                  "write OUTPUT.ckpt every this many simulated seconds (sets output.checkpoint_interval)");
   app.add_option("--resume", a->resume,
-                 "continue the interrupted run in FILE from its checkpoint FILE.ckpt (the scenario and --set values "
-                 "stored there are used; if given, they must be the same)");
-  return [a]() {
+                 "continue the interrupted run of output FILE (its working file FILE.partial) from its checkpoint\n"
+                 "FILE.ckpt (the scenario and --set values stored there are used; if given, they must resolve to the\n"
+                 "same scenario).  Refused, changing nothing, when a row the checkpoint counts is not valid");
+  return [a, out_opt]() {
+    if (out_opt->count() > 0 && a->output.empty())
+      throw InputError("", 0, "--output", "empty file name (omit -o for the default name)");
     std::vector<std::string> sets = a->sets;
     if (a->duration >= 0) sets.push_back(duration_override(a->duration));
     if (a->checkpoint_interval >= 0) {
@@ -77,7 +89,13 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
     if (!a->integrator.empty()) sets.push_back("integrator.method=" + a->integrator);
     RunOptions opt;
     std::optional<ResumePlan> plan;
+    std::unique_ptr<OutputLock> lock;
     if (!a->resume.empty()) {
+      // FILE, or its working file FILE.partial, names the run
+      const std::string suffix = ".partial";
+      if (a->resume.size() > suffix.size() && a->resume.compare(a->resume.size() - suffix.size(), suffix.size(), suffix) == 0)
+        a->resume.resize(a->resume.size() - suffix.size());
+      lock = std::make_unique<OutputLock>(a->resume);  // before anything reads the file
       if (a->model != "full") throw InputError("", 0, "--resume", "only runs of --model full can be resumed");
       if (!a->output.empty() && a->output != a->resume)
         throw InputError("", 0, "--output", "--resume continues FILE itself; do not name another output");
@@ -91,7 +109,10 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
     }
     if (a->scenario.empty()) a->scenario = default_scenario();
     Scenario sc = plan ? plan->scenario : load_scenario(a->scenario, sets);
-    if (!plan) opt.output_path = a->output.empty() ? default_output_path(sc) : a->output;
+    if (!plan) {
+      opt.output_path = a->output.empty() ? default_output_path(sc) : a->output;
+      lock = std::make_unique<OutputLock>(opt.output_path);
+    }
     opt.progress = !a->no_progress && isatty(STDERR_FILENO);
     install_stop_signal_handlers();
     ScenarioRun how;
@@ -101,8 +122,18 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
                                                   : LinearStepping::Foh;
     how.allow_unstable = a->allow_unstable;
     how.notice = [](const std::string& s) { std::fprintf(stderr, "arisim: %s\n", s.c_str()); };
-    const RunResult r = run_scenario(sc, how, opt);
-    std::printf("wrote %s: %ld samples over %.3f s simulated, %ld steps, %.3f s wall (%.0fx real time)\n",
+    RunResult r;
+    try {
+      r = run_scenario(sc, how, opt);
+    } catch (const RunError& e) {
+      const std::string work = working_path(opt.output_path);
+      if (!std::filesystem::exists(work)) throw;
+      throw RunError(std::string(e.what()) + "; the samples written so far are in " + work + " (flagged incomplete" +
+                     (std::filesystem::exists(checkpoint_path(opt.output_path))
+                          ? "; arisim run --resume " + opt.output_path + " continues it)"
+                          : ")"));
+    }
+    std::printf("wrote %s: %ld samples over %.17g s simulated, %ld steps, %.3f s wall (%.0fx real time)\n",
                 opt.output_path.c_str(), r.stats.samples, r.stats.t_end, r.stats.steps, r.wall_seconds,
                 r.stats.t_end / std::max(r.wall_seconds, 1e-9));
     const std::vector<const ArisSpec*> on = enabled_aris(sc);

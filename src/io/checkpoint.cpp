@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include <sys/stat.h>
+
 #include "arisim/error.hpp"
 #include "arisim/io/recorder.hpp"
 
@@ -14,9 +16,28 @@ namespace arisim {
 
 std::string checkpoint_path(const std::string& output_file) { return output_file + ".ckpt"; }
 
+namespace {
+void write_checkpoint_file(const std::string& tmp, const Checkpoint& c);
+}  // namespace
+
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
   const std::string tmp = path + ".tmp";
   std::remove(tmp.c_str());
+  try {
+    write_checkpoint_file(tmp, c);
+  } catch (...) {
+    std::remove(tmp.c_str());  // a torn temporary is no checkpoint: the previous one stays
+    throw;
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    std::remove(tmp.c_str());
+    throw RunError(path + ": cannot write checkpoint (rename from " + tmp + ": " + std::strerror(err) + ")");
+  }
+}
+
+namespace {
+void write_checkpoint_file(const std::string& tmp, const Checkpoint& c) {
   Eigen::MatrixXd y(static_cast<Eigen::Index>(c.y.size()), 1);
   for (size_t i = 0; i < c.y.size(); ++i) y(static_cast<Eigen::Index>(i), 0) = c.y[i];
   Eigen::MatrixXd counters(1, 7);
@@ -36,14 +57,23 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     h5_write_string_attribute(tmp, "/", name, value);
   for (size_t i = 0; i < c.overrides.size(); ++i)
     h5_write_string_attribute(tmp, "/", "override_" + std::to_string(i), c.overrides[i]);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw RunError(path + ": cannot write checkpoint (rename from " + tmp + ": " + std::strerror(errno) + ")");
 }
+}  // namespace
 
 Checkpoint read_checkpoint(const std::string& path) {
-  if (!h5_exists(path, "/state/y") || !h5_exists(path, "/state/counters"))
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0)
     throw InputError(path, 0, "", "no checkpoint here (expected the file written by a run with "
                                   "output.checkpoint_interval or --checkpoint-interval)");
+  // throws InputError "cannot open HDF5 file (...)" for a file cut short
+  try {
+    (void)h5_list_group(path, "/");
+  } catch (const InputError& e) {
+    throw InputError(path, 0, "", "truncated or damaged checkpoint (" + std::to_string(st.st_size) +
+                                      " bytes; HDF5 cannot open it: " + e.reason + ")");
+  }
+  if (!h5_exists(path, "/state/y") || !h5_exists(path, "/state/counters"))
+    throw InputError(path, 0, "/state", "not a checkpoint (no /state/y and /state/counters)");
   Checkpoint c;
   const Eigen::MatrixXd y = h5_read_matrix(path, "/state/y");
   const Eigen::MatrixXd n = h5_read_matrix(path, "/state/counters");

@@ -36,11 +36,13 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 
 #include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <limits>
+#include <type_traits>
 #include <utility>
 
 namespace arisim {
@@ -52,6 +54,15 @@ void quiet_hdf5() {
   // Cheap; called at every entry point so that no code path prints HDF5's stack.
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
 }
+
+// HDF5 closes the files still open when the program exits (H5_term_library
+// from atexit).  After a failed write that close crashes (SIGSEGV in
+// H5F__close_cb); every file of ours is closed, or given up on, explicitly, so
+// the library is told not to do it.  This must run before the library starts,
+// hence a static initialiser (and again at every entry point, a no-op then).
+struct NoAtexitClose {
+  NoAtexitClose() { H5dont_atexit(); }
+} no_atexit_close;
 
 herr_t collect_error(unsigned /*n*/, const H5E_error2_t* e, void* data) {
   auto* out = static_cast<std::vector<std::string>*>(data);
@@ -330,6 +341,68 @@ Handle open_attribute(hid_t f, const std::string& file, const std::string& objec
               "cannot open attribute '" + name + "' on '" + obj_path + "'");
 }
 
+
+// ---------------------------------------------------------------- valid rows
+
+// Its bytes on the disk (best effort: a failure here changes nothing the
+// program could act on).
+void sync_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return;
+  (void)::fsync(fd);
+  ::close(fd);
+}
+
+// Size of the file on disk (0 when it cannot be read).
+hsize_t disk_size(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 ? static_cast<hsize_t>(st.st_size) : 0;
+}
+
+// The rows of a series (an extendible chunked dataset, rows along dimension 0)
+// that hold what was written: counted from the start up to the first row that
+// lies in a chunk never written (no address in the chunk index), in a chunk
+// that lies beyond the end of the file HDF5 recorded (`eoa`) or beyond the
+// bytes on disk (`size`) (a kill between the chunk's write and the flush of
+// the metadata that accounts for it: reopening the file for writing would
+// allocate new metadata over it), or that holds a value that is not finite
+// (the NaN fill value of rows never written; a run never records NaN).
+long series_valid_rows(hid_t dset, const std::string& fname, haddr_t eoa, hsize_t size) {
+  const std::string what = "cannot check the rows of a dataset";
+  Handle space = make(H5Dget_space(dset), H5Sclose, fname, what);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  hsize_t dims[2] = {0, 1};
+  if (rank < 1 || rank > 2 || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0) return 0;
+  Handle dcpl = make(H5Dget_create_plist(dset), H5Pclose, fname, what);
+  if (H5Pget_layout(dcpl.get()) != H5D_CHUNKED) return static_cast<long>(dims[0]);
+  hsize_t chunk[2] = {1, 1};
+  if (H5Pget_chunk(dcpl.get(), rank, chunk) < 0 || chunk[0] == 0) fail(fname, what);
+  const hsize_t width = rank == 2 ? dims[1] : 1;
+  const hsize_t limit = std::min<hsize_t>(eoa, size);
+  std::vector<double> buf;
+  for (hsize_t r0 = 0; r0 < dims[0]; r0 += chunk[0]) {
+    hsize_t offset[2] = {r0, 0};
+    unsigned mask = 0;
+    haddr_t addr = HADDR_UNDEF;
+    hsize_t nbytes = 0;
+    if (H5Dget_chunk_info_by_coord(dset, offset, &mask, &addr, &nbytes) < 0 || addr == HADDR_UNDEF ||
+        addr + nbytes > limit)
+      return static_cast<long>(r0);
+    const hsize_t n = std::min<hsize_t>(chunk[0], dims[0] - r0);
+    buf.resize(static_cast<size_t>(n * width));
+    Handle fspace = make(H5Dget_space(dset), H5Sclose, fname, what);
+    hsize_t start[2] = {r0, 0}, count[2] = {n, width};
+    check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), fname, what);
+    Handle mspace = make(H5Screate_simple(rank, count, nullptr), H5Sclose, fname, what);
+    if (H5Dread(dset, H5T_NATIVE_DOUBLE, mspace.get(), fspace.get(), H5P_DEFAULT, buf.data()) < 0)
+      return static_cast<long>(r0);
+    for (hsize_t i = 0; i < n; ++i)
+      for (hsize_t j = 0; j < width; ++j)
+        if (!std::isfinite(buf[static_cast<size_t>(i * width + j)])) return static_cast<long>(r0 + i);
+  }
+  return static_cast<long>(dims[0]);
+}
+
 std::string format_double(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -354,9 +427,15 @@ struct Recorder::Impl {
     long written = 0;         // rows in the file
   };
 
-  std::string path;
+  std::string path;        // the file being written: the working file (or the target, in memory)
+  std::string target;      // the output; the working file is renamed onto it by finish(true)
   int chunk_rows = 1024;
   hid_t file = -1;
+  // Resume: the file is open read-only until the first write (commit_resume),
+  // so that a resume refused while its series are declared changes nothing.
+  bool resume_pending = false;
+  std::vector<std::pair<std::string, std::pair<std::string, std::string>>> pending_string_attrs;
+  std::vector<std::pair<std::string, std::pair<std::string, double>>> pending_double_attrs;
   std::vector<Series> series;
   bool finished = false;
   long resume_rows = -1;  // >= 0: reopened to continue from a checkpoint (Recorder(path, Resume))
@@ -439,14 +518,14 @@ struct Recorder::Impl {
     flush_file();
   }
 
-  // Resume: opens the existing series `p`, checks its width, cuts it to resume_rows.
+  // Resume: checks the existing series `p` (read-only): its width, and that
+  // its first resume_rows rows are valid (series_valid_rows).  It is cut to
+  // resume_rows by commit_resume, at the first write.
   int reopen_series(const std::string& p, int width) {
     const std::string what = "cannot resume series '" + p + "'";
     if (!object_exists(file, p, path) || object_type(file, p, path) != H5O_TYPE_DATASET)
       throw RunError(path + ": cannot resume: no dataset '" + p + "' (not a file of this run)");
-    Handle dapl = make(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose, path, what);
-    check(H5Pset_chunk_cache(dapl.get(), H5D_CHUNK_CACHE_NSLOTS_DEFAULT, 0, H5D_CHUNK_CACHE_W0_DEFAULT), path, what);
-    Handle dset = make(H5Dopen2(file, p.c_str(), dapl.get()), H5Dclose, path, what);
+    Handle dset = make(H5Dopen2(file, p.c_str(), H5P_DEFAULT), H5Dclose, path, what);
     Handle space = make(H5Dget_space(dset.get()), H5Sclose, path, what);
     const int rank = H5Sget_simple_extent_ndims(space.get());
     hsize_t dims[2] = {0, 1};
@@ -459,17 +538,60 @@ struct Recorder::Impl {
     if (static_cast<long>(dims[0]) < resume_rows)
       throw RunError(path + ": cannot resume: dataset '" + p + "' has " + std::to_string(dims[0]) +
                      " rows, fewer than the checkpoint's " + std::to_string(resume_rows));
-    hsize_t cut[2] = {static_cast<hsize_t>(resume_rows), dims[1]};
-    check(H5Dset_extent(dset.get(), cut), path, what + " (cut to the checkpoint)");
+    haddr_t eoa = 0;
+    check(H5Fget_eoa(file, &eoa), path, what);
+    const long valid = series_valid_rows(dset.get(), path, eoa, disk_size(path));
+    if (valid < resume_rows)
+      throw RunError(path + ": cannot resume: dataset '" + p + "' holds " + std::to_string(valid) +
+                     " valid rows, fewer than the checkpoint's " + std::to_string(resume_rows) +
+                     " (damaged by the interruption; `arisim repair` keeps the valid rows, then run it again)");
     Series s;
     s.path = p;
     s.width = width;
     s.written = resume_rows;
     s.buf.assign(static_cast<size_t>(chunk_rows) * static_cast<size_t>(width), 0.0);
     series.push_back(std::move(s));
-    series.back().dset = dset.release();
-    flush_file();
     return static_cast<int>(series.size()) - 1;
+  }
+
+  // Resume: the first write.  Reopens the file for writing, flags it
+  // incomplete again, cuts every series to the checkpoint's rows (what was
+  // written after the checkpoint is dropped) and writes the attributes set
+  // since the recorder was made.
+  void commit_resume() {
+    if (!resume_pending) return;
+    resume_pending = false;
+    H5Fclose(file);
+    file = -1;
+    file = make(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, path, "cannot open file to resume").release();
+    Handle root = make(H5Gopen2(file, "/", H5P_DEFAULT), H5Gclose, path, "cannot open root group");
+    write_int_attribute(root.get(), "complete", 0, path, "/");
+    write_string_attribute(root.get(), "status", "running", path, "/");
+    root.reset();
+    for (auto& s : series) {
+      const std::string what = "cannot resume series '" + s.path + "'";
+      Handle dapl = make(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose, path, what);
+      check(H5Pset_chunk_cache(dapl.get(), H5D_CHUNK_CACHE_NSLOTS_DEFAULT, 0, H5D_CHUNK_CACHE_W0_DEFAULT), path, what);
+      s.dset = make(H5Dopen2(file, s.path.c_str(), dapl.get()), H5Dclose, path, what).release();
+      hsize_t cut[2] = {static_cast<hsize_t>(resume_rows), static_cast<hsize_t>(s.width)};
+      check(H5Dset_extent(s.dset, cut), path, what + " (cut to the checkpoint)");
+    }
+    for (const auto& [obj, kv] : pending_string_attrs) set_attr(obj, kv.first, kv.second);
+    for (const auto& [obj, kv] : pending_double_attrs) set_attr(obj, kv.first, kv.second);
+    pending_string_attrs.clear();
+    pending_double_attrs.clear();
+    flush_file();
+  }
+
+  template <class T>
+  void set_attr(const std::string& object_path, const std::string& name, const T& value) {
+    const std::string p = norm_path(object_path);
+    if (!object_exists(file, p, path)) ensure_group(file, p, path);
+    Handle obj = make(H5Oopen(file, p.c_str(), H5P_DEFAULT), H5Oclose, path, "cannot open '" + p + "'");
+    if constexpr (std::is_same_v<T, double>) write_double_attribute(obj.get(), name, value, path, p);
+    else write_string_attribute(obj.get(), name, value, path, p);
+    obj.reset();
+    flush_file();
   }
 
   // Cuts every series to the rows all of them hold (a shrink rewrites
@@ -512,51 +634,77 @@ struct Recorder::Impl {
   }
 };
 
+std::string working_path(const std::string& output_file) { return output_file + ".partial"; }
+
 Recorder::Recorder(const std::string& path, const RecorderInfo& info, int chunk_rows, FileImage* memory)
     : impl_(new Impl) {
   quiet_hdf5();
-  impl_->path = path;
+  impl_->target = path;
+  impl_->path = memory ? path : working_path(path);
   if (chunk_rows < 1) throw RunError(path + ": HDF5: chunk_rows must be positive (got " + std::to_string(chunk_rows) + ")");
   impl_->chunk_rows = chunk_rows;
   impl_->memory = memory;
-  impl_->file = create_file(path, H5F_ACC_TRUNC, memory != nullptr).release();
-
-  Handle root = make(H5Gopen2(impl_->file, "/", H5P_DEFAULT), H5Gclose, path, "cannot open root group");
-  hid_t r = root.get();
-  write_string_attribute(r, "program_version", info.program_version, path, "/");
-  write_string_attribute(r, "git_commit", info.git_commit, path, "/");
-  write_string_attribute(r, "scenario_yaml", info.scenario_yaml, path, "/");
-  write_string_attribute(r, "scenario_json", info.scenario_json, path, "/");
-  write_string_attribute(r, "model", info.model, path, "/");
-  write_string_attribute(r, "created", iso_now_utc(), path, "/");
-  write_int_attribute(r, "complete", 0, path, "/");
-  write_string_attribute(r, "status", "running", path, "/");
-  root.reset();
-  impl_->flush_file();
+  try {
+    impl_->file = create_file(impl_->path, H5F_ACC_TRUNC, memory != nullptr).release();
+    const std::string& w = impl_->path;
+    Handle root = make(H5Gopen2(impl_->file, "/", H5P_DEFAULT), H5Gclose, w, "cannot open root group");
+    hid_t r = root.get();
+    write_string_attribute(r, "program_version", info.program_version, w, "/");
+    write_string_attribute(r, "git_commit", info.git_commit, w, "/");
+    write_string_attribute(r, "scenario_yaml", info.scenario_yaml, w, "/");
+    write_string_attribute(r, "scenario_json", info.scenario_json, w, "/");
+    write_string_attribute(r, "model", info.model, w, "/");
+    write_string_attribute(r, "created", iso_now_utc(), w, "/");
+    write_int_attribute(r, "complete", 0, w, "/");
+    write_string_attribute(r, "status", "running", w, "/");
+    root.reset();
+    impl_->flush_file();
+  } catch (...) {
+    // a working file that could not even be set up holds nothing: remove it
+    impl_->close_all();
+    if (!memory) ::unlink(impl_->path.c_str());
+    throw;
+  }
 }
 
 Recorder::Recorder(const std::string& path, Resume at, int chunk_rows) : impl_(new Impl) {
   quiet_hdf5();
-  impl_->path = path;
+  impl_->target = path;
+  impl_->path = working_path(path);
+  const std::string& w = impl_->path;
   if (chunk_rows < 1) throw RunError(path + ": HDF5: chunk_rows must be positive (got " + std::to_string(chunk_rows) + ")");
   if (at.rows < 0) throw RunError(path + ": HDF5: cannot resume at a negative row count");
   impl_->chunk_rows = chunk_rows;
   impl_->resume_rows = at.rows;
-  if (!file_exists(path)) throw RunError(path + ": cannot resume: the output file does not exist");
-  impl_->file = make(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, path, "cannot open file to resume")
-                    .release();
-  Handle root = make(H5Gopen2(impl_->file, "/", H5P_DEFAULT), H5Gclose, path, "cannot open root group");
-  write_int_attribute(root.get(), "complete", 0, path, "/");
-  write_string_attribute(root.get(), "status", "running", path, "/");
-  root.reset();
-  impl_->flush_file();
+  if (!file_exists(w)) throw RunError(w + ": cannot resume: the working file of " + path + " does not exist");
+  impl_->file = make(H5Fopen(w.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, w, "cannot open file to resume").release();
+  impl_->resume_pending = true;
+  // every root attribute must read (a kill can leave the attribute heap torn)
+  Handle root = make(H5Gopen2(impl_->file, "/", H5P_DEFAULT), H5Gclose, w, "cannot open root group");
+  H5O_info_t oinfo;
+  check(H5Oget_info2(root.get(), &oinfo, H5O_INFO_NUM_ATTRS), w, "cannot read the root attributes");
+  for (hsize_t i = 0; i < oinfo.num_attrs; ++i) {
+    Handle attr = make(H5Aopen_by_idx(root.get(), ".", H5_INDEX_CRT_ORDER, H5_ITER_NATIVE, i, H5P_DEFAULT, H5P_DEFAULT),
+                       H5Aclose, w, "cannot resume: a root attribute is unreadable");
+    Handle type = make(H5Aget_type(attr.get()), H5Tclose, w, "cannot resume: a root attribute is unreadable");
+    Handle space = make(H5Aget_space(attr.get()), H5Sclose, w, "cannot resume: a root attribute is unreadable");
+    const size_t n = H5Tget_size(type.get()) * static_cast<size_t>(std::max<hssize_t>(1, H5Sget_simple_extent_npoints(space.get())));
+    if (H5Tis_variable_str(type.get()) > 0) {
+      char* str = nullptr;
+      check(H5Aread(attr.get(), type.get(), &str), w, "cannot resume: a root attribute is unreadable");
+      if (str) H5free_memory(str);
+    } else {
+      std::vector<unsigned char> bytes(std::max<size_t>(n, 1));
+      check(H5Aread(attr.get(), type.get(), bytes.data()), w, "cannot resume: a root attribute is unreadable");
+    }
+  }
 }
 
 Recorder::~Recorder() {
   if (!impl_) return;
   try {
     quiet_hdf5();
-    impl_->flush_all();
+    if (!impl_->resume_pending) impl_->flush_all();
   } catch (...) {
     // A destructor never throws; the file keeps complete = 0.
   }
@@ -615,6 +763,10 @@ void Recorder::append(int id, const double* row) {
   Impl& m = *impl_;
   m.require_open("append");
   Impl::Series& s = m.get(id, "append");
+  if (m.resume_pending) {
+    quiet_hdf5();
+    m.commit_resume();
+  }
   if (s.nbuf == m.chunk_rows) {  // an earlier chunk write failed: retry before buffering more
     quiet_hdf5();
     m.write_buffer(s);
@@ -632,6 +784,7 @@ void Recorder::append(int id, const double* row) {
 
 void Recorder::flush() {
   quiet_hdf5();
+  impl_->commit_resume();
   impl_->flush_all();
 }
 
@@ -639,30 +792,29 @@ void Recorder::set_attribute(const std::string& object_path, const std::string& 
   quiet_hdf5();
   Impl& m = *impl_;
   m.require_open("set_attribute");
-  const std::string p = norm_path(object_path);
-  if (!object_exists(m.file, p, m.path)) ensure_group(m.file, p, m.path);
-  Handle obj = make(H5Oopen(m.file, p.c_str(), H5P_DEFAULT), H5Oclose, m.path, "cannot open '" + p + "'");
-  write_string_attribute(obj.get(), name, value, m.path, p);
-  obj.reset();
-  m.flush_file();
+  if (m.resume_pending) m.pending_string_attrs.push_back({object_path, {name, value}});
+  else m.set_attr(object_path, name, value);
 }
 
 void Recorder::set_attribute(const std::string& object_path, const std::string& name, double value) {
   quiet_hdf5();
   Impl& m = *impl_;
   m.require_open("set_attribute");
-  const std::string p = norm_path(object_path);
-  if (!object_exists(m.file, p, m.path)) ensure_group(m.file, p, m.path);
-  Handle obj = make(H5Oopen(m.file, p.c_str(), H5P_DEFAULT), H5Oclose, m.path, "cannot open '" + p + "'");
-  write_double_attribute(obj.get(), name, value, m.path, p);
-  obj.reset();
-  m.flush_file();
+  if (m.resume_pending) m.pending_double_attrs.push_back({object_path, {name, value}});
+  else m.set_attr(object_path, name, value);
 }
 
 void Recorder::finish(bool complete, const std::string& status) {
   quiet_hdf5();
   Impl& m = *impl_;
   if (m.finished || m.file < 0) return;
+  if (m.resume_pending && !complete) {
+    // a resume that wrote nothing leaves the file as it found it
+    m.finished = true;
+    m.close_all();
+    return;
+  }
+  m.commit_resume();
   // Even when the data cannot be flushed (disk full) try to record the status;
   // the first error is the one reported.
   std::string first_error;
@@ -691,6 +843,11 @@ void Recorder::finish(bool complete, const std::string& status) {
   if (!first_error.empty()) throw RunError(first_error);  // the destructor closes the file
   m.finished = true;
   if (!m.close_all()) fail(m.path, "cannot close file");
+  if (complete && !m.memory && m.path != m.target) sync_file(m.path);  // on disk before it replaces the target
+  if (complete && !m.memory && m.path != m.target && std::rename(m.path.c_str(), m.target.c_str()) != 0) {
+    const int err = errno;
+    throw RunError(m.target + ": cannot replace it with the complete run " + m.path + " (" + std::strerror(err) + ")");
+  }
 }
 
 long Recorder::rows(int id) const {
@@ -698,7 +855,7 @@ long Recorder::rows(int id) const {
   return s.written + s.nbuf;
 }
 
-const std::string& Recorder::path() const { return impl_->path; }
+const std::string& Recorder::path() const { return impl_->target; }
 
 // ====================================================================== free functions
 
@@ -867,6 +1024,173 @@ void h5_write_string_attribute(const std::string& file, const std::string& objec
   check(H5Fflush(f.get(), H5F_SCOPE_LOCAL), file, "cannot flush file");
   hid_t fid = f.release();
   check(H5Fclose(fid), file, "cannot close file");
+}
+
+}  // namespace arisim
+
+// ====================================================================== repair
+
+namespace arisim {
+namespace {
+
+// Copies every attribute of `src` onto `dst` (any type, variable-length strings included).
+void copy_attributes(hid_t src, hid_t dst, const std::string& sname, const std::string& dname, const std::string& where) {
+  H5O_info_t info;
+  check(H5Oget_info2(src, &info, H5O_INFO_NUM_ATTRS), sname, "cannot read the attributes of '" + where + "'");
+  for (hsize_t i = 0; i < info.num_attrs; ++i) {
+    const std::string what = "cannot read an attribute of '" + where + "'";
+    Handle a = make(H5Aopen_by_idx(src, ".", H5_INDEX_CRT_ORDER, H5_ITER_NATIVE, i, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                    sname, what);
+    char name[1024] = {0};
+    if (H5Aget_name(a.get(), sizeof name, name) < 0) fail(sname, what);
+    Handle type = make(H5Aget_type(a.get()), H5Tclose, sname, what);
+    Handle space = make(H5Aget_space(a.get()), H5Sclose, sname, what);
+    const hssize_t n = std::max<hssize_t>(1, H5Sget_simple_extent_npoints(space.get()));
+    std::vector<unsigned char> buf(H5Tget_size(type.get()) * static_cast<size_t>(n) + 1);
+    check(H5Aread(a.get(), type.get(), buf.data()), sname, what);
+    delete_attribute_if_present(dst, name, dname, where);
+    Handle b = make(H5Acreate2(dst, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, dname,
+                    "cannot write attribute '" + std::string(name) + "' on '" + where + "'");
+    const herr_t w = H5Awrite(b.get(), type.get(), buf.data());
+    H5Dvlen_reclaim(type.get(), space.get(), H5P_DEFAULT, buf.data());
+    check(w, dname, "cannot write attribute '" + std::string(name) + "' on '" + where + "'");
+  }
+}
+
+// A scalar string attribute of an open object, "" when missing or not a string.
+std::string h5_attribute_or_empty(hid_t obj, const char* name) {
+  if (H5Aexists(obj, name) <= 0) return "";
+  Handle a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+  if (a.get() < 0) return "";
+  Handle type(H5Aget_type(a.get()), H5Tclose);
+  if (type.get() < 0 || H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) <= 0) return "";
+  char* str = nullptr;
+  if (H5Aread(a.get(), type.get(), &str) < 0) return "";
+  std::string out = str ? str : "";
+  if (str) H5free_memory(str);
+  return out;
+}
+
+herr_t collect_object(hid_t, const char* name, const H5O_info_t* info, void* data) {
+  auto* out = static_cast<std::vector<std::pair<std::string, H5O_type_t>>*>(data);
+  if (std::strcmp(name, ".") != 0) out->push_back({std::string("/") + name, info->type});
+  return 0;
+}
+
+bool is_series(hid_t dset) {
+  Handle space(H5Dget_space(dset), H5Sclose);
+  hsize_t dims[2] = {0, 0}, maxdims[2] = {0, 0};
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 1 || rank > 2 || H5Sget_simple_extent_dims(space.get(), dims, maxdims) < 0) return false;
+  return maxdims[0] == H5S_UNLIMITED;
+}
+
+}  // namespace
+
+RepairResult repair_output(const std::string& file) {
+  quiet_hdf5();
+  RepairResult res;
+  res.file = file;
+  if (!file_exists(file)) throw InputError(file, 0, "", "cannot repair: no such file");
+  hid_t fid = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (fid < 0) {
+    const std::string detail = hdf5_error_text();
+    throw InputError(file, 0, "", "cannot repair: HDF5 cannot open it (" + detail + ")");
+  }
+  Handle src(fid, H5Fclose);
+  haddr_t eoa = 0;
+  check(H5Fget_eoa(src.get(), &eoa), file, "cannot read the end of file");
+  const hsize_t size = disk_size(file);
+  std::vector<std::pair<std::string, H5O_type_t>> objects;
+  check(H5Ovisit2(src.get(), H5_INDEX_NAME, H5_ITER_INC, collect_object, &objects, H5O_INFO_BASIC), file,
+        "cannot list the objects");
+  // the rows every series holds valid
+  long common = -1;
+  for (const auto& [p, type] : objects) {
+    if (type != H5O_TYPE_DATASET) continue;
+    Handle d = make(H5Dopen2(src.get(), p.c_str(), H5P_DEFAULT), H5Dclose, file, "cannot open '" + p + "'");
+    if (!is_series(d.get())) continue;
+    Handle space = make(H5Dget_space(d.get()), H5Sclose, file, "cannot read '" + p + "'");
+    hsize_t dims[2] = {0, 0};
+    H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+    const long valid = series_valid_rows(d.get(), file, eoa, size);
+    res.series.push_back({p, static_cast<long>(dims[0]), valid});
+    common = common < 0 ? valid : std::min(common, valid);
+  }
+  res.rows = std::max(0L, common);
+  // a fresh copy of what is valid, renamed over the file at the end (the
+  // damaged file is only read)
+  const std::string tmp = file + ".repair";
+  ::unlink(tmp.c_str());
+  try {
+    Handle dst = create_file(tmp, H5F_ACC_TRUNC);
+    for (const auto& [p, type] : objects) {
+      if (type == H5O_TYPE_GROUP) {
+        Handle gcpl = group_create_plist(tmp);
+        Handle sg = make(H5Gopen2(src.get(), p.c_str(), H5P_DEFAULT), H5Gclose, file, "cannot open '" + p + "'");
+        Handle dg = make(H5Gcreate2(dst.get(), p.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose, tmp,
+                         "cannot create group '" + p + "'");
+        copy_attributes(sg.get(), dg.get(), file, tmp, p);
+        continue;
+      }
+      if (type != H5O_TYPE_DATASET) continue;
+      Handle sd = make(H5Dopen2(src.get(), p.c_str(), H5P_DEFAULT), H5Dclose, file, "cannot open '" + p + "'");
+      if (!is_series(sd.get())) {
+        check(H5Ocopy(src.get(), p.c_str(), dst.get(), p.c_str(), H5P_DEFAULT, H5P_DEFAULT), tmp,
+              "cannot copy '" + p + "'");
+        continue;
+      }
+      const std::string what = "cannot copy the valid rows of '" + p + "'";
+      Handle space = make(H5Dget_space(sd.get()), H5Sclose, file, what);
+      const int rank = H5Sget_simple_extent_ndims(space.get());
+      hsize_t dims[2] = {0, 1}, maxdims[2] = {0, 0};
+      H5Sget_simple_extent_dims(space.get(), dims, maxdims);
+      dims[0] = static_cast<hsize_t>(res.rows);
+      Handle nspace = make(H5Screate_simple(rank, dims, maxdims), H5Sclose, tmp, what);
+      Handle dcpl = make(H5Dget_create_plist(sd.get()), H5Pclose, file, what);
+      Handle ftype = make(H5Dget_type(sd.get()), H5Tclose, file, what);
+      Handle dd = make(H5Dcreate2(dst.get(), p.c_str(), ftype.get(), nspace.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                       H5Dclose, tmp, what);
+      const hsize_t width = rank == 2 ? dims[1] : 1;
+      std::vector<double> buf;
+      for (hsize_t r0 = 0; r0 < dims[0]; r0 += 4096) {
+        hsize_t start[2] = {r0, 0}, count[2] = {std::min<hsize_t>(4096, dims[0] - r0), width};
+        buf.resize(static_cast<size_t>(count[0] * width));
+        Handle ms = make(H5Screate_simple(rank, count, nullptr), H5Sclose, tmp, what);
+        Handle fs = make(H5Dget_space(sd.get()), H5Sclose, file, what);
+        check(H5Sselect_hyperslab(fs.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), file, what);
+        check(H5Dread(sd.get(), H5T_NATIVE_DOUBLE, ms.get(), fs.get(), H5P_DEFAULT, buf.data()), file, what);
+        Handle ts = make(H5Dget_space(dd.get()), H5Sclose, tmp, what);
+        check(H5Sselect_hyperslab(ts.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), tmp, what);
+        check(H5Dwrite(dd.get(), H5T_NATIVE_DOUBLE, ms.get(), ts.get(), H5P_DEFAULT, buf.data()), tmp, what);
+      }
+      copy_attributes(sd.get(), dd.get(), file, tmp, p);
+    }
+    Handle sroot = make(H5Gopen2(src.get(), "/", H5P_DEFAULT), H5Gclose, file, "cannot open root group");
+    Handle droot = make(H5Gopen2(dst.get(), "/", H5P_DEFAULT), H5Gclose, tmp, "cannot open root group");
+    copy_attributes(sroot.get(), droot.get(), file, tmp, "/");
+    const std::string old_status = h5_attribute_or_empty(sroot.get(), "status");
+    res.status = "repaired: every series cut to the " + std::to_string(res.rows) + " rows all of them hold valid" +
+                 (old_status.empty() ? std::string() : " (was: " + old_status + ")");
+    write_string_attribute(droot.get(), "status", res.status, tmp, "/");
+    write_int_attribute(droot.get(), "complete", 0, tmp, "/");
+    droot.reset();
+    sroot.reset();
+    check(H5Fflush(dst.get(), H5F_SCOPE_LOCAL), tmp, "cannot flush file");
+    hid_t d = dst.release();
+    check(H5Fclose(d), tmp, "cannot close file");
+  } catch (...) {
+    ::unlink(tmp.c_str());
+    throw;
+  }
+  src.reset();
+  sync_file(tmp);
+  if (std::rename(tmp.c_str(), file.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw RunError(file + ": cannot replace it with its repaired copy (" + std::strerror(err) + ")");
+  }
+  return res;
 }
 
 }  // namespace arisim

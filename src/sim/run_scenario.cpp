@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "arisim/error.hpp"
+#include "arisim/io/output_name.hpp"
 #include "arisim/linear/linearize_full.hpp"
 #include "arisim/model/aris_stability.hpp"
 
@@ -20,7 +21,9 @@ std::string duration_override(double seconds) {
   return buf;
 }
 
-std::string default_output_path(const Scenario& sc) { return (sc.name.empty() ? "arisim_out" : sc.name) + ".h5"; }
+std::string default_output_path(const Scenario& sc) {
+  return (sc.name.empty() ? std::string("arisim_out") : safe_file_name(sc.name)) + ".h5";
+}
 
 RunResult run_scenario(const Scenario& sc, const ScenarioRun& how, const RunOptions& opt) {
   auto notice = [&](const std::string& s) {

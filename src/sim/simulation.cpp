@@ -5,7 +5,10 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+
+#include <nlohmann/json.hpp>
 
 #include "arisim/error.hpp"
 #include "arisim/model/aris_force.hpp"
@@ -24,8 +27,9 @@ extern "C" void on_stop_signal(int sig) { g_stop_signal.store(sig); }
 }  // namespace
 
 void install_stop_signal_handlers() {
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
+  // a dropped terminal or SSH connection (HUP), a closed pipe (PIPE), a
+  // batch system's warning (USR1, ALRM): stopped as for Ctrl-C
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGUSR1, SIGALRM}) std::signal(sig, on_stop_signal);
 }
 
 namespace {
@@ -497,13 +501,37 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
   return res;
 }
 
+namespace {
+// Two resolved scenarios (scenario_to_json) are the same run when their JSON
+// values are equal, apart from where they were read from (source_file,
+// source_text: another path, an added comment): the text may differ in
+// formatting too (100 and 100.0).
+bool same_resolved(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  nlohmann::json ja = nlohmann::json::parse(a, nullptr, false), jb = nlohmann::json::parse(b, nullptr, false);
+  if (ja.is_discarded() || jb.is_discarded() || !ja.is_object() || !jb.is_object()) return false;
+  for (const char* k : {"source_file", "source_text"}) {
+    ja.erase(k);
+    jb.erase(k);
+  }
+  return ja == jb;
+}
+}  // namespace
+
 ResumePlan prepare_resume(const std::string& output_file, const std::optional<Scenario>& given) {
   const std::string ckpt_path = checkpoint_path(output_file);
-  if (!h5_exists(output_file, "/time"))
-    throw InputError(output_file, 0, "", "cannot resume: not an arisim run output (no /time dataset, or no such file)");
-  if (h5_read_number_attribute(output_file, "/", "complete").value_or(0) == 1.0)
-    throw InputError(output_file, 0, "", "cannot resume: the run is already complete");
-  if (!h5_exists(ckpt_path, "/state/y"))
+  const std::string work = working_path(output_file);  // what an interrupted run leaves (io/recorder.hpp)
+  if (!std::filesystem::exists(work)) {
+    if (std::filesystem::exists(output_file) && h5_exists(output_file, "/time") &&
+        h5_read_number_attribute(output_file, "/", "complete").value_or(0) == 1.0)
+      throw InputError(output_file, 0, "", "cannot resume: the run is already complete");
+    throw InputError(output_file, 0, "",
+                     "cannot resume: no working file " + work + " (what an interrupted run leaves beside its output)");
+  }
+  // throws "cannot open HDF5 file (...)" when the working file does not open
+  if (h5_read_number_attribute(work, "/", "complete").value_or(0) == 1.0 || !h5_exists(work, "/time"))
+    throw InputError(work, 0, "", "cannot resume: not the working file of an interrupted arisim run (no /time dataset)");
+  if (!std::filesystem::exists(ckpt_path))
     throw InputError(ckpt_path, 0, "",
                      "cannot resume " + output_file + ": no checkpoint (run with output.checkpoint_interval or "
                      "--checkpoint-interval to write one)");
@@ -511,18 +539,18 @@ ResumePlan prepare_resume(const std::string& output_file, const std::optional<Sc
   const Checkpoint& c = plan.checkpoint;
   if (c.model != "full") throw InputError(ckpt_path, 0, "model", "cannot resume a run of model '" + c.model + "'");
   // the output must be the run of this checkpoint
-  if (h5_read_string_attribute(output_file, "/", "scenario_json") != c.scenario_json)
-    throw InputError(output_file, 0, "scenario_json",
+  if (!same_resolved(h5_read_string_attribute(work, "/", "scenario_json"), c.scenario_json))
+    throw InputError(work, 0, "scenario_json",
                      "cannot resume: the file was written by another scenario than its checkpoint " + ckpt_path);
   if (given) {
-    if (scenario_to_json(*given) != c.scenario_json)
+    if (!same_resolved(scenario_to_json(*given), c.scenario_json))
       throw InputError(given->source_file, 0, "",
                        "cannot resume " + output_file + ": it was run from another scenario (or other --set values); " +
                            "give the same scenario and --set values, or none to use the ones stored in " + ckpt_path);
     plan.scenario = *given;
   } else {
     plan.scenario = load_scenario_text(c.scenario_yaml, c.scenario_file, c.overrides);
-    if (scenario_to_json(plan.scenario) != c.scenario_json)  // e.g. a CSV data file changed since
+    if (!same_resolved(scenario_to_json(plan.scenario), c.scenario_json))  // e.g. a CSV data file changed since
       throw InputError(c.scenario_file, 0, "",
                        "cannot resume " + output_file + ": the scenario no longer resolves as it did when the run "
                        "started (a data file it reads changed?)");

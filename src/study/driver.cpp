@@ -13,6 +13,7 @@
 
 #include "arisim/analysis/parallel.hpp"
 #include "arisim/error.hpp"
+#include "arisim/io/output_lock.hpp"
 #include "arisim/sim/simulation.hpp"
 #include "arisim/study/sweep.hpp"
 
@@ -65,8 +66,14 @@ class Sink {
       rep_.interrupted = true;
       return false;
     }
+    if (!write_error_.empty()) return false;
     t_.put(r);
-    write_table(opt_.output, sp_, t_);
+    try {
+      write_table(opt_.output, sp_, t_);
+    } catch (const std::exception& e) {  // on a worker thread: handed to the caller by check()
+      write_error_ = e.what();
+      return false;
+    }
     ++rep_.ran;
     if (r.status != "ok") ++rep_.failed;
     if (!opt_.quiet)
@@ -79,6 +86,10 @@ class Sink {
     for (size_t i = 0; i < t_.status.size(); ++i)
       if (!t_.done(i) && (max_cases < 0 || static_cast<long>(p.size()) < max_cases)) p.push_back(i);
     return p;
+  }
+  // Throws the table write failure of a worker thread, if any (RunError).
+  void check() const {
+    if (!write_error_.empty()) throw RunError(write_error_);
   }
   SweepReport report() const {
     SweepReport r = rep_;
@@ -94,6 +105,7 @@ class Sink {
   const SweepOptions& opt_;
   Table t_;
   SweepReport rep_;
+  std::string write_error_;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -116,10 +128,12 @@ void run_local(const SweepSpec& sp, int jobs, analysis::TaskQueue& q, Sink& sink
 
 SweepReport run_sweep_threads(const SweepSpec& sp, const SweepOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
+  const OutputLock lock(opt.output);  // one sweep per table (io/output_lock.hpp)
   Sink sink(sp, opt, read_table(opt.output, sp));
   WorkDir dir(sp, opt.output, 0);
   analysis::TaskQueue q(sink.pending(opt.max_cases));
   run_local(sp, opt.jobs, q, sink, dir.path);
+  sink.check();
   SweepReport r = sink.report();
   r.wall_s = seconds_since(t0);
   return r;
@@ -244,7 +258,9 @@ int run_sweep_mpi(const std::string& sweep_file, const SweepOptions& opt,
   int status = 0;
   if (rank == 0) {
     std::unique_ptr<Sink> sink;
+    std::unique_ptr<OutputLock> lock;
     try {
+      lock = std::make_unique<OutputLock>(opt.output);
       sink = std::make_unique<Sink>(sp, opt, read_table(opt.output, sp));
     } catch (const std::exception& e) {
       std::fprintf(stderr, "arisim: error: %s\n", e.what());
@@ -253,6 +269,13 @@ int run_sweep_mpi(const std::string& sweep_file, const SweepOptions& opt,
     MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
     if (status == 0) {
       master(sp, opt, *sink, size);
+      try {
+        sink->check();
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "arisim: run failed: %s\n", e.what());
+        MPI_Finalize();
+        return 2;
+      }
       SweepReport r = sink->report();
       r.ranks = size;
       r.wall_s = seconds_since(t0);

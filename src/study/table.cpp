@@ -114,10 +114,32 @@ Table empty_table(const SweepSpec& sp) {
   return t;
 }
 
+namespace {
+void write_table_file(const std::string& tmp, const SweepSpec& sp, const Table& t);
+}  // namespace
+
+// The table is written whole to FILE.tmp and renamed over FILE: a failure (a
+// full disk) or a kill leaves the previous table; a failed temporary is removed.
 void write_table(const std::string& file, const SweepSpec& sp, const Table& t) {
   const std::string tmp = file + ".tmp";
   std::error_code ec;
   fs::remove(tmp, ec);
+  try {
+    write_table_file(tmp, sp, t);
+  } catch (const std::exception& e) {
+    fs::remove(tmp, ec);
+    throw RunError(file + ": cannot write the sweep table (the previous one is kept): " + e.what());
+  }
+  fs::rename(tmp, file, ec);
+  if (ec) {
+    std::error_code ec2;
+    fs::remove(tmp, ec2);
+    throw RunError(file + ": cannot replace the table: " + ec.message());
+  }
+}
+
+namespace {
+void write_table_file(const std::string& tmp, const SweepSpec& sp, const Table& t) {
   const Eigen::Index n = static_cast<Eigen::Index>(sp.cases.size());
   Eigen::MatrixXd id(n, 1), wall(n, 1);
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -160,9 +182,8 @@ void write_table(const std::string& file, const SweepSpec& sp, const Table& t) {
       {"program_version", kVersion},
       {"git_commit", kGitCommit}};
   for (const auto& a : attrs) h5_write_string_attribute(tmp, "/cases", a.first, a.second);
-  fs::rename(tmp, file, ec);
-  if (ec) throw RunError(file + ": cannot replace the table: " + ec.message());
 }
+}  // namespace
 
 Table read_table(const std::string& file, const SweepSpec& sp) {
   Table t = empty_table(sp);

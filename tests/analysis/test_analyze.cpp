@@ -34,7 +34,11 @@ std::string tmp_path(const std::string& name) {
 
 // rack: x = 5 ug + 20 ug sin(2 pi 1 Hz t), y = 10 ug sin(2 pi 1.995 Hz t), z = 0;
 // station: 1 ug constant along z; point "exp": 30 ug sin(2 pi 0.1 Hz t) along z.
-void write_file(const std::string& path, bool finish, const std::string& units = "m/s^2") {
+void write_file(const std::string& path, bool finish, const std::string& units = "m/s^2");
+// An incomplete run (finish = false) is left in the working file
+// (arisim::working_path); it is moved onto `path` so that both kinds are read
+// from the same name.
+void write_run(const std::string& path, bool finish, const std::string& units) {
   RecorderInfo info;
   info.program_version = "test";
   info.model = "full";
@@ -60,6 +64,10 @@ void write_file(const std::string& path, bool finish, const std::string& units =
     rec.append(q_id, pos);
   }
   if (finish) rec.finish(true, "complete");
+}
+void write_file(const std::string& path, bool finish, const std::string& units) {
+  write_run(path, finish, units);
+  if (!finish) std::filesystem::rename(arisim::working_path(path), path);
 }
 
 int band_index(const SignalAnalysis& s, double f) {

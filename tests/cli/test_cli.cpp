@@ -85,10 +85,12 @@ TEST(Cli, IntegratorFailureExits2AndLeavesAnIncompleteFile) {
                        "--set integrator.accuracy=1e-30 -o " + a);
   EXPECT_EQ(r.status, 2) << r.output();
   EXPECT_NE(r.output().find("integrator"), std::string::npos) << r.output();
-  ASSERT_TRUE(fs::exists(a));
-  EXPECT_EQ(arisim::h5_read_number_attribute(a, "/", "complete").value_or(-1), 0.0);
-  EXPECT_NE(arisim::h5_read_string_attribute(a, "/", "status").find("incomplete"), std::string::npos);
-  EXPECT_GE(arisim::h5_read_matrix(a, "/time").rows(), 1);  // the samples up to the failure are there
+  EXPECT_FALSE(fs::exists(a));  // the output is only ever a complete run; the rest is in its working file
+  const std::string w = arisim::working_path(a);
+  ASSERT_TRUE(fs::exists(w));
+  EXPECT_EQ(arisim::h5_read_number_attribute(w, "/", "complete").value_or(-1), 0.0);
+  EXPECT_NE(arisim::h5_read_string_attribute(w, "/", "status").find("incomplete"), std::string::npos);
+  EXPECT_GE(arisim::h5_read_matrix(w, "/time").rows(), 1);  // the samples up to the failure are there
 }
 
 // Every broken scenario of the corpus, through the binary as a user runs it:
@@ -113,8 +115,8 @@ TEST(Cli, BadInputCorpusThroughTheBinary) {
   EXPECT_GE(n, 40);
 }
 
-// SIGINT and SIGTERM stop a run cleanly: status 2, and the file keeps every
-// sample written so far, flagged incomplete.
+// SIGINT and SIGTERM stop a run cleanly: status 2, and the working file keeps
+// every sample written so far, flagged incomplete.
 TEST(Cli, SignalStopsTheRunAndKeepsTheSamples) {
   for (const int sig : {SIGINT, SIGTERM}) {
     const std::string out = tmp("sig_" + std::to_string(sig) + ".h5");
@@ -124,9 +126,11 @@ TEST(Cli, SignalStopsTheRunAndKeepsTheSamples) {
     const CommandResult r =
         run_arisim("run " + kSrc + "/scenarios/free_drift.yaml --duration 1e6 --no-progress -o " + out, opt);
     EXPECT_EQ(r.status, 2) << sig << ": " << r.output();
-    ASSERT_TRUE(fs::exists(out)) << sig;
-    EXPECT_EQ(arisim::h5_read_number_attribute(out, "/", "complete").value_or(-1), 0.0) << sig;
-    EXPECT_NE(arisim::h5_read_string_attribute(out, "/", "status").find("signal"), std::string::npos) << sig;
-    EXPECT_GT(arisim::h5_read_matrix(out, "/time").rows(), 100) << sig;
+    EXPECT_FALSE(fs::exists(out)) << sig;
+    const std::string w = arisim::working_path(out);
+    ASSERT_TRUE(fs::exists(w)) << sig;
+    EXPECT_EQ(arisim::h5_read_number_attribute(w, "/", "complete").value_or(-1), 0.0) << sig;
+    EXPECT_NE(arisim::h5_read_string_attribute(w, "/", "status").find("signal"), std::string::npos) << sig;
+    EXPECT_GT(arisim::h5_read_matrix(w, "/time").rows(), 100) << sig;
   }
 }

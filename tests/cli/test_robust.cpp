@@ -90,19 +90,21 @@ TEST(Robust, FullDiskMidRunStopsCleanlyAndKeepsTheSamples) {
   EXPECT_EQ(r.status, 2) << r.output();
   EXPECT_NE(r.output().find(out), std::string::npos) << r.output();
   EXPECT_NE(r.output().find("File too large"), std::string::npos) << r.output();  // EFBIG, named
-  ASSERT_TRUE(fs::exists(out));
-  EXPECT_LE(fs::file_size(out), limit);
-  EXPECT_EQ(arisim::h5_read_number_attribute(out, "/", "complete").value_or(-1), 0.0);
-  const Eigen::MatrixXd t = arisim::h5_read_matrix(out, "/time");
+  EXPECT_FALSE(fs::exists(out));  // never an incomplete output: the samples are in its working file
+  const std::string work = arisim::working_path(out);
+  ASSERT_TRUE(fs::exists(work));
+  EXPECT_LE(fs::file_size(work), limit);
+  EXPECT_EQ(arisim::h5_read_number_attribute(work, "/", "complete").value_or(-1), 0.0);
+  const Eigen::MatrixXd t = arisim::h5_read_matrix(work, "/time");
   // the samples, t = k / rate, every row written (space is reserved before
   // each write, so no torn tail of fill values)
   const long valid = t.rows();
   for (long i = 0; i < valid; ++i) ASSERT_EQ(t(i, 0), static_cast<double>(i) * (1.0 / 100.0)) << i;
-  EXPECT_NE(arisim::h5_read_string_attribute(out, "/", "status").find("File too large"), std::string::npos);
+  EXPECT_NE(arisim::h5_read_string_attribute(work, "/", "status").find("File too large"), std::string::npos);
   EXPECT_GE(valid, 256);  // at least one chunk made it
   // every series is cut to the same rows, all of them numbers
-  for (const auto& d : datasets(out)) {
-    const Eigen::MatrixXd x = arisim::h5_read_matrix(out, d);
+  for (const auto& d : datasets(work)) {
+    const Eigen::MatrixXd x = arisim::h5_read_matrix(work, d);
     EXPECT_EQ(x.rows(), valid) << d;
     EXPECT_TRUE(x.allFinite()) << d;
   }
@@ -141,8 +143,10 @@ TEST_P(ResumeTest, ResumedRunIsBitIdenticalToAnUninterruptedOne) {
   opt.output_path = part;
   opt.stop_after_samples = 70;
   EXPECT_THROW(arisim::run_to_file(sc, opt), arisim::RunError);
-  EXPECT_EQ(arisim::h5_read_number_attribute(part, "/", "complete").value_or(-1), 0.0);
-  EXPECT_EQ(arisim::h5_read_matrix(part, "/time").rows(), 70);
+  const std::string work = arisim::working_path(part);  // the stopped run; `part` itself is not written
+  EXPECT_FALSE(fs::exists(part));
+  EXPECT_EQ(arisim::h5_read_number_attribute(work, "/", "complete").value_or(-1), 0.0);
+  EXPECT_EQ(arisim::h5_read_matrix(work, "/time").rows(), 70);
   const arisim::Checkpoint ck = arisim::read_checkpoint(arisim::checkpoint_path(part));
   EXPECT_EQ(ck.time, 2.0);
   EXPECT_EQ(ck.samples, 41);  // t = 0, 0.05, ..., 2.0
@@ -155,7 +159,7 @@ TEST_P(ResumeTest, ResumedRunIsBitIdenticalToAnUninterruptedOne) {
   EXPECT_EQ(bad.status, 2) << bad.output();
   EXPECT_NE(bad.output().find(part), std::string::npos) << bad.output();
   EXPECT_NE(bad.output().find("another scenario"), std::string::npos) << bad.output();
-  EXPECT_EQ(arisim::h5_read_matrix(part, "/time").rows(), 70);
+  EXPECT_EQ(arisim::h5_read_matrix(work, "/time").rows(), 70);
 
   const CommandResult res = run_binary({"run", "--resume", part, "--no-progress"});
   ASSERT_EQ(res.status, 0) << res.output();
@@ -204,8 +208,9 @@ TEST(Robust, SigtermThenResumeMatchesTheUninterruptedRun) {
   const CommandResult stopped = arisim::test::run_arisim_argv(b, opt);
   if (stopped.status == 0) GTEST_SKIP() << "the run finished before the signal (machine too fast)";
   EXPECT_EQ(stopped.status, 2) << stopped.output();
-  EXPECT_EQ(arisim::h5_read_number_attribute(part, "/", "complete").value_or(-1), 0.0);
-  EXPECT_NE(arisim::h5_read_string_attribute(part, "/", "status").find("signal"), std::string::npos);
+  const std::string work = arisim::working_path(part);
+  EXPECT_EQ(arisim::h5_read_number_attribute(work, "/", "complete").value_or(-1), 0.0);
+  EXPECT_NE(arisim::h5_read_string_attribute(work, "/", "status").find("signal"), std::string::npos);
 
   const CommandResult res = run_binary({"run", scen, "--resume", part, "--no-progress", "--duration", "60",
                                  "--checkpoint-interval", "5"});  // the same scenario named again: accepted

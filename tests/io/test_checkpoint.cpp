@@ -111,8 +111,8 @@ TEST(Checkpoint, RecorderResumeCutsSeriesAndContinues) {
     rec.finish(false, "interrupted");
   }
   {
-    Recorder rec(p, Recorder::Resume{6}, 4);
-    EXPECT_EQ(arisim::h5_read_number_attribute(p, "/", "complete").value_or(-1), 0.0);
+    Recorder rec(p, Recorder::Resume{6}, 4);  // continues the working file p.partial
+    EXPECT_EQ(arisim::h5_read_number_attribute(arisim::working_path(p), "/", "complete").value_or(-1), 0.0);
     const int t = rec.add_series("/time", 1, "s", "");
     const int x = rec.add_series("/rack/position", 3, "m", "lvlh");
     EXPECT_EQ(rec.rows(t), 6);

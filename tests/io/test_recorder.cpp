@@ -34,6 +34,7 @@ std::string tmp_file(const std::string& tag = "") {
   std::string name = std::string(info->test_suite_name()) + "." + info->name() + tag + ".h5";
   fs::path p = dir / name;
   fs::remove(p);
+  fs::remove(p.string() + ".partial");
   return p.string();
 }
 
@@ -150,7 +151,12 @@ TEST(Recorder, AttributesAndCompleteFlag) {
   rec.set_attribute("/analysis/psd", "note", "created as a group");
   rec.flush();
 
-  // Before finish: readable (same process), complete = 0.
+  // Before finish: the working file FILE.partial is readable (same process),
+  // complete = 0; FILE does not exist yet.
+  const std::string final_file = file;
+  EXPECT_FALSE(fs::exists(final_file));
+  {
+    const std::string file = arisim::working_path(final_file);
   EXPECT_EQ(complete_flag(file), 0.0);
   EXPECT_EQ(arisim::h5_read_string_attribute(file, "/", "status"), "running");
   EXPECT_EQ(arisim::h5_read_string_attribute(file, "/", "complete"), "0");
@@ -175,9 +181,11 @@ TEST(Recorder, AttributesAndCompleteFlag) {
   EXPECT_EQ(arisim::h5_read_string_attribute(file, "/no/such", "units"), "");
   EXPECT_FALSE(arisim::h5_read_number_attribute(file, "/", "no_such").has_value());
   EXPECT_FALSE(arisim::h5_read_number_attribute(file, "/", "status").has_value());
+  }
 
   rec.finish(true, "completed at t = 15 s");
   rec.finish(false, "ignored: finish is idempotent");
+  EXPECT_FALSE(fs::exists(arisim::working_path(file)));  // renamed onto the output
   EXPECT_EQ(complete_flag(file), 1.0);
   EXPECT_EQ(arisim::h5_read_string_attribute(file, "/", "status"), "completed at t = 15 s");
   expect_series(file, 1500);
@@ -192,9 +200,11 @@ TEST(Recorder, FinishFalseRecordsStatus) {
     fill(rec, 100);
     rec.finish(false, "RunError: NaN in state at t = 1.5 s");
   }
-  EXPECT_EQ(complete_flag(file), 0.0);
-  EXPECT_EQ(arisim::h5_read_string_attribute(file, "/", "status"), "RunError: NaN in state at t = 1.5 s");
-  expect_series(file, 100);
+  EXPECT_FALSE(fs::exists(file));  // an incomplete run stays in the working file
+  const std::string work = arisim::working_path(file);
+  EXPECT_EQ(complete_flag(work), 0.0);
+  EXPECT_EQ(arisim::h5_read_string_attribute(work, "/", "status"), "RunError: NaN in state at t = 1.5 s");
+  expect_series(work, 100);
 }
 
 TEST(Recorder, DestroyedWithoutFinishKeepsRowsAndIncomplete) {
@@ -210,9 +220,11 @@ TEST(Recorder, DestroyedWithoutFinishKeepsRowsAndIncomplete) {
       rec.append(static_cast<int>(s), row);
     }
   }
-  EXPECT_EQ(complete_flag(file), 0.0);
-  EXPECT_EQ(arisim::h5_read_string_attribute(file, "/", "status"), "running");
-  expect_series(file, 2201);
+  EXPECT_FALSE(fs::exists(file));
+  const std::string work = arisim::working_path(file);
+  EXPECT_EQ(complete_flag(work), 0.0);
+  EXPECT_EQ(arisim::h5_read_string_attribute(work, "/", "status"), "running");
+  expect_series(work, 2201);
 }
 
 // kill -9 after a flush(): every flushed sample is in the file, complete = 0,
@@ -242,13 +254,15 @@ TEST(Recorder, KilledProcessLeavesReadableFile) {
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "child status " << status;
 
-  EXPECT_EQ(complete_flag(file), 0.0);
-  EXPECT_EQ(arisim::h5_read_string_attribute(file, "/", "status"), "running");
-  expect_series(file, 2500);
+  EXPECT_FALSE(fs::exists(file));  // the output is never a killed run
+  const std::string work = arisim::working_path(file);
+  EXPECT_EQ(complete_flag(work), 0.0);
+  EXPECT_EQ(arisim::h5_read_string_attribute(work, "/", "status"), "running");
+  expect_series(work, 2500);
 
   const std::string py = python_with_h5py();
   if (py.empty()) GTEST_SKIP() << "python3 with h5py not available; C++ reader checks passed";
-  std::string cmd = py + " " + ARISIM_SOURCE_DIR + "/scripts/h5check.py '" + file +
+  std::string cmd = py + " " + ARISIM_SOURCE_DIR + "/scripts/h5check.py '" + work +
                     "' --complete 0 --rows time=2500 --rows rack/position=2500 --rows rack/attitude/quaternion=2500";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }

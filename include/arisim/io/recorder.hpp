@@ -9,6 +9,14 @@
 // "scenario_yaml" (as given), "scenario_json" (resolved, SI), "complete"
 // (int 0/1) and "status" (a message).  "complete" is written 0 when the file is
 // created and set to 1 only by finish(true, ...).
+//
+// Atomic completion: a recorder writes its output FILE as the working file
+// FILE.partial (working_path) beside it, and renames that onto FILE only when
+// finish(true) has written and closed it.  So FILE is either what it was
+// before the run (or absent) or a complete run; an interrupted or failed run
+// leaves FILE.partial, flagged incomplete (with FILE.ckpt when the run wrote
+// checkpoints: `arisim run --resume FILE` continues it; `arisim repair FILE`
+// makes it consistent after a kill).
 #pragma once
 
 #include <Eigen/Dense>
@@ -38,16 +46,23 @@ struct FileImage {
 
 class Recorder {
  public:
-  // Creates (truncates) `path`.  Throws RunError naming the path when it cannot.
+  // Creates (truncates) working_path(path); finish(true) renames it onto `path`.
+  // Throws RunError naming the file when it cannot (and removes the working
+  // file it could not set up).
   // With `memory`, the file is held in memory and `path` only names it in
   // messages; its image is stored in *memory when the recorder closes it
   // (finish() or the destructor, so also after a failed run).
   Recorder(const std::string& path, const RecorderInfo& info, int chunk_rows = 1024, FileImage* memory = nullptr);
-  // Reopens a file this recorder wrote, to continue a run from a checkpoint:
-  // each series then declared with add_series must already exist with the same
-  // width, and is cut back to `rows` rows (what was written after the
-  // checkpoint is dropped).  The root gets complete = 0 and status "running"
-  // again.  Throws RunError naming the path when the file does not fit.
+  // Reopens the working file of `path` (a run this recorder wrote, stopped),
+  // to continue from a checkpoint: each series then declared with add_series
+  // must already exist with the same width and at least `rows` valid rows
+  // (series_valid_rows in recorder.cpp: written chunks inside the file, finite
+  // values), and every root attribute must read.  The file is only read until
+  // the first write (append, flush, finish(true)); then every series is cut
+  // back to `rows` rows (what was written after the checkpoint is dropped),
+  // the root gets complete = 0 and status "running" again, and the
+  // attributes set meanwhile are written.  So a resume refused (RunError
+  // naming the file) before it wrote anything leaves the file as it was.
   struct Resume {
     long rows = 0;
   };
@@ -67,11 +82,13 @@ class Recorder {
   // String / numeric attributes on a dataset or group (created if missing).
   void set_attribute(const std::string& object_path, const std::string& name, const std::string& value);
   void set_attribute(const std::string& object_path, const std::string& name, double value);
-  // Flushes, then writes complete (1 if `complete`) and status.  Idempotent.
+  // Flushes, then writes complete (1 if `complete`) and status, closes the
+  // file and, when complete, renames the working file onto the output.
+  // Idempotent.
   void finish(bool complete, const std::string& status);
   // Number of rows appended so far to series `id`.
   long rows(int id) const;
-  const std::string& path() const;
+  const std::string& path() const;  // the output (not its working file)
 
  private:
   struct Impl;
@@ -104,5 +121,28 @@ std::optional<double> h5_read_number_attribute(const std::string& file, const st
 // True when `path` names an existing object (group or dataset) in `file`;
 // false when it, or the file, does not exist.
 bool h5_exists(const std::string& file, const std::string& path);
+
+// FILE.partial: the working file a Recorder writes for output FILE.
+std::string working_path(const std::string& output_file);
+
+// `arisim repair FILE`: makes a working file left by a killed run consistent.
+// Every series (a dataset extendible along its rows) is cut to the rows all of
+// them hold valid (written chunks that lie inside the file, finite values);
+// groups, other datasets and attributes are kept; the root gets complete = 0
+// and a status saying what was done.  The repaired copy is written beside the
+// file (FILE.repair) and renamed over it, so the damaged file is only read.
+// InputError when the file is missing or HDF5 cannot open it.
+struct RepairResult {
+  struct Series {
+    std::string path;
+    long rows = 0;   // rows the dataset had
+    long valid = 0;  // rows of them that were valid
+  };
+  std::string file;
+  long rows = 0;  // rows every series has now
+  std::vector<Series> series;
+  std::string status;
+};
+RepairResult repair_output(const std::string& file);
 
 }  // namespace arisim

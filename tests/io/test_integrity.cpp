@@ -1,0 +1,469 @@
+// Output integrity: one owner per output (FILE.lock), atomic completion
+// (FILE.partial renamed onto FILE), `arisim repair`, a resume that verifies
+// what it continues and changes nothing when it refuses, and write failures on
+// a real full filesystem (a small tmpfs, when this process may mount one).
+#include <gtest/gtest.h>
+
+#include <hdf5.h>
+#include <sys/mount.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "arisim/error.hpp"
+#include "arisim/io/checkpoint.hpp"
+#include "arisim/io/output_lock.hpp"
+#include "arisim/io/output_name.hpp"
+#include "arisim/io/recorder.hpp"
+#include "common/cli_run.hpp"
+
+namespace fs = std::filesystem;
+using arisim::test::CommandOptions;
+using arisim::test::CommandResult;
+using arisim::test::run_arisim_argv;
+
+namespace {
+
+const std::string kSrc = ARISIM_SOURCE_DIR;
+const std::string kPassive = kSrc + "/scenarios/baseline_passive.yaml";
+
+std::string tmp(const std::string& name) {
+  const fs::path dir = fs::path(ARISIM_BINARY_DIR) / "integrity-test-tmp";
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  for (const char* ext : {"", ".partial", ".ckpt", ".lock", ".ckpt.tmp", ".tmp"}) fs::remove(p.string() + ext);
+  return p.string();
+}
+
+std::string bytes_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// Every dataset of a run file (recursive).
+std::vector<std::string> datasets(const std::string& file, const std::string& group = "/") {
+  std::vector<std::string> out;
+  for (const auto& n : arisim::h5_list_group(file, group)) {
+    const std::string p = (group == "/" ? "" : group) + "/" + n;
+    try {
+      (void)arisim::h5_list_group(file, p);
+      const auto sub = datasets(file, p);
+      out.insert(out.end(), sub.begin(), sub.end());
+    } catch (const arisim::InputError&) {
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+// A file is a whole run: complete = 1, every series `rows` rows of numbers.
+void expect_complete_run(const std::string& file, long rows) {
+  ASSERT_TRUE(fs::exists(file)) << file;
+  EXPECT_EQ(arisim::h5_read_number_attribute(file, "/", "complete").value_or(-1), 1.0) << file;
+  const auto names = datasets(file);
+  EXPECT_GE(names.size(), 6u);
+  for (const auto& d : names) {
+    const Eigen::MatrixXd x = arisim::h5_read_matrix(file, d);
+    EXPECT_EQ(x.rows(), rows) << file << d;
+    EXPECT_TRUE(x.allFinite()) << file << d;
+  }
+  const Eigen::MatrixXd t = arisim::h5_read_matrix(file, "/time");
+  for (long i = 0; i < t.rows(); i += 97) EXPECT_NEAR(t(i, 0), 0.01 * static_cast<double>(i), 1e-9) << i;
+}
+
+// Waits (up to 60 s) until `path` exists.
+bool wait_for(const std::string& path) {
+  for (int i = 0; i < 60000 && !fs::exists(path); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  return fs::exists(path);
+}
+
+// Starts build/arisim in the background; join() gives its result.
+struct Background {
+  CommandResult result;
+  std::thread thread;
+  explicit Background(std::vector<std::string> args) {
+    thread = std::thread([this, args]() { result = run_arisim_argv(args); });
+  }
+  const CommandResult& join() {
+    thread.join();
+    return result;
+  }
+};
+
+std::string pid_in(const std::string& lock) {
+  std::string s = bytes_of(lock);
+  while (!s.empty() && s.back() == '\n') s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+// ------------------------------------------------------------------ names
+
+TEST(Integrity, DefaultOutputNameStaysInTheCurrentDirectory) {
+  EXPECT_EQ(arisim::safe_file_name("../../escaped"), ".._.._escaped");
+  EXPECT_EQ(arisim::safe_file_name("/abs/x"), "_abs_x");
+  EXPECT_EQ(arisim::safe_file_name(std::string("a\0b\nc", 5)), "a_b_c");
+  EXPECT_EQ(arisim::safe_file_name(".."), "arisim_..");
+  EXPECT_EQ(arisim::safe_file_name("-rf"), "arisim_-rf");
+  EXPECT_EQ(arisim::safe_file_name("baseline passive"), "baseline passive");
+  // through the binary, in a scratch working directory
+  const fs::path dir = fs::path(ARISIM_BINARY_DIR) / "integrity-test-tmp" / "names_dir";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "a" / "b");
+  const CommandResult r = arisim::test::run_shell("cd '" + (dir / "a" / "b").string() + "' && exec '" +
+                                                  arisim::test::arisim_binary() + "' run '" + kPassive +
+                                                  "' --duration 0.5 --no-progress --set name=../../escaped");
+  EXPECT_EQ(r.status, 0) << r.output();
+  EXPECT_TRUE(fs::exists(dir / "a" / "b" / ".._.._escaped.h5")) << r.output();
+  EXPECT_FALSE(fs::exists(dir / "escaped.h5"));
+  const CommandResult e = run_arisim_argv({"run", kPassive, "--duration", "0.5", "--no-progress", "-o", ""});
+  EXPECT_EQ(e.status, 2) << e.output();
+  EXPECT_NE(e.output().find("--output: empty file name"), std::string::npos) << e.output();
+}
+
+// ------------------------------------------------------------------ ownership
+
+TEST(OutputLock, ASecondOwnerIsRefusedWithTheHoldersPid) {
+  const std::string f = tmp("lock.h5");
+  {
+    const arisim::OutputLock a(f);
+    EXPECT_EQ(pid_in(arisim::lock_path(f)), std::to_string(::getpid()));
+    try {
+      const arisim::OutputLock b(f);  // flock: a second open file description conflicts, even in one process
+      ADD_FAILURE() << "second lock taken";
+    } catch (const arisim::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("locked by PID " + std::to_string(::getpid())), std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_FALSE(fs::exists(arisim::lock_path(f)));  // removed by its owner
+  const arisim::OutputLock again(f);                // and free again
+}
+
+TEST(OutputLock, TwoConcurrentRunsOnOneOutput) {
+  const std::string out = tmp("same.h5");
+  Background first({"run", kPassive, "--duration", "200", "--no-progress", "-o", out});
+  ASSERT_TRUE(wait_for(arisim::lock_path(out)));
+  ASSERT_TRUE(wait_for(arisim::working_path(out)));
+  const std::string pid = pid_in(arisim::lock_path(out));
+  const CommandResult second = run_arisim_argv({"run", kPassive, "--duration", "10", "--no-progress", "-o", out});
+  const CommandResult& a = first.join();
+  EXPECT_EQ(second.status, 2) << second.output();
+  EXPECT_NE(second.output().find("locked by PID " + pid), std::string::npos) << second.output();
+  ASSERT_EQ(a.status, 0) << a.output();
+  expect_complete_run(out, 20001);
+  EXPECT_FALSE(fs::exists(arisim::working_path(out)));
+  EXPECT_FALSE(fs::exists(arisim::lock_path(out)));
+}
+
+TEST(OutputLock, ARunPlusAResumeOfItsOutput) {
+  const std::string out = tmp("run_resume.h5");
+  Background first({"run", kPassive, "--duration", "200", "--no-progress", "--checkpoint-interval", "20", "-o", out});
+  ASSERT_TRUE(wait_for(arisim::lock_path(out)));
+  ASSERT_TRUE(wait_for(arisim::working_path(out)));
+  const std::string pid = pid_in(arisim::lock_path(out));
+  const CommandResult second = run_arisim_argv({"run", "--resume", out, "--no-progress"});
+  const CommandResult& a = first.join();
+  EXPECT_EQ(second.status, 2) << second.output();
+  EXPECT_NE(second.output().find("locked by PID " + pid), std::string::npos) << second.output();
+  ASSERT_EQ(a.status, 0) << a.output();
+  expect_complete_run(out, 20001);
+}
+
+TEST(OutputLock, TwoConcurrentSweepsOnOneTable) {
+  const std::string table = tmp("sweep_table.h5");
+  const std::string sweep = tmp("sweep.yaml");
+  write_text(sweep, "base: " + kPassive + "\nduration: 20 s\noverrides:\n  - output.rate=20 Hz\nstudy:\n  grid:\n"
+                    "    racks[0].mass: [600 kg, 700 kg, 800 kg, 900 kg]\n");
+  Background first({"sweep", sweep, "-o", table, "--jobs", "1", "--quiet"});
+  ASSERT_TRUE(wait_for(arisim::lock_path(table)));
+  const std::string pid = pid_in(arisim::lock_path(table));
+  const CommandResult second = run_arisim_argv({"sweep", sweep, "-o", table, "--jobs", "1", "--quiet"});
+  const CommandResult& a = first.join();
+  EXPECT_EQ(second.status, 2) << second.output();
+  EXPECT_NE(second.output().find("locked by PID " + pid), std::string::npos) << second.output();
+  ASSERT_EQ(a.status, 0) << a.output();
+  EXPECT_NE(a.output().find("4 cases, 0 already in the table, 4 run (0 failed), complete"), std::string::npos)
+      << a.output();
+  EXPECT_EQ(arisim::h5_read_string_attribute(table, "/cases", "n_done"), "4");
+  const Eigen::MatrixXd wall = arisim::h5_read_matrix(table, "/cases/wall_time_s");
+  EXPECT_TRUE(wall.allFinite());
+}
+
+// ------------------------------------------------------------------ atomic completion
+
+// A run killed (SIGKILL) mid-way leaves the old target byte for byte; the
+// working file it leaves is brought back by `arisim repair`.
+TEST(AtomicCompletion, SigkillMidRunLeavesTheOldTargetAndARepairableWorkingFile) {
+  const std::string out = tmp("killed.h5");
+  ASSERT_EQ(run_arisim_argv({"run", kPassive, "--duration", "1", "--no-progress", "-o", out}).status, 0);
+  const std::string before = bytes_of(out);
+  ASSERT_FALSE(before.empty());
+  CommandOptions opt;
+  opt.signal = SIGKILL;
+  const std::string work = arisim::working_path(out);
+  opt.send_signal_when = [&](double) { return fs::exists(work) && fs::file_size(work) > 300 * 1024; };
+  const CommandResult k =
+      run_arisim_argv({"run", kPassive, "--duration", "500", "--no-progress", "--set", "output.chunk=16", "-o", out}, opt);
+  EXPECT_EQ(k.signal, SIGKILL) << k.output();
+  EXPECT_EQ(bytes_of(out), before);  // the old, complete file
+  ASSERT_TRUE(fs::exists(work));
+  const CommandResult rep = run_arisim_argv({"repair", out});
+  ASSERT_EQ(rep.status, 0) << rep.output();
+  EXPECT_EQ(arisim::h5_read_number_attribute(work, "/", "complete").value_or(-1), 0.0);
+  EXPECT_NE(arisim::h5_read_string_attribute(work, "/", "status").find("repaired"), std::string::npos);
+  const long rows = arisim::h5_read_matrix(work, "/time").rows();
+  EXPECT_GT(rows, 100);
+  for (const auto& d : datasets(work)) {
+    const Eigen::MatrixXd x = arisim::h5_read_matrix(work, d);
+    EXPECT_EQ(x.rows(), rows) << d;
+    EXPECT_TRUE(x.allFinite()) << d;
+  }
+  EXPECT_EQ(bytes_of(out), before);
+}
+
+// ------------------------------------------------------------------ repair (in process)
+
+// A series whose extent was grown without its rows being written (a kill
+// between the two) reads NaN past its valid rows; repair cuts every series to
+// the rows all of them hold valid.
+TEST(Repair, CutsEverySeriesToTheRowsAllOfThemHoldValid) {
+  const std::string out = tmp("repair_unit.h5");
+  arisim::RecorderInfo info;
+  info.scenario_json = "{}";
+  {
+    arisim::Recorder rec(out, info, 8);
+    const int a = rec.add_series("/time", 1, "s", "");
+    const int b = rec.add_series("/g/x", 3, "m", "LVLH");
+    rec.set_attribute("/g", "note", std::string("kept"));
+    for (int k = 0; k < 40; ++k) {
+      const double t = k, x[3] = {1.0 * k, 2.0 * k, 3.0 * k};
+      rec.append(a, &t);
+      if (k < 37) rec.append(b, x);
+    }
+    rec.flush();
+  }  // destroyed unfinished: the working file stays
+  const std::string work = arisim::working_path(out);
+  ASSERT_FALSE(fs::exists(out));
+  {  // grow /time by 10 rows that are never written
+    hid_t f = H5Fopen(work.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    hid_t d = H5Dopen2(f, "/time", H5P_DEFAULT);
+    hsize_t dims[1] = {50};
+    ASSERT_GE(H5Dset_extent(d, dims), 0);
+    H5Dclose(d);
+    H5Fclose(f);
+  }
+  const arisim::RepairResult r = arisim::repair_output(work);
+  EXPECT_EQ(r.rows, 37);
+  ASSERT_EQ(r.series.size(), 2u);
+  EXPECT_EQ(arisim::h5_read_matrix(work, "/time").rows(), 37);
+  const Eigen::MatrixXd x = arisim::h5_read_matrix(work, "/g/x");
+  ASSERT_EQ(x.rows(), 37);
+  EXPECT_EQ(x(36, 2), 108.0);
+  EXPECT_EQ(arisim::h5_read_string_attribute(work, "/g", "note"), "kept");
+  EXPECT_EQ(arisim::h5_read_string_attribute(work, "/g/x", "units"), "m");
+  EXPECT_EQ(arisim::h5_read_number_attribute(work, "/", "complete").value_or(-1), 0.0);
+  EXPECT_FALSE(fs::exists(work + ".repair"));
+}
+
+// ------------------------------------------------------------------ resume
+
+namespace {
+// A run of baseline_passive with checkpoints every 2 s stopped by SIGTERM once
+// its checkpoint exists: the working file and FILE.ckpt stay.
+void interrupted_run(const std::string& out) {
+  CommandOptions opt;
+  opt.signal = SIGTERM;
+  opt.send_signal_when = [&](double) { return fs::exists(arisim::checkpoint_path(out)); };
+  const CommandResult r = run_arisim_argv(
+      {"run", kPassive, "--duration", "400", "--no-progress", "--checkpoint-interval", "2", "-o", out}, opt);
+  ASSERT_EQ(r.status, 2) << r.output();
+  ASSERT_TRUE(fs::exists(arisim::working_path(out))) << r.output();
+  ASSERT_TRUE(fs::exists(arisim::checkpoint_path(out))) << r.output();
+  ASSERT_FALSE(fs::exists(out));
+}
+}  // namespace
+
+// A resume that finds the output modified (a series cut below the
+// checkpoint's rows) refuses, and the working file keeps every byte.
+TEST(Resume, RefusedResumeChangesNothing) {
+  const std::string out = tmp("refused.h5");
+  interrupted_run(out);
+  const std::string work = arisim::working_path(out);
+  const arisim::Checkpoint ck = arisim::read_checkpoint(arisim::checkpoint_path(out));
+  ASSERT_GT(ck.samples, 10);
+  {  // modify: /time cut to fewer rows than the checkpoint counts
+    hid_t f = H5Fopen(work.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    hid_t d = H5Dopen2(f, "/time", H5P_DEFAULT);
+    hsize_t dims[1] = {static_cast<hsize_t>(ck.samples - 5)};
+    ASSERT_GE(H5Dset_extent(d, dims), 0);
+    H5Dclose(d);
+    H5Fclose(f);
+  }
+  {  // and another series overwritten with NaN in its checkpointed rows (a torn chunk)
+    hid_t f = H5Fopen(work.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    hid_t d = H5Dopen2(f, "/station/position", H5P_DEFAULT);
+    ASSERT_GE(d, 0);
+    hid_t fsp = H5Dget_space(d);
+    hsize_t start[2] = {3, 0}, count[2] = {1, 3};
+    H5Sselect_hyperslab(fsp, H5S_SELECT_SET, start, nullptr, count, nullptr);
+    hid_t msp = H5Screate_simple(2, count, nullptr);
+    const double nan[3] = {NAN, NAN, NAN};
+    ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, msp, fsp, H5P_DEFAULT, nan), 0);
+    H5Sclose(msp);
+    H5Sclose(fsp);
+    H5Dclose(d);
+    H5Fclose(f);
+  }
+  const std::string before = bytes_of(work), ck_before = bytes_of(arisim::checkpoint_path(out));
+  const CommandResult r = run_arisim_argv({"run", "--resume", out, "--no-progress"});
+  EXPECT_EQ(r.status, 2) << r.output();
+  EXPECT_NE(r.output().find("cannot resume"), std::string::npos) << r.output();
+  EXPECT_EQ(bytes_of(work), before);
+  EXPECT_EQ(bytes_of(arisim::checkpoint_path(out)), ck_before);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// A resume continues the working file to a complete target; the same scenario
+// named by another path (with a comment added) is accepted.
+TEST(Resume, SameResolvedScenarioByAnotherPathIsAccepted) {
+  const std::string out = tmp("resumed.h5");
+  interrupted_run(out);
+  const std::string copy = tmp("copy_of_baseline.yaml");
+  write_text(copy, bytes_of(kPassive) + "\n# a comment added\n");
+  const CommandResult r = run_arisim_argv(
+      {"run", copy, "--duration", "400", "--checkpoint-interval", "2", "--resume", out, "--no-progress"});
+  ASSERT_EQ(r.status, 0) << r.output();
+  expect_complete_run(out, 40001);
+  EXPECT_FALSE(fs::exists(arisim::working_path(out)));
+  EXPECT_FALSE(fs::exists(arisim::checkpoint_path(out)));
+}
+
+TEST(Resume, TruncatedCheckpointIsNamedSo) {
+  const std::string out = tmp("trunc_ckpt.h5");
+  interrupted_run(out);
+  const std::string ck = arisim::checkpoint_path(out);
+  fs::resize_file(ck, fs::file_size(ck) / 2);
+  const CommandResult r = run_arisim_argv({"run", "--resume", out, "--no-progress"});
+  EXPECT_EQ(r.status, 2) << r.output();
+  EXPECT_NE(r.output().find("truncated or damaged checkpoint"), std::string::npos) << r.output();
+}
+
+// ------------------------------------------------------------------ signals
+
+TEST(Signals, HupPipeUsr1StopARunLikeTerm) {
+  for (int sig : {SIGHUP, SIGPIPE, SIGUSR1}) {
+    const std::string out = tmp("sig" + std::to_string(sig) + ".h5");
+    CommandOptions opt;
+    opt.signal = sig;
+    opt.send_signal_when = [&](double) { return fs::exists(arisim::checkpoint_path(out)); };
+    const CommandResult r = run_arisim_argv(
+        {"run", kPassive, "--duration", "400", "--no-progress", "--checkpoint-interval", "2", "-o", out}, opt);
+    EXPECT_EQ(r.status, 2) << sig << r.output();
+    EXPECT_EQ(r.signal, 0) << sig;
+    const std::string work = arisim::working_path(out);
+    ASSERT_TRUE(fs::exists(work)) << sig;
+    EXPECT_EQ(arisim::h5_read_number_attribute(work, "/", "complete").value_or(-1), 0.0);
+    EXPECT_NE(arisim::h5_read_string_attribute(work, "/", "status").find("incomplete"), std::string::npos);
+    EXPECT_TRUE(fs::exists(arisim::checkpoint_path(out))) << sig;
+    EXPECT_FALSE(fs::exists(arisim::lock_path(out))) << sig;
+  }
+}
+
+// ------------------------------------------------------------------ full disk
+
+namespace {
+// A tmpfs of `kib` KiB mounted on a fresh folder, unmounted at the end; empty
+// path() when this process may not mount (not root, or in a container that
+// forbids it).
+struct SmallDisk {
+  std::string dir;
+  explicit SmallDisk(int kib) {
+    dir = (fs::path(ARISIM_BINARY_DIR) / "integrity-test-tmp" / ("disk_" + std::to_string(kib))).string();
+    ::umount2(dir.c_str(), MNT_DETACH);  // left by an earlier run that died
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    fs::create_directories(dir);
+    const std::string opts = "size=" + std::to_string(kib) + "k";
+    if (::geteuid() != 0 || ::mount("tmpfs", dir.c_str(), "tmpfs", 0, opts.c_str()) != 0) dir.clear();
+  }
+  ~SmallDisk() {
+    if (!dir.empty()) ::umount2(dir.c_str(), MNT_DETACH);
+  }
+  // Fills the disk but `leave` bytes.
+  void fill(long leave) const {
+    const std::string f = dir + "/filler";
+    std::ofstream o(f, std::ios::binary);
+    std::string block(4096, 'x');
+    while (o.write(block.data(), static_cast<std::streamsize>(block.size())).good()) o.flush();
+    o.close();
+    const long have = static_cast<long>(fs::file_size(f));
+    fs::resize_file(f, static_cast<uintmax_t>(std::max(0L, have - leave)));
+  }
+};
+}  // namespace
+
+TEST(FullDisk, AtCreationMidRunDuringACheckpointAndASweepTable) {
+  SmallDisk disk(1024);
+  if (disk.dir.empty()) GTEST_SKIP() << "cannot mount a tmpfs here (needs root and mount rights)";
+  // old complete target, kept whatever the failing run does
+  const std::string out = disk.dir + "/run.h5";
+  ASSERT_EQ(run_arisim_argv({"run", kPassive, "--duration", "0.2", "--no-progress", "-o", out}).status, 0);
+  const std::string before = bytes_of(out);
+
+  // mid-run: the disk fills while samples are written
+  CommandResult r = run_arisim_argv({"run", kPassive, "--duration", "1e4", "--no-progress", "-o", out});
+  EXPECT_EQ(r.status, 2) << r.output();
+  EXPECT_EQ(r.signal, 0) << r.output();
+  EXPECT_NE(r.output().find(arisim::working_path(out)), std::string::npos) << r.output();
+  EXPECT_EQ(bytes_of(out), before);
+  fs::remove(arisim::working_path(out));
+
+  // during a checkpoint: the samples fit, the checkpoint does not (most of the
+  // disk taken, a checkpoint at every output interval)
+  disk.fill(200 * 1024);
+  r = run_arisim_argv({"run", kPassive, "--duration", "1e4", "--no-progress", "--checkpoint-interval", "0.01", "-o", out});
+  EXPECT_EQ(r.status, 2) << r.output();
+  EXPECT_EQ(r.signal, 0) << r.output();
+  EXPECT_EQ(bytes_of(out), before);
+  EXPECT_FALSE(fs::exists(arisim::checkpoint_path(out) + ".tmp"));
+  fs::remove(arisim::working_path(out));
+  fs::remove(arisim::checkpoint_path(out));
+  fs::remove(disk.dir + "/filler");
+
+  // at creation: 3 KiB left
+  disk.fill(3 * 1024);
+  r = run_arisim_argv({"run", kPassive, "--duration", "10", "--no-progress", "-o", out});
+  EXPECT_EQ(r.status, 2) << r.output();
+  EXPECT_EQ(r.signal, 0) << r.output();
+  EXPECT_NE(r.output().find(out), std::string::npos) << r.output();
+  EXPECT_EQ(bytes_of(out), before);
+  EXPECT_FALSE(fs::exists(arisim::working_path(out)));  // nothing worth keeping: removed
+
+  // a sweep table on the full disk
+  const std::string sweep = tmp("full_sweep.yaml");
+  write_text(sweep, "base: " + kPassive + "\nduration: 2 s\noverrides:\n  - output.rate=20 Hz\nstudy:\n  grid:\n"
+                    "    racks[0].mass: [600 kg, 700 kg]\n");
+  r = run_arisim_argv({"sweep", sweep, "-o", disk.dir + "/table.h5", "--jobs", "1", "--quiet"});
+  EXPECT_EQ(r.status, 2) << r.output();
+  EXPECT_EQ(r.signal, 0) << r.output();
+  EXPECT_NE(r.output().find(disk.dir + "/table.h5"), std::string::npos) << r.output();
+  EXPECT_FALSE(fs::exists(disk.dir + "/table.h5.tmp"));
+  fs::remove(disk.dir + "/filler");
+}
