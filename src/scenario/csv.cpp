@@ -69,6 +69,7 @@ void load_csv(CsvSeriesSpec& spec, const Ctx& at) {
   std::vector<std::string> header;
   while (header.empty() && std::getline(in, line)) {
     ++n;
+    if (n == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);  // a UTF-8 byte order mark, as YAML allows
     if (!skippable(line)) header = split(line);
   }
   if (header.empty()) rd.fail(0, "the file is empty (expected a header line and samples)");

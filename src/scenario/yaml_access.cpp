@@ -1,5 +1,6 @@
 // Located, typed reading of YAML values with units (see yaml_access.hpp).
 #include "yaml_access.hpp"
+#include "magnitude_checks.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -73,10 +74,11 @@ void require_scalar(const Ctx& c, const std::string& expected) {
     c.fail(std::string("expected ") + expected + ", got " + type_name(c.node()));
 }
 
-// A number's final checks: finite, not absurdly large.
+// A number's final checks: finite, not absurdly large, not denormal.
 double checked(const Ctx& c, double v) {
   if (!std::isfinite(v)) c.fail("value is not a finite number");
   if (std::abs(v) > kHuge) c.fail("value " + fmt(v) + " is too large (|x| > 1e30 in SI)");
+  check_not_denormal(c, v);
   return v;
 }
 

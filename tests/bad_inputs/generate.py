@@ -188,6 +188,11 @@ case("aris_both_forms.yaml", "one rack's ARIS given twice: in racks[0].aris and 
 case("aris_rack_key_in_rack.yaml", "racks[0].aris with a rack: key (it isolates its own rack)", sub("    position: [0 m, 3 m, 1.5 m]\n", RACK_ARIS + "      rack: rack\n"), "racks[0].aris.rack", "leave 'rack' out", marker="      rack: rack")
 case("aris_rack_unknown_key.yaml", "unknown key 'loop_gian' in racks[0].aris", sub("    position: [0 m, 3 m, 1.5 m]\n", RACK_ARIS + "      loop_gian: 2\n"), "racks[0].aris.loop_gian", "did you mean 'loop_gain'?", marker="loop_gian")
 
+# --- magnitudes no physical input has
+case("denormal_mass.yaml", "rack mass 4.9e-324 kg (denormal: Simbody would see a NaN inertia)", sub("    mass: 54.916 slug", "    mass: 4.9e-324 kg"), "racks[0].mass", "is denormal", marker="mass: 4.9e-324 kg")
+case("absurd_mass.yaml", "rack mass 1e40 kg (beyond 1e30 in SI)", sub("    mass: 54.916 slug", "    mass: 1e40 kg"), "racks[0].mass", "too large", marker="mass: 1e40 kg")
+case("denormal_stiffness.yaml", "umbilical stiffness 1e-320 N/m (denormal)", sub("k_translation: [86.4 lbf/ft,", "k_translation: [1e-320 N/m,"), "umbilicals[0].k_translation[0]", "is denormal", marker="k_translation: [1e-320 N/m")
+
 with open(out + "/README.md", "w") as f:
     f.write("""# Bad scenario inputs
 
