@@ -1,5 +1,9 @@
-// libFuzzer target: the scenario loader (YAML parsing, units, every key's
-// checks, --set overrides) and, when a scenario loads, its JSON and summary.
+// libFuzzer target: everything `arisim validate` checks -- the scenario
+// loader (YAML parsing, units, every key's checks, --set overrides), its JSON
+// and summary, and building the model (check_buildable: bodies, forces, ARIS
+// controllers, the equilibrium) -- so that an input the loader accepts but
+// the model cannot take (a denormal mass once reached Simbody as a NaN
+// inertia) is a finding.
 //
 // Input: YAML text, then optional overrides, each after a NUL byte:
 //   "<yaml>\0racks[0].mass=30 slug\0duration=5 s"
@@ -12,6 +16,7 @@
 #include <vector>
 
 #include "arisim/error.hpp"
+#include "arisim/model/check_buildable.hpp"
 #include "arisim/scenario/loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -34,6 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const arisim::Scenario sc = arisim::load_scenario_text(yaml, "fuzz.yaml", overrides);
     (void)arisim::scenario_to_json(sc);
     (void)arisim::scenario_summary(sc);
+    arisim::check_buildable(sc, false);  // a failure other than InputError is a finding
   } catch (const arisim::InputError&) {
     // the expected outcome of a bad input
   } catch (const std::exception& e) {

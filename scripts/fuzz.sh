@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang, ASan + UBSan) in build-fuzz/ and runs them.
 #   scripts/fuzz.sh [SECONDS_SCENARIO [SECONDS_CSV]]    (defaults 300 and 300)
+#   FUZZ_CI=1 scripts/fuzz.sh 60 60    (what .ci/run does: no merge into the repo)
 # Seeds: fuzz/corpus/<target>/ (kept in the repo, minimised) plus the shipped
 # scenarios and tests/bad_inputs.  New inputs go to build-fuzz/corpus/<target>;
-# at the end they are merged (-merge=1) back into fuzz/corpus/<target>.
+# at the end they are merged (-merge=1) back into fuzz/corpus/<target> (not
+# with FUZZ_CI=1, which leaves the clone as it was).
+# Exit status: non-zero when the targets do not build or link (set -e), or
+# when a run found a crash, timeout, leak or out-of-memory input.
 # Crashes are written as build-fuzz/crash-* / timeout-* / leak-*.
 # Needs: clang (clang++-14) and libclang-rt-14-dev (libFuzzer, sanitizer runtimes).
 set -euo pipefail
@@ -17,6 +21,7 @@ cmake -S . -B build-fuzz -DARISIM_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   >/dev/null
 cmake --build build-fuzz -j2 --target fuzz_scenario fuzz_csv
+rm -f build-fuzz/crash-* build-fuzz/timeout-* build-fuzz/leak-* build-fuzz/oom-*  # findings of this run only
 
 # leaks: yaml-cpp and our code are checked too (detect_leaks on by default)
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
@@ -27,6 +32,8 @@ run_target() {  # target seconds seed-dirs...
   mkdir -p "$work" "fuzz/corpus/$t"
   (cd build-fuzz && ./fuzz/$t -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
      -dict=../fuzz/$t.dict "../$work" "../fuzz/corpus/$t" "$@" 2>&1 | tee "fuzz_$t.log" | grep -E "^(#|stat::|==|SUMMARY|INFO: seed)" | grep -vE "^#[0-9]+\s+(NEW|REDUCE|pulse)" || true)
+  grep -E "^(Done|stat::number_of_executed_units|INFO: -max_total_time)" "build-fuzz/fuzz_$t.log" | tail -3 || true
+  [ "${FUZZ_CI:-0}" = 1 ] && return 0
   # keep a minimised corpus in the repo: the inputs that add coverage beyond the
   # seeds (which are in the repo anyway), at most 2 KB each
   local merged; merged=$(mktemp -d)

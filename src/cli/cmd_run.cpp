@@ -1,7 +1,10 @@
 // arisim run / arisim validate
+#include <sys/resource.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -12,6 +15,7 @@
 #include "arisim/io/checkpoint.hpp"
 #include "arisim/io/output_lock.hpp"
 #include "arisim/io/recorder.hpp"
+#include "arisim/model/check_buildable.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/run_scenario.hpp"
 #include "command.hpp"
@@ -26,6 +30,31 @@ std::string default_scenario() {
   return ARISIM_SOURCE_DIR "/scenarios/baseline_passive.yaml";
 }
 
+
+// Pre-flight (besides check_buildable's memory check): a lower bound of the
+// output's size (every model writes /time and, per rack, at least 12 columns:
+// 8 bytes each per sample) against the free space of the output's folder,
+// unless `allow_large`.
+void check_output_size(const Scenario& sc, const std::string& output, bool allow_large) {
+  char buf[320];
+  if (allow_large) return;
+  const double samples = std::floor(sc.duration * sc.output.rate) + 1.0;
+  const double columns = 1.0 + 12.0 * static_cast<double>(std::max<size_t>(1, sc.racks.size()));
+  const double bytes = samples * columns * 8.0;
+  std::filesystem::path dir = std::filesystem::path(output).parent_path();
+  if (dir.empty()) dir = ".";
+  struct statvfs vfs;
+  if (::statvfs(dir.c_str(), &vfs) != 0) return;  // the run reports an unwritable folder itself
+  const double free_bytes = static_cast<double>(vfs.f_bavail) * static_cast<double>(vfs.f_frsize);
+  if (bytes > free_bytes) {
+    std::snprintf(buf, sizeof buf,
+                  "a run of %.17g s at %.17g Hz writes at least %.3g GB (%.17g samples x %.0f columns x 8 bytes), "
+                  "more than the %.3g GB free in %s (--allow-large-output runs anyway)",
+                  sc.duration, sc.output.rate, bytes / 1e9, samples, columns, free_bytes / 1e9, dir.c_str());
+    throw InputError(sc.source_file, 0, "duration", buf);
+  }
+}
+
 struct RunArgs {
   std::string scenario;
   std::string output;
@@ -38,6 +67,7 @@ struct RunArgs {
   bool allow_unstable = false;
   std::string resume;                // --resume FILE
   double checkpoint_interval = -1.0;  // --checkpoint-interval SECONDS
+  bool allow_large_output = false;
 };
 
 Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
@@ -68,6 +98,8 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
                  "between samples; default), zoh (input held at the interval's midpoint) or dopri5")
       ->check(CLI::IsMember({"foh", "zoh", "dopri5"}));
   app.add_flag("--no-progress", a->no_progress, "no progress bar on stderr");
+  app.add_flag("--allow-large-output", a->allow_large_output,
+               "run even when the output's estimated size (a lower bound) exceeds the free disk space");
   app.add_flag("--allow-unstable", a->allow_unstable,
                "run even when the ARIS closed loop (rigid-rack linearisation) has an unstable pole");
   app.add_option("--checkpoint-interval", a->checkpoint_interval,
@@ -113,6 +145,8 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
       opt.output_path = a->output.empty() ? default_output_path(sc) : a->output;
       lock = std::make_unique<OutputLock>(opt.output_path);
     }
+    check_run_memory(sc);
+    check_output_size(sc, opt.output_path, a->allow_large_output);
     opt.progress = !a->no_progress && isatty(STDERR_FILENO);
     install_stop_signal_handlers();
     ScenarioRun how;
@@ -147,11 +181,14 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
 
 Registrar validate_cmd("validate", 20, [](CLI::App& app) -> std::function<int()> {
   auto a = std::make_shared<RunArgs>();
-  app.description("Check a scenario and print it resolved in SI units (JSON). Exit status 2 on bad input.");
+  app.description(
+      "Check a scenario (the loader's checks, then building its model, and whether a run of it fits in memory)\n"
+      "and print it resolved in SI units (JSON). Exit status 2 on bad input.");
   app.add_option("scenario", a->scenario, "scenario YAML file")->required();
   app.add_option("--set", a->sets, "override a scenario value: key.path=value")->take_all();
   return [a]() {
     Scenario sc = load_scenario(a->scenario, a->sets);
+    check_buildable(sc);  // what run would refuse while building the model, or for want of memory
     std::cout << scenario_to_json(sc) << "\n";
     std::cerr << scenario_summary(sc) << "\n";
     return 0;

@@ -23,6 +23,12 @@ namespace arisim {
 std::atomic<int> g_stop_signal{0};
 
 namespace {
+// A time in messages, with the digits that round-trip (not std::to_string's %f).
+std::string secs(double t) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", t);
+  return buf;
+}
 extern "C" void on_stop_signal(int sig) { g_stop_signal.store(sig); }
 }  // namespace
 
@@ -150,7 +156,7 @@ class Evaluator {
       throw;
     } catch (const std::exception& e) {  // Simbody's own checks (a NaN inertia, a singular mass matrix)
       check_finite(m_, s_);
-      throw RunError("the dynamics failed at t = " + std::to_string(t) + " s: " + e.what());
+      throw RunError("the dynamics failed at t = " + secs(t) + " s: " + e.what());
     }
   }
   // y' = f(t, y)
@@ -220,7 +226,7 @@ std::unique_ptr<Stepper> make_stepper(const OrbitalModel& m, Evaluator& ev, cons
 
 void check_signal(double t) {
   if (g_stop_signal.load())
-    throw RunError("interrupted by signal " + std::to_string(g_stop_signal.load()) + " at t = " + std::to_string(t) +
+    throw RunError("interrupted by signal " + std::to_string(g_stop_signal.load()) + " at t = " + secs(t) +
                    " s");
 }
 
@@ -453,7 +459,7 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
   RunResult res;
   int last_pct = -1;
   auto progress = [&](double t) {
-    if (opt.stop && opt.stop->load()) throw RunError("stopped at t = " + std::to_string(t) + " s");
+    if (opt.stop && opt.stop->load()) throw RunError("stopped at t = " + secs(t) + " s");
     if (opt.on_time) opt.on_time(t);
     if (!opt.progress) return;
     const int pct = static_cast<int>(100.0 * t / sc.duration);
@@ -467,7 +473,7 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
   auto on_sample = [&](const Sample& s) {
     if (opt.stop_after_samples >= 0 && delivered >= opt.stop_after_samples)
       throw RunError("interrupted (injected stop after " + std::to_string(delivered) + " samples) at t = " +
-                     std::to_string(s.time()) + " s");
+                     secs(s.time()) + " s");
     out.write(s);
     ++delivered;
   };

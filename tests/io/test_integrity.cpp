@@ -428,7 +428,9 @@ TEST(FullDisk, AtCreationMidRunDuringACheckpointAndASweepTable) {
   const std::string before = bytes_of(out);
 
   // mid-run: the disk fills while samples are written
-  CommandResult r = run_arisim_argv({"run", kPassive, "--duration", "1e4", "--no-progress", "-o", out});
+  // (--allow-large-output: past the pre-flight estimate, to the real failure)
+  CommandResult r =
+      run_arisim_argv({"run", kPassive, "--duration", "1e4", "--no-progress", "--allow-large-output", "-o", out});
   EXPECT_EQ(r.status, 2) << r.output();
   EXPECT_EQ(r.signal, 0) << r.output();
   EXPECT_NE(r.output().find(arisim::working_path(out)), std::string::npos) << r.output();
@@ -438,7 +440,8 @@ TEST(FullDisk, AtCreationMidRunDuringACheckpointAndASweepTable) {
   // during a checkpoint: the samples fit, the checkpoint does not (most of the
   // disk taken, a checkpoint at every output interval)
   disk.fill(200 * 1024);
-  r = run_arisim_argv({"run", kPassive, "--duration", "1e4", "--no-progress", "--checkpoint-interval", "0.01", "-o", out});
+  r = run_arisim_argv({"run", kPassive, "--duration", "1e4", "--no-progress", "--checkpoint-interval", "0.01",
+                       "--allow-large-output", "-o", out});
   EXPECT_EQ(r.status, 2) << r.output();
   EXPECT_EQ(r.signal, 0) << r.output();
   EXPECT_EQ(bytes_of(out), before);
@@ -449,7 +452,7 @@ TEST(FullDisk, AtCreationMidRunDuringACheckpointAndASweepTable) {
 
   // at creation: 3 KiB left
   disk.fill(3 * 1024);
-  r = run_arisim_argv({"run", kPassive, "--duration", "10", "--no-progress", "-o", out});
+  r = run_arisim_argv({"run", kPassive, "--duration", "10", "--no-progress", "--allow-large-output", "-o", out});
   EXPECT_EQ(r.status, 2) << r.output();
   EXPECT_EQ(r.signal, 0) << r.output();
   EXPECT_NE(r.output().find(out), std::string::npos) << r.output();
@@ -466,4 +469,74 @@ TEST(FullDisk, AtCreationMidRunDuringACheckpointAndASweepTable) {
   EXPECT_NE(r.output().find(disk.dir + "/table.h5"), std::string::npos) << r.output();
   EXPECT_FALSE(fs::exists(disk.dir + "/table.h5.tmp"));
   fs::remove(disk.dir + "/filler");
+}
+
+// ------------------------------------------------------------------ bad input stays bad
+
+// Inputs that once ended in "internal error" (exit 1): validate and run give
+// exit 2 with the file and key.
+TEST(BadInput, DenormalMassDurationBeyondMemoryAndOutputBeyondTheDisk) {
+  const std::string den = kSrc + "/tests/bad_inputs/denormal_mass.yaml";
+  for (const char* cmd : {"validate", "run"}) {
+    const CommandResult r = run_arisim_argv({cmd, den, "--no-progress"});
+    EXPECT_EQ(r.status, 2) << cmd << r.output();
+    EXPECT_NE(r.output().find("denormal_mass.yaml:"), std::string::npos) << r.output();
+    EXPECT_NE(r.output().find("racks[0].mass: value 4.9406564584124654e-324 is denormal"), std::string::npos)
+        << r.output();
+  }
+  // 1e11 s: the perturbed reference orbit alone would need ~9.6 TB of memory
+  const std::string q = kSrc + "/scenarios/one_orbit_quasi_steady.yaml";
+  for (const char* cmd : {"validate", "run"}) {
+    const CommandResult r = run_arisim_argv({cmd, q, "--no-progress", "--set", "duration=1e11 s", "-o", tmp("huge.h5")});
+    EXPECT_EQ(r.status, 2) << cmd << r.output();
+    EXPECT_NE(r.output().find("duration: a run of 100000000000 s needs about"), std::string::npos) << r.output();
+  }
+  EXPECT_FALSE(fs::exists(tmp("huge.h5")));
+  // fits in memory, not on the disk: refused before the run, unless asked for
+  SmallDisk disk(1024);
+  if (disk.dir.empty()) return;
+  const std::string out = disk.dir + "/big.h5";
+  CommandResult r = run_arisim_argv({"run", kPassive, "--duration", "1e4", "--no-progress", "-o", out});
+  EXPECT_EQ(r.status, 2) << r.output();
+  EXPECT_NE(r.output().find("(--allow-large-output runs anyway)"), std::string::npos) << r.output();
+  EXPECT_FALSE(fs::exists(arisim::working_path(out)));
+  r = run_arisim_argv({"run", kPassive, "--duration", "1e4", "--no-progress", "--allow-large-output", "-o", out});
+  EXPECT_EQ(r.status, 2) << r.output();  // then the disk fills: a clean stop, not a crash
+  EXPECT_EQ(r.signal, 0);
+  EXPECT_NE(r.output().find("no space"), std::string::npos) << r.output();
+}
+
+// A CSV written by a spreadsheet starts with a UTF-8 byte order mark: accepted
+// (as YAML accepts one), the same data as without.
+TEST(BadInput, CsvWithAByteOrderMarkIsAccepted) {
+  const std::string csv = tmp("bom.csv"), plain = tmp("plain.csv");
+  const std::string body = "time,ax,ay,az\n0.0,0.1,0,0\n0.5,0.2,0,0\n1.0,0.3,0,0\n";
+  write_text(csv, "\xEF\xBB\xBF" + body);
+  write_text(plain, body);
+  std::vector<std::string> json;
+  for (const auto& [f, yaml] : {std::pair<std::string, std::string>{csv, tmp("bom.yaml")}, {plain, tmp("plain.yaml")}}) {
+    write_text(yaml,
+               "name: bom\n"
+               "duration: 1 s\n"
+               "orbit: {altitude: 400 km, eccentricity: 0}\n"
+               "station: {mode: prescribed, mass: 4.0e5 kg, inertia: {diagonal: [1.02e8, 0.91e8, 1.64e8], unit: kg*m^2}}\n"
+               "racks:\n"
+               "  - {name: rack, mass: 800 kg, inertia: {diagonal: [250, 260, 110], unit: kg*m^2}, position: [0 m, 3 m, 1.5 m]}\n"
+               "umbilicals:\n"
+               "  - {name: umbilical, rack: rack, k_translation: [1200 N/m, 1500 N/m, 1500 N/m],\n"
+               "     k_rotation: [70 N*m/rad, 150 N*m/rad, 100 N*m/rad], point: [0 m, 0 m, -0.7 m], damping_ratio: 0.015}\n"
+               "disturbances:\n"
+               "  station:\n"
+               "    csv: {file: " + f + ", columns: [ax, ay, az], unit: ug}\n");
+    const CommandResult r = run_arisim_argv({"validate", yaml});
+    EXPECT_EQ(r.status, 0) << f << r.output();
+    std::string j = r.out;
+    const size_t k = j.find(f);
+    if (k != std::string::npos) j.erase(k, f.size());  // the file names differ
+    json.push_back(j.substr(j.find("\"disturbances\""), 600));
+  }
+  ASSERT_EQ(json.size(), 2u);
+  EXPECT_EQ(json[0], json[1]);
+  EXPECT_NE(json[0].find("2.9419"), std::string::npos) << json[0];  // 0.3 ug in m/s^2
+
 }
