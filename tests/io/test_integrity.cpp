@@ -477,8 +477,10 @@ TEST(FullDisk, AtCreationMidRunDuringACheckpointAndASweepTable) {
 // exit 2 with the file and key.
 TEST(BadInput, DenormalMassDurationBeyondMemoryAndOutputBeyondTheDisk) {
   const std::string den = kSrc + "/tests/bad_inputs/denormal_mass.yaml";
-  for (const char* cmd : {"validate", "run"}) {
-    const CommandResult r = run_arisim_argv({cmd, den, "--no-progress"});
+  for (const std::string cmd : {"validate", "run"}) {
+    std::vector<std::string> args = {cmd, den};
+    if (cmd == "run") args.push_back("--no-progress");
+    const CommandResult r = run_arisim_argv(args);
     EXPECT_EQ(r.status, 2) << cmd << r.output();
     EXPECT_NE(r.output().find("denormal_mass.yaml:"), std::string::npos) << r.output();
     EXPECT_NE(r.output().find("racks[0].mass: value 4.9406564584124654e-324 is denormal"), std::string::npos)
@@ -486,8 +488,10 @@ TEST(BadInput, DenormalMassDurationBeyondMemoryAndOutputBeyondTheDisk) {
   }
   // 1e11 s: the perturbed reference orbit alone would need ~9.6 TB of memory
   const std::string q = kSrc + "/scenarios/one_orbit_quasi_steady.yaml";
-  for (const char* cmd : {"validate", "run"}) {
-    const CommandResult r = run_arisim_argv({cmd, q, "--no-progress", "--set", "duration=1e11 s", "-o", tmp("huge.h5")});
+  for (const std::string cmd : {"validate", "run"}) {
+    std::vector<std::string> args = {cmd, q, "--set", "duration=1e11 s"};
+    if (cmd == "run") args.insert(args.end(), {"--no-progress", "-o", tmp("huge.h5")});
+    const CommandResult r = run_arisim_argv(args);
     EXPECT_EQ(r.status, 2) << cmd << r.output();
     EXPECT_NE(r.output().find("duration: a run of 100000000000 s needs about"), std::string::npos) << r.output();
   }
