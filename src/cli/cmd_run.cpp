@@ -1,14 +1,22 @@
 // arisim run / arisim validate
+#include <sys/resource.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "arisim/error.hpp"
 #include "arisim/scenario/check_sampling.hpp"
+#include "arisim/io/checkpoint.hpp"
+#include "arisim/io/output_lock.hpp"
+#include "arisim/io/recorder.hpp"
+#include "arisim/model/check_buildable.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/run_scenario.hpp"
 #include "command.hpp"
@@ -24,6 +32,31 @@ std::string default_scenario() {
   return ARISIM_SOURCE_DIR "/scenarios/baseline_passive.yaml";
 }
 
+
+// Pre-flight (besides check_buildable's memory check): a lower bound of the
+// output's size (every model writes /time and, per rack, at least 12 columns:
+// 8 bytes each per sample) against the free space of the output's folder,
+// unless `allow_large`.
+void check_output_size(const Scenario& sc, const std::string& output, bool allow_large) {
+  char buf[320];
+  if (allow_large) return;
+  const double samples = std::floor(sc.duration * sc.output.rate) + 1.0;
+  const double columns = 1.0 + 12.0 * static_cast<double>(std::max<size_t>(1, sc.racks.size()));
+  const double bytes = samples * columns * 8.0;
+  std::filesystem::path dir = std::filesystem::path(output).parent_path();
+  if (dir.empty()) dir = ".";
+  struct statvfs vfs;
+  if (::statvfs(dir.c_str(), &vfs) != 0) return;  // the run reports an unwritable folder itself
+  const double free_bytes = static_cast<double>(vfs.f_bavail) * static_cast<double>(vfs.f_frsize);
+  if (bytes > free_bytes) {
+    std::snprintf(buf, sizeof buf,
+                  "a run of %.17g s at %.17g Hz writes at least %.3g GB (%.17g samples x %.0f columns x 8 bytes), "
+                  "more than the %.3g GB free in %s (--allow-large-output runs anyway)",
+                  sc.duration, sc.output.rate, bytes / 1e9, samples, columns, free_bytes / 1e9, dir.c_str());
+    throw InputError(sc.source_file, 0, "duration", buf);
+  }
+}
+
 struct RunArgs {
   std::string scenario;
   std::string output;
@@ -36,6 +69,7 @@ struct RunArgs {
   bool allow_unstable = false;
   std::string resume;                // --resume FILE
   double checkpoint_interval = -1.0;  // --checkpoint-interval SECONDS
+  bool allow_large_output = false;
 };
 
 Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
@@ -44,9 +78,13 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
       "Run a scenario in the time domain and write an HDF5 file (/time, /BODY/..., /points/..., /elements/...).\n"
       "Without SCENARIO, runs the shipped scenarios/baseline_passive.yaml.");
   app.add_option("scenario", a->scenario, "scenario YAML file");
-  app.add_option("-o,--output", a->output,
-                 "output HDF5 file (default: SCENARIO_NAME.h5 in the current directory); note: `freqresp --output`\n"
-                 "names the response's output signal, and its file option is -o/--output-file");
+  CLI::Option* out_opt = app.add_option(
+      "-o,--output", a->output,
+      "output HDF5 file (default: the scenario's name, with path separators and control characters replaced by _,\n"
+      "and .h5, in the current directory).  The run writes OUTPUT.partial and renames it onto OUTPUT when complete;\n"
+      "an interrupted run leaves OUTPUT.partial (and OUTPUT.ckpt with checkpoints).  OUTPUT.lock, holding the PID,\n"
+      "keeps a second run, resume or repair off the same output.  Note: `freqresp --output` names the\n"
+       "response's output signal, and its file option is -o/--output-file");
   app.add_option("--set", a->sets, "override a scenario value: key.path=value (e.g. racks[0].mass=30 slug)")
       ->take_all();
   add_quantity_option(app, "--duration", a->duration, units::kTime, "run length (overrides the scenario's duration)");
@@ -63,14 +101,19 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
                  "between samples; default), zoh (input held at the interval's midpoint) or dopri5")
       ->check(CLI::IsMember({"foh", "zoh", "dopri5"}));
   app.add_flag("--no-progress", a->no_progress, "no progress bar on stderr");
+  app.add_flag("--allow-large-output", a->allow_large_output,
+               "run even when the output's estimated size (a lower bound) exceeds the free disk space");
   app.add_flag("--allow-unstable", a->allow_unstable,
                "run even when the ARIS closed loop (rigid-rack linearisation) has an unstable pole");
   add_quantity_option(app, "--checkpoint-interval", a->checkpoint_interval, units::kTime,
                       "write OUTPUT.ckpt at this interval of simulated time (sets output.checkpoint_interval)");
   app.add_option("--resume", a->resume,
-                 "continue the interrupted run in FILE from its checkpoint FILE.ckpt (the scenario and --set values "
-                 "stored there are used; if given, they must be the same)");
-  return [a]() {
+                 "continue the interrupted run of output FILE (its working file FILE.partial) from its checkpoint\n"
+                 "FILE.ckpt (the scenario and --set values stored there are used; if given, they must resolve to the\n"
+                 "same scenario).  Refused, changing nothing, when a row the checkpoint counts is not valid");
+  return [a, out_opt]() {
+    if (out_opt->count() > 0 && a->output.empty())
+      throw InputError("", 0, "--output", "empty file name (omit -o for the default name)");
     std::vector<std::string> sets = a->sets;
     if (a->duration >= 0) sets.push_back(duration_override(a->duration));
     if (a->checkpoint_interval >= 0) {
@@ -81,7 +124,13 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
     if (!a->integrator.empty()) sets.push_back("integrator.method=" + a->integrator);
     RunOptions opt;
     std::optional<ResumePlan> plan;
+    std::unique_ptr<OutputLock> lock;
     if (!a->resume.empty()) {
+      // FILE, or its working file FILE.partial, names the run
+      const std::string suffix = ".partial";
+      if (a->resume.size() > suffix.size() && a->resume.compare(a->resume.size() - suffix.size(), suffix.size(), suffix) == 0)
+        a->resume.resize(a->resume.size() - suffix.size());
+      lock = std::make_unique<OutputLock>(a->resume);  // before anything reads the file
       if (a->model != "full") throw InputError("", 0, "--resume", "only runs of --model full can be resumed");
       if (!a->output.empty() && a->output != a->resume)
         throw InputError("", 0, "--output", "--resume continues FILE itself; do not name another output");
@@ -95,7 +144,12 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
     }
     if (a->scenario.empty()) a->scenario = default_scenario();
     Scenario sc = plan ? plan->scenario : load_scenario(a->scenario, sets);
-    if (!plan) opt.output_path = a->output.empty() ? default_output_path(sc) : a->output;
+    if (!plan) {
+      opt.output_path = a->output.empty() ? default_output_path(sc) : a->output;
+      lock = std::make_unique<OutputLock>(opt.output_path);
+    }
+    check_run_memory(sc);
+    check_output_size(sc, opt.output_path, a->allow_large_output);
     opt.progress = !a->no_progress && isatty(STDERR_FILENO);
     install_stop_signal_handlers();
     ScenarioRun how;
@@ -105,8 +159,18 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
                                                   : LinearStepping::Foh;
     how.allow_unstable = a->allow_unstable;
     how.notice = [](const std::string& s) { std::fprintf(stderr, "arisim: %s\n", s.c_str()); };
-    const RunResult r = run_scenario(sc, how, opt);
-    std::printf("wrote %s: %ld samples over %.3f s simulated, %ld steps, %.3f s wall (%.0fx real time)\n",
+    RunResult r;
+    try {
+      r = run_scenario(sc, how, opt);
+    } catch (const RunError& e) {
+      const std::string work = working_path(opt.output_path);
+      if (!std::filesystem::exists(work)) throw;
+      throw RunError(std::string(e.what()) + "; the samples written so far are in " + work + " (flagged incomplete" +
+                     (std::filesystem::exists(checkpoint_path(opt.output_path))
+                          ? "; arisim run --resume " + opt.output_path + " continues it)"
+                          : ")"));
+    }
+    std::printf("wrote %s: %ld samples over %.17g s simulated, %ld steps, %.3f s wall (%.0fx real time)\n",
                 opt.output_path.c_str(), r.stats.samples, r.stats.t_end, r.stats.steps, r.wall_seconds,
                 r.stats.t_end / std::max(r.wall_seconds, 1e-9));
     const std::vector<const ArisSpec*> on = enabled_aris(sc);
@@ -121,13 +185,15 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
 Registrar validate_cmd("validate", 20, [](CLI::App& app) -> std::function<int()> {
   auto a = std::make_shared<RunArgs>();
   app.description(
-      "Check a scenario and print it resolved in SI units (JSON). Exit status 2 on bad input, also when a known\n"
-      "excitation is at or above the output Nyquist frequency output.rate/2 (unless output.allow_aliasing: true).");
+      "Check a scenario (the loader's checks, then building its model, and whether a run of it fits in memory)\n"
+      "and print it resolved in SI units (JSON). Exit status 2 on bad input, also when a known excitation is\n"
+      "at or above the output Nyquist frequency output.rate/2 (unless output.allow_aliasing: true).");
   app.add_option("scenario", a->scenario, "scenario YAML file")->required();
   app.add_option("--set", a->sets, "override a scenario value: key.path=value")->take_all();
   return [a]() {
     Scenario sc = load_scenario(a->scenario, a->sets);
     const std::vector<std::string> notes = check_sampling(sc);  // refuses aliased excitations
+    check_buildable(sc);  // what run would refuse while building the model, or for want of memory
     std::cout << scenario_to_json(sc) << "\n";
     std::cerr << scenario_summary(sc) << "\n";
     for (const std::string& n : notes) std::cerr << n << "\n";
