@@ -22,7 +22,7 @@
 #include <string>
 
 #include "arisim/io/recorder.hpp"
-#include "arisim/linear/discretize.hpp"
+#include "arisim/aris/discretize.hpp"
 #include "arisim/linear/freqresp.hpp"
 #include "arisim/linear/linearize_full.hpp"
 #include "arisim/model/aris_force.hpp"
@@ -225,7 +225,7 @@ BENCHMARK(BM_ControllerUpdate);
 void BM_LinearizedZohStep(benchmark::State& state) {
   static const Scenario sc = load_scenario(ARISIM_SOURCE_DIR "/scenarios/baseline_aris.yaml");
   static const linear::FullLinearModel lm = linear::linearize_full(sc);
-  static const linear::DiscreteLti d = linear::zoh(lm.ss.A, lm.ss.B.leftCols(6), 0.01);
+  static const aris::HoldStep d = aris::zoh(lm.ss.A, lm.ss.B.leftCols(6), 0.01);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(lm.ss.A.rows()), xn(x.size());
   const Eigen::VectorXd u = Eigen::VectorXd::Random(6) * 1e-6;
   for (auto _ : state) {

@@ -11,9 +11,7 @@
 #include "arisim/error.hpp"
 #include "arisim/linear/freqresp.hpp"
 #include "arisim/linear/linearize_full.hpp"
-#include "arisim/model/orbital_force.hpp"
 #include "arisim/model/orbital_model.hpp"
-#include "arisim/sim/outputs.hpp"
 #include "arisim/sim/simulation.hpp"
 
 namespace arisim::analysis {
@@ -159,28 +157,27 @@ ThesisClosedLoop amplitude_closed_loop(const Scenario& sc, const ClosedLoopOptio
   return cl;
 }
 
-std::vector<ArisDwellPoint> aris_sine_dwell(const Scenario& sc, int axis, const std::vector<double>& f_hz,
-                                            double amplitude, const StartLoop& start, const RmeOptions& o) {
-  Scenario base = linear::linearization_scenario(sc, true);
+std::vector<linear::SineDwellPoint> aris_sine_dwell(const Scenario& sc, int axis, const std::vector<double>& f_hz,
+                                                    double amplitude, const StartLoop& start, const RmeOptions& o) {
+  Scenario base = sc;
   base.integrator.max_step = o.max_step;
-  const RackSpec& rk0 = rack_of(base, o.rack_index);
-  const std::string rack_name = rk0.name;
-  std::vector<ArisDwellPoint> out;
-  for (double f : f_hz) {
-    const double w = kTwoPi * f, T = 1.0 / f;
-    Scenario s = base;
-    SineSpec sn;
-    sn.kind = "translation";
-    sn.axis = Vec3::Unit(axis);
-    sn.amplitude = amplitude;
-    sn.frequency = f;
-    s.station_motion.sines.push_back(sn);
-    // steady-state start: state = Im(X a e^{jwt}) at t = 0, X = (jw - A)^-1 B e_axis
-    const linear::StateSpace L = start(f);
+  const std::string rack_name = rack_of(base, o.rack_index).name;
+  linear::FullLinearOptions lo;
+  lo.rack_index = o.rack_index;
+  linear::SineOptions so;
+  so.amplitude = amplitude;
+  so.settle_time = o.settle_min;
+  so.min_settle_periods = 1;
+  so.min_fit_time = o.fit_min;
+  so.samples_per_period = o.samples_per_period;
+  // steady-state start: state = Im(X a e^{jwt}) at t = 0, X = (jw - A)^-1 B e_axis,
+  // the loop's states [z (pos, rot, vel, angvel); the controller's]
+  so.start = [&](Scenario& s, double f, double a) {
+    const aris::Lti L = start(f);
     Eigen::MatrixXcd Mj = -L.A.cast<std::complex<double>>();
-    Mj.diagonal().array() += std::complex<double>(0.0, w);
+    Mj.diagonal().array() += std::complex<double>(0.0, kTwoPi * f);
     const Eigen::VectorXcd X = Mj.partialPivLu().solve(L.B.col(axis).cast<std::complex<double>>());
-    const Eigen::VectorXd x0 = amplitude * X.imag();
+    const Eigen::VectorXd x0 = a * X.imag();
     const int nx = static_cast<int>(L.A.rows());
     const StationMotion sm(s.station_motion);
     const auto y0 = sm.translation(0.0);
@@ -189,41 +186,20 @@ std::vector<ArisDwellPoint> aris_sine_dwell(const Scenario& sc, int axis, const 
     rk.initial_rotation = x0.segment<3>(3);
     rk.initial_velocity = x0.segment<3>(6) + y0.v;
     rk.initial_angular_velocity = x0.segment<3>(9);
-    if (ArisSpec* a = find_aris(s, rk.name)) a->initial_states.assign(x0.data() + 12, x0.data() + nx);
-    const int spp = o.samples_per_period;
-    const int settle = static_cast<int>(std::ceil(std::max(o.settle_min, T) / T - 1e-9));
-    const int periods = std::max(2, static_cast<int>(std::ceil(o.fit_min / T - 1e-9)));
-    const double dt = T / spp;
-    const long k0 = static_cast<long>(settle) * spp, k1 = k0 + static_cast<long>(periods) * spp;
-    s.duration = (k1 - 1) * dt + 1.0;
-    OrbitalModel m(s);
-    Simulator sim(m);
-    const int rack = m.body_index(rack_name);
-    const TermSwitches on = specific_force_terms(s);
-    std::vector<double> ts, ys;
-    long k = 0;
-    sim.run((k1 - 1) * dt, dt, [&](const Sample& st) {
-      if (k >= k0 && k < k1) {
-        ts.push_back(st.time());
-        ys.push_back(sample_body(m, rack, st, m.orbit().at(st.time()), on).specific_force_cm[axis]);
-      }
-      ++k;
-    });
-    const linear::SineFit fit = linear::fit_sine(ts, ys, w);
-    ArisDwellPoint p;
-    p.f_hz = f;
-    p.amplitude = amplitude;
-    p.h = std::complex<double>(fit.a / amplitude, fit.b / amplitude);
-    p.residual_rel = fit.rms / std::max(1e-300, std::hypot(fit.a, fit.b));
-    out.push_back(p);
-    if (o.progress) {
+    if (ArisSpec* as = find_aris(s, rack_name)) as->initial_states.assign(x0.data() + 12, x0.data() + nx);
+  };
+  if (o.progress)
+    so.on_point = [&](const linear::SineDwellPoint& p) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "sine dwell axis %c, %.4g Hz: %.3f dB (fit residual %.1e)", "xyz"[axis], f,
-                    db(std::abs(p.h)), p.residual_rel);
+      std::snprintf(buf, sizeof buf, "sine dwell axis %c, %.4g Hz: %.3f dB (fit residual %.1e)", "xyz"[axis],
+                    p.frequency_hz, db(std::abs(p.h)), p.residual_rel);
       o.progress(buf);
-    }
-  }
-  return out;
+    };
+  const auto run = [](const OrbitalModel& m, double t_end, double dt, const std::function<void(const Sample&)>& cb) {
+    Simulator sim(m);
+    sim.run(t_end, dt, cb);
+  };
+  return linear::sine_dwell(base, axis, axis, f_hz, lo, so, run).points;
 }
 
 RmeResult rme_compare(const Scenario& sc_in, const RmeOptions& o) {

@@ -73,7 +73,7 @@ FrequencyResponse freqresp(const Scenario& scenario, const std::string& input, c
     std::vector<std::complex<double>> h;
     h.reserve(f.size());
     for (double fi : f) h.push_back(solver.evaluate_input(fi, in)(out));
-    linear::FreqResp r = linear::make_freqresp(v.ss.inputs.at(in), v.ss.outputs.at(out), f, h);
+    linear::FreqResp r = linear::make_freqresp(v.ss.input_names.at(in), v.ss.output_names.at(out), f, h);
     double scale = 1.0;
     if (fo.thesis_units) {
       scale = linear::thesis_scale(r.input, r.output);

@@ -1,6 +1,7 @@
 // ARIS controller and closed loop: see include/arisim/aris/controller.hpp.
 #include "arisim/aris/controller.hpp"
 
+#include "arisim/aris/discretize.hpp"
 #include "arisim/elements/stiffness.hpp"
 #include "arisim/error.hpp"
 
@@ -139,7 +140,7 @@ Lti connect_aris(const Lti& plant, const ArisController& controller) {
 }
 
 Lti discrete_aris_loop(const ArisClosedLoop& cl, double T) {
-  const Lti Pd = c2d_zoh(cl.plant, T), Kd = c2d_zoh(cl.controller.ss, T);
+  const Lti Pd = zoh(cl.plant, T), Kd = zoh(cl.controller.ss, T);
   if (Pd.outputs() != 12 || Pd.inputs() < 6)
     throw std::invalid_argument("discrete_aris_loop: the plant needs outputs [a6; z6] and the wrench as its last 6 inputs");
   const int np = Pd.states(), nc = Kd.states(), n = np + nc + 6, nd = Pd.inputs() - 6;

@@ -2,7 +2,6 @@
 #include "arisim/aris/lti.hpp"
 
 #include <Eigen/Eigenvalues>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include <cmath>
 #include <stdexcept>
@@ -21,6 +20,20 @@ Poly trim(Poly p) {
   p.erase(p.begin(), p.begin() + static_cast<long>(i));
   if (p.empty()) p.push_back(0.0);
   return p;
+}
+
+using Names = std::vector<std::string>;
+Names join(const Names& a, const Names& b) {
+  if (a.empty() || b.empty()) return {};
+  Names r = a;
+  r.insert(r.end(), b.begin(), b.end());
+  return r;
+}
+Names pick(const Names& v, const std::vector<int>& idx) {
+  if (v.empty()) return {};
+  Names r;
+  for (int i : idx) r.push_back(v.at(static_cast<size_t>(i)));
+  return r;
 }
 
 std::string poly_str(const Poly& p) {
@@ -48,6 +61,14 @@ void Lti::check() const {
                                 std::to_string(B.cols()) + ", C " + std::to_string(C.rows()) + "x" +
                                 std::to_string(C.cols()) + ", D " + std::to_string(D.rows()) + "x" +
                                 std::to_string(D.cols()));
+  auto names = [](const std::vector<std::string>& v, Eigen::Index size, const char* what) {
+    if (!v.empty() && static_cast<Eigen::Index>(v.size()) != size)
+      throw std::invalid_argument(std::string("Lti: ") + std::to_string(v.size()) + " " + what + " names for " +
+                                  std::to_string(size) + " " + what + "s");
+  };
+  names(input_names, B.cols(), "input");
+  names(output_names, C.rows(), "output");
+  names(state_names, n, "state");
 }
 
 MatrixXcd Lti::eval(cplx s) const {
@@ -62,8 +83,10 @@ MatrixXcd Lti::eval(cplx s) const {
 // Parlett-Reinsch balancing (diagonal similarity by powers of 2): the
 // interconnected controller has entries from 1e-3 to 1e9, and the unbalanced
 // eigenvalue problem returns spurious unstable roots.
-MatrixXd balance(MatrixXd a) {
+Eigen::VectorXd balance_scaling(const MatrixXd& M) {
+  MatrixXd a = M;
   const int n = static_cast<int>(a.rows());
+  Eigen::VectorXd d = Eigen::VectorXd::Ones(n);
   bool done = false;
   for (int it = 0; it < 200 && !done; ++it) {
     done = true;
@@ -83,10 +106,16 @@ MatrixXd balance(MatrixXd a) {
         done = false;
         a.row(i) /= f;
         a.col(i) *= f;
+        d(i) *= f;
       }
     }
   }
-  return a;
+  return d;
+}
+
+MatrixXd balance(const MatrixXd& M) {
+  const Eigen::VectorXd d = balance_scaling(M);
+  return d.cwiseInverse().asDiagonal() * M * d.asDiagonal();
 }
 
 Eigen::VectorXcd Lti::poles() const {
@@ -355,6 +384,11 @@ Lti series(const Lti& g1, const Lti& g2) {
   g.C = MatrixXd(g2.outputs(), n1 + n2);
   g.C << g2.D * g1.C, g2.C;
   g.D = g2.D * g1.D;
+  if (!g1.input_names.empty() && !g2.output_names.empty()) {
+    g.input_names = g1.input_names;
+    g.output_names = g2.output_names;
+  }
+  g.state_names = join(g1.state_names, g2.state_names);
   return g;
 }
 
@@ -375,6 +409,9 @@ Lti append(const Lti& g1, const Lti& g2) {
   g.D = MatrixXd::Zero(g1.outputs() + g2.outputs(), g1.inputs() + g2.inputs());
   g.D.topLeftCorner(g1.outputs(), g1.inputs()) = g1.D;
   g.D.bottomRightCorner(g2.outputs(), g2.inputs()) = g2.D;
+  g.input_names = join(g1.input_names, g2.input_names);
+  g.output_names = join(g1.output_names, g2.output_names);
+  g.state_names = join(g1.state_names, g2.state_names);
   return g;
 }
 
@@ -385,7 +422,12 @@ Lti parallel(const Lti& g1, const Lti& g2) {
   MatrixXd split(2 * m, m), sum(p, 2 * p);
   split << MatrixXd::Identity(m, m), MatrixXd::Identity(m, m);
   sum << MatrixXd::Identity(p, p), MatrixXd::Identity(p, p);
-  return series(series(Lti::gain(split), append(g1, g2)), Lti::gain(sum));
+  Lti g = series(series(Lti::gain(split), append(g1, g2)), Lti::gain(sum));
+  if (g1.named()) {
+    g.input_names = g1.input_names;
+    g.output_names = g1.output_names;
+  }
+  return g;
 }
 
 Lti replicate(const Lti& g, int n) {
@@ -433,6 +475,11 @@ Lti close_loop(const Lti& P, const Lti& K, const std::vector<int>& y_idx, const 
   g.C << Yx, Yk, Ux, Uk;
   g.D = MatrixXd(p + q, m);
   g.D << Yw, Uw;
+  if (P.named() && !K.output_names.empty()) {
+    g.input_names = P.input_names;
+    g.output_names = join(P.output_names, K.output_names);
+  }
+  g.state_names = join(P.state_names, K.state_names);
   return g;
 }
 
@@ -463,6 +510,9 @@ Lti select(const Lti& g, const std::vector<int>& inputs, const std::vector<int>&
     for (size_t j = 0; j < inputs.size(); ++j)
       r.D(static_cast<int>(i), static_cast<int>(j)) = g.D(outputs[i], inputs[j]);
   }
+  r.input_names = pick(g.input_names, inputs);
+  r.output_names = pick(g.output_names, outputs);
+  r.state_names = g.state_names;
   return r;
 }
 
@@ -495,28 +545,6 @@ cplx asne(cplx w, double k) {
   return 2.0 / kPi * std::asin(w);
 }
 }  // namespace
-
-Lti c2d_zoh(const Lti& g, double T) {
-  if (!(T > 0.0)) throw std::invalid_argument("c2d_zoh: the sample period must be > 0");
-  g.check();
-  const int n = g.states(), m = g.inputs();
-  MatrixXd big = MatrixXd::Zero(n + m, n + m);
-  big.topLeftCorner(n, n) = g.A * T;
-  big.topRightCorner(n, m) = g.B * T;
-  const MatrixXd e = big.exp();
-  Lti d;
-  d.A = e.topLeftCorner(n, n);
-  d.B = e.topRightCorner(n, m);
-  d.C = g.C;
-  d.D = g.D;
-  return d;
-}
-
-Eigen::VectorXcd discrete_poles(const Lti& gd) {
-  if (gd.states() == 0) return Eigen::VectorXcd(0);
-  Eigen::EigenSolver<MatrixXd> es(balance(gd.A), false);
-  return es.eigenvalues();
-}
 
 TransferFunction elliptic_lowpass(int n, double fp_hz, double ripple_db, double stop_db) {
   if (n < 1 || !(fp_hz > 0) || !(ripple_db > 0) || !(stop_db > ripple_db))

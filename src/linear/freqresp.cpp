@@ -21,7 +21,7 @@ std::string prefix(const std::string& name) {
 }
 }  // namespace
 
-FreqRespSolver::FreqRespSolver(const StateSpace& ss) : ss_(ss) {
+FreqRespSolver::FreqRespSolver(const aris::Lti& ss) : ss_(ss) {
   const Eigen::Index n = ss.A.rows();
   if (ss.A.cols() != n || ss.B.rows() != n || ss.C.cols() != n || ss.D.rows() != ss.C.rows() ||
       ss.D.cols() != ss.B.cols())
@@ -81,7 +81,7 @@ FreqResp FreqRespSolver::response(int input, int output, const std::vector<doubl
   std::vector<std::complex<double>> h;
   h.reserve(f.size());
   for (double fi : f) h.push_back(evaluate_input(fi, input)(output));
-  return make_freqresp(ss_.inputs.at(input), ss_.outputs.at(output), f, h);
+  return make_freqresp(ss_.input_names.at(input), ss_.output_names.at(output), f, h);
 }
 
 std::vector<std::vector<FreqResp>> FreqRespSolver::all(const std::vector<double>& f) const {
@@ -96,11 +96,11 @@ std::vector<std::vector<FreqResp>> FreqRespSolver::all(const std::vector<double>
   std::vector<std::vector<FreqResp>> r(nu);
   for (Eigen::Index i = 0; i < nu; ++i)
     for (Eigen::Index o = 0; o < ny; ++o)
-      r[i].push_back(make_freqresp(ss_.inputs.at(i), ss_.outputs.at(o), f, h[i][o]));
+      r[i].push_back(make_freqresp(ss_.input_names.at(i), ss_.output_names.at(o), f, h[i][o]));
   return r;
 }
 
-FreqResp freqresp(const StateSpace& ss, int input_index, int output_index,
+FreqResp freqresp(const aris::Lti& ss, int input_index, int output_index,
                   const std::vector<double>& freqs_hz) {
   return FreqRespSolver(ss).response(input_index, output_index, freqs_hz);
 }

@@ -212,7 +212,7 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
     out.equilibrium_outputs = y;
   }
 
-  StateSpace& ss = out.ss;
+  aris::Lti& ss = out.ss;
   ss.A = Eigen::MatrixXd::Zero(ns, ns);
   ss.B = Eigen::MatrixXd::Zero(ns, nu_in);
   ss.C = Eigen::MatrixXd::Zero(ny, ns);
@@ -402,20 +402,20 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
           elements[k]->setup().controller.ss.B.leftCols(6) * D_aris[k];
   }
 
-  ss.inputs = input_names();
-  ss.outputs = output_names();
+  ss.input_names = input_names();
+  ss.output_names = output_names();
   const std::string zx = station_prescribed ? "z." : "x.", zv = station_prescribed ? "zdot." : "xdot.";
   for (int i = 0; i < nb; ++i)
-    for (int k = 0; k < 6; ++k) ss.states.push_back(zx + out.dofs[6 * i + k]);
+    for (int k = 0; k < 6; ++k) ss.state_names.push_back(zx + out.dofs[6 * i + k]);
   for (int i = 0; i < nb; ++i)
-    for (int k = 0; k < 6; ++k) ss.states.push_back(zv + out.dofs[6 * i + k]);
+    for (int k = 0; k < 6; ++k) ss.state_names.push_back(zv + out.dofs[6 * i + k]);
   if (station_prescribed) {
-    for (int k = 0; k < 6; ++k) ss.states.push_back(std::string("y.station.") + kDofSuffix[k]);
-    for (int k = 0; k < 6; ++k) ss.states.push_back(std::string("ydot.station.") + kDofSuffix[k]);
+    for (int k = 0; k < 6; ++k) ss.state_names.push_back(std::string("y.station.") + kDofSuffix[k]);
+    for (int k = 0; k < 6; ++k) ss.state_names.push_back(std::string("ydot.station.") + kDofSuffix[k]);
   }
   for (const auto& c : out.controllers)  // one ARIS: aris.xc.i; several: aris.RACK.xc.i
     for (int i = 0; i < c.states; ++i)
-      ss.states.push_back((out.controllers.size() == 1 ? std::string("aris") : "aris." + c.rack) + ".xc." +
+      ss.state_names.push_back((out.controllers.size() == 1 ? std::string("aris") : "aris." + c.rack) + ".xc." +
                           std::to_string(i));
   return out;
 }
@@ -520,7 +520,17 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
   if (input < 0 || input >= 9) throw InputError("", 0, "input", "input index out of range");
   if (output < 0 || output >= 12) throw InputError("", 0, "output", "output index out of range");
   SineDwellResult res;
-  const FullLinearModel lin = linearize_full(sc, lo);
+  // the linearisation gives the steady start, the centroid and the force point;
+  // a station translation started by so.start needs none of them (and then
+  // runs a sampled controller too, which the linearisation refuses)
+  FullLinearModel lin;
+  if (so.steady_start && so.start && input < 3) {
+    if (lo.rack_index < 0 || lo.rack_index >= static_cast<int>(sc.racks.size()))
+      throw InputError(sc.source_file, 0, "racks", "rack index " + std::to_string(lo.rack_index) + " out of range");
+    lin.scenario = linearization_scenario(sc, lo.prescribe_free_station, &lin.notes);
+  } else {
+    lin = linearize_full(sc, lo);
+  }
   res.notes = lin.notes;
   const Scenario& base = lin.scenario;
   const RackSpec& rack = base.racks[lo.rack_index];
@@ -568,7 +578,9 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
       pf.frequency = f;
       rs.forces.push_back(pf);
     }
-    if (so.steady_start) {
+    if (so.steady_start && so.start) {
+      so.start(rs, f, amp);
+    } else if (so.steady_start) {
       // u = amp sin(w t) = Im(amp e^{jwt}): state s(t) = Im(X amp e^{jwt}), s(0) = amp Im X
       Eigen::MatrixXcd Mj = -lin.ss.A.cast<std::complex<double>>();
       Mj.diagonal().array() += std::complex<double>(0.0, w);
@@ -592,7 +604,7 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
         if (ArisSpec* a = find_aris(rs, c.rack)) a->initial_states.assign(s0.data() + c.start, s0.data() + c.start + c.states);
     }
     const int spp = std::max(8, so.samples_per_period);
-    const int n_settle = static_cast<int>(std::ceil(so.settle_time / T - 1e-9));
+    const int n_settle = std::max(so.min_settle_periods, static_cast<int>(std::ceil(so.settle_time / T - 1e-9)));
     const int periods = so.fit_periods > 0 ? so.fit_periods
                                            : std::max(2, static_cast<int>(std::ceil(so.min_fit_time / T - 1e-9)));
     const double dt = T / spp;
@@ -627,6 +639,7 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
     p.dc = fit.c0;
     res.points.push_back(p);
     hs.push_back(p.h);
+    if (so.on_point) so.on_point(p);
   }
   res.resp = make_freqresp(input_names()[input], output_names()[output], freqs, hs);
   return res;

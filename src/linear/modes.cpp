@@ -92,7 +92,7 @@ ModalResult modes(const ThesisModel& m) {
   return r;
 }
 
-LoopModalResult loop_modes(const StateSpace& ss, const std::vector<int>& keep, const std::vector<int>& group,
+LoopModalResult loop_modes(const aris::Lti& ss, const std::vector<int>& keep, const std::vector<int>& group,
                            const std::vector<int>& shape) {
   const int n = static_cast<int>(keep.size());
   std::vector<int> pos(ss.A.rows(), -1);  // full state index -> position in keep

@@ -14,7 +14,7 @@ const ArisSpec* enabled_rack_aris(const Scenario& sc, int rack_index) {
 namespace {
 // The thesis plant with the actuator wrench at the CM appended as inputs 9-14.
 aris::Lti plant_with_wrench(const ThesisModel& tm) {
-  const StateSpace& p = tm.ss;
+  const aris::Lti& p = tm.ss;
   const Eigen::Index n = p.A.rows(), nu = p.B.cols(), ny = p.C.rows();
   const Mat6 Minv = tm.M.inverse();
   aris::Lti g;
@@ -61,14 +61,14 @@ ThesisClosedLoop thesis_closed_loop(const Scenario& sc, int rack_index, const Th
   cl.ss.B = L.loop.B.leftCols(nu);
   cl.ss.C = L.loop.C.topRows(ny);
   cl.ss.D = L.loop.D.topLeftCorner(ny, nu);
-  cl.ss.inputs = tm.ss.inputs;
-  cl.ss.outputs = tm.ss.outputs;
-  cl.ss.states = tm.ss.states;
-  for (int i = 0; i < L.controller.ss.states(); ++i) cl.ss.states.push_back("aris." + std::to_string(i));
+  cl.ss.input_names = tm.ss.input_names;
+  cl.ss.output_names = tm.ss.output_names;
+  cl.ss.state_names = tm.ss.state_names;
+  for (int i = 0; i < L.controller.ss.states(); ++i) cl.ss.state_names.push_back("aris." + std::to_string(i));
   return cl;
 }
 
-StateSpace thesis_system(const Scenario& sc, int rack_index, const ThesisOptions& options, bool open_loop) {
+aris::Lti thesis_system(const Scenario& sc, int rack_index, const ThesisOptions& options, bool open_loop) {
   if (!open_loop && enabled_rack_aris(sc, rack_index)) return thesis_closed_loop(sc, rack_index, options).ss;
   return build_thesis_model(sc, rack_index, options).ss;
 }

@@ -171,7 +171,7 @@ ThesisModel build_thesis_model(const Scenario& s, int rack_index, const ThesisOp
   return m;
 }
 
-StateSpace make_state_space(const ThesisModel& m) {
+aris::Lti make_state_space(const ThesisModel& m) {
   using Eigen::MatrixXd;
   const int ns = m.augmented ? 24 : 12;
   const int nu = 9, ny = 12;
@@ -188,7 +188,7 @@ StateSpace make_state_space(const ThesisModel& m) {
   Tf.block<3, 3>(0, 6) = Mat3::Identity();
   Tf.block<3, 3>(3, 6) = skew(m.force_point);
 
-  StateSpace ss;
+  aris::Lti ss;
   ss.A = MatrixXd::Zero(ns, ns);
   ss.B = MatrixXd::Zero(ns, nu);
   ss.C = MatrixXd::Zero(ny, ns);
@@ -214,12 +214,12 @@ StateSpace make_state_space(const ThesisModel& m) {
   // rack.pos, rack.rot = z
   ss.C.block(6, 0, 6, 6) = Mat6::Identity();
 
-  ss.inputs = input_names();
-  ss.outputs = output_names();
-  ss.states = concat({axes3("z.pos"), axes3("z.rot"), axes3("z.vel"), axes3("z.angvel")});
+  ss.input_names = input_names();
+  ss.output_names = output_names();
+  ss.state_names = concat({axes3("z.pos"), axes3("z.rot"), axes3("z.vel"), axes3("z.angvel")});
   if (m.augmented) {
     auto extra = concat({axes3("y.pos"), axes3("y.rot"), axes3("y.vel"), axes3("y.angvel")});
-    ss.states.insert(ss.states.end(), extra.begin(), extra.end());
+    ss.state_names.insert(ss.state_names.end(), extra.begin(), extra.end());
   }
   return ss;
 }

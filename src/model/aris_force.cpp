@@ -5,6 +5,7 @@
 #include <complex>
 #include <cstdint>
 
+#include "arisim/aris/discretize.hpp"
 #include "arisim/elements/stiffness.hpp"
 #include "arisim/error.hpp"
 #include "arisim/elements/convert.hpp"
@@ -93,7 +94,7 @@ ArisForceImpl::ArisForceImpl(const OrbitalModel* model, const ArisSpec& spec, in
   heads_ = acc_.location == "heads";
   if (setup_.controller.spec.sample_rate > 0.0) {
     sample_period_ = 1.0 / setup_.controller.spec.sample_rate;
-    const aris::Lti d = aris::c2d_zoh(ss, sample_period_);
+    const aris::Lti d = aris::zoh(ss, sample_period_);
     Ad_ = d.A;
     Bd_ = d.B;
   }

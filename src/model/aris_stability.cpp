@@ -19,7 +19,7 @@ LoopStability aris_loop_stability(const Scenario& sc, const ArisSpec& a) {
   if (fs > 0.0) {
     // the discrete loop: z-plane poles mapped to s = ln(z) / T (|z| < 1 <=> Re s < 0)
     const aris::Lti d = aris::discrete_aris_loop(cl, 1.0 / fs);
-    const Eigen::VectorXcd z = aris::discrete_poles(d);
+    const Eigen::VectorXcd z = d.poles();
     p.resize(z.size());
     for (Eigen::Index i = 0; i < z.size(); ++i) p[i] = std::log(z[i]) * fs;
     r.states = d.states();

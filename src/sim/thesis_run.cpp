@@ -7,12 +7,12 @@
 #include <memory>
 
 #include "arisim/aris/controller.hpp"
+#include "arisim/aris/discretize.hpp"
 #include "arisim/disturbance/station_motion.hpp"
 #include "arisim/elements/stiffness.hpp"
 #include "arisim/error.hpp"
 #include "arisim/integrate/dopri5.hpp"
 #include "arisim/io/recorder.hpp"
-#include "arisim/linear/discretize.hpp"
 #include "arisim/linear/linearize_full.hpp"
 #include "arisim/linear/thesis_loop.hpp"
 #include "arisim/linear/thesis_model.hpp"
@@ -60,12 +60,12 @@ std::vector<OnboardForce> rack_forces(const Scenario& sc) {
   return out;
 }
 
-// x' = A x + B u(t), y = C x + D u(t): one linear model in the time domain,
-// whatever its origin, with what the recorder needs to write the full model's
-// datasets.  Outputs o_a.. index [accel(3), angaccel(3), relative position(3),
-// relative rotation(3)] in y.
-struct LinearSystem {
-  Eigen::MatrixXd A, B, C, D;
+// One linear model run in the time domain, whatever its origin: the system
+// x' = A x + B u(t), y = C x + D u(t), its input u(t) and start x0, and what
+// the recorder needs to write the full model's datasets.  Outputs o_a.. index
+// [accel(3), angaccel(3), relative position(3), relative rotation(3)] in y.
+struct LinearRun {
+  aris::Lti sys;  // inputs [station accel (3); station angaccel (3); each onboard force (3)]
   std::function<Eigen::VectorXd(double)> input;
   Eigen::VectorXd x0;
   int o_a = 0, o_w = 3, o_p = 6, o_r = 9;
@@ -92,7 +92,7 @@ std::function<Eigen::VectorXd(double)> motion_and_force_input(std::shared_ptr<co
 }
 
 // Where the rack's outputs sit in the linear models' output vector (their names).
-void set_rack_outputs(LinearSystem& ls) {
+void set_rack_outputs(LinearRun& ls) {
   ls.o_a = linear::parse_output_name("rack.accel.x"), ls.o_w = linear::parse_output_name("rack.angaccel.x");
   ls.o_p = linear::parse_output_name("rack.pos.x"), ls.o_r = linear::parse_output_name("rack.rot.x");
 }
@@ -127,7 +127,7 @@ QuasiSteady quasi_steady(const Scenario& sc, const OrbitalModel& full) {
   return q;
 }
 
-void add_points(const Scenario& sc, const QuasiSteady& q, LinearSystem& ls) {
+void add_points(const Scenario& sc, const QuasiSteady& q, LinearRun& ls) {
   ls.f_dc = q.at(Vec3::Zero());
   for (const auto& p : sc.points) {
     if (p.body != sc.racks[0].name) continue;
@@ -142,8 +142,8 @@ namespace {
 
 // The thesis model (Eq. 73), closed by the rack's ARIS when it has an enabled
 // one (linear::thesis_system); the controller's states start at zero.
-LinearSystem thesis_system(const Scenario& sc, const OrbitalModel& full) {
-  LinearSystem ls;
+LinearRun thesis_system(const Scenario& sc, const OrbitalModel& full) {
+  LinearRun ls;
   ls.model = "thesis";
   ls.label = "thesis model (Eq. 73)";
   add_points(sc, quasi_steady(sc, full), ls);
@@ -156,7 +156,7 @@ LinearSystem thesis_system(const Scenario& sc, const OrbitalModel& full) {
   const std::vector<OnboardForce> forces = rack_forces(sc);
   lo.force_point = forces.empty() ? Vec3::Zero() : forces[0].point;
   // the thesis model, closed by the rack's ARIS when it has an enabled one (linear/thesis_loop.hpp)
-  const linear::StateSpace tm = linear::thesis_system(sc, 0, lo);
+  const aris::Lti tm = linear::thesis_system(sc, 0, lo);
   const auto motion = std::make_shared<const StationMotion>(sc.station_motion);
   const Vec3 arm = -*lo.angaccel_center;  // rack CM from the station CM, rack axes
 
@@ -176,21 +176,23 @@ LinearSystem thesis_system(const Scenario& sc, const OrbitalModel& full) {
   const int i_sa = linear::parse_input_name("station.accel.x"), i_sw = linear::parse_input_name("station.angaccel.x");
   const int i_f = linear::parse_input_name("rack.force.x");
   const int nf = static_cast<int>(forces.size()), n = static_cast<int>(tm.A.rows());
-  ls.A = tm.A;
-  ls.B.resize(n, 6 + 3 * nf);
-  ls.D.resize(tm.D.rows(), 6 + 3 * nf);
-  ls.B.leftCols(3) = tm.B.middleCols(i_sa, 3);
-  ls.B.middleCols(3, 3) = tm.B.middleCols(i_sw, 3);
-  ls.D.leftCols(3) = tm.D.middleCols(i_sa, 3);
-  ls.D.middleCols(3, 3) = tm.D.middleCols(i_sw, 3);
+  ls.sys.A = tm.A;
+  ls.sys.B.resize(n, 6 + 3 * nf);
+  ls.sys.D.resize(tm.D.rows(), 6 + 3 * nf);
+  ls.sys.B.leftCols(3) = tm.B.middleCols(i_sa, 3);
+  ls.sys.B.middleCols(3, 3) = tm.B.middleCols(i_sw, 3);
+  ls.sys.D.leftCols(3) = tm.D.middleCols(i_sa, 3);
+  ls.sys.D.middleCols(3, 3) = tm.D.middleCols(i_sw, 3);
   for (int k = 0; k < nf; ++k) {
     linear::ThesisOptions lf = lo;
     lf.force_point = forces[k].point;
-    const linear::StateSpace m = k == 0 ? tm : linear::thesis_system(sc, 0, lf);
-    ls.B.middleCols(6 + 3 * k, 3) = m.B.middleCols(i_f, 3);
-    ls.D.middleCols(6 + 3 * k, 3) = m.D.middleCols(i_f, 3);
+    const aris::Lti m = k == 0 ? tm : linear::thesis_system(sc, 0, lf);
+    ls.sys.B.middleCols(6 + 3 * k, 3) = m.B.middleCols(i_f, 3);
+    ls.sys.D.middleCols(6 + 3 * k, 3) = m.D.middleCols(i_f, 3);
   }
-  ls.C = tm.C;
+  ls.sys.C = tm.C;
+  ls.sys.output_names = tm.output_names;
+  ls.sys.state_names = tm.state_names;
   set_rack_outputs(ls);
   ls.input = motion_and_force_input(motion, forces);
   // initial state: the rack at rest in LVLH at equilibrium, as the full model
@@ -200,7 +202,7 @@ LinearSystem thesis_system(const Scenario& sc, const OrbitalModel& full) {
                                             {"z.pos", -y_pos}, {"z.rot", -y_rot}, {"z.vel", -y_vel},
                                             {"z.angvel", -y_w}};
   for (int i = 0; i < n; ++i) {
-    const std::string& name = tm.states[i];
+    const std::string& name = tm.state_names[i];
     const auto it = init.find(name.substr(0, name.rfind('.')));
     if (it != init.end()) ls.x0[i] = it->second[name.back() - 'x'];
   }
@@ -211,8 +213,8 @@ LinearSystem thesis_system(const Scenario& sc, const OrbitalModel& full) {
 // linearize_full.hpp; with ARIS on, the controller's states included), driven
 // by the station motion (station CM translation and rotation about the station
 // CM, station axes) and every onboard force on the first rack at its own point.
-LinearSystem linearized_system(const Scenario& sc, const OrbitalModel& full) {
-  LinearSystem ls;
+LinearRun linearized_system(const Scenario& sc, const OrbitalModel& full) {
+  LinearRun ls;
   ls.model = "linearized";
   ls.label = "full model linearised about the equilibrium";
   add_points(sc, quasi_steady(sc, full), ls);
@@ -230,12 +232,14 @@ LinearSystem linearized_system(const Scenario& sc, const OrbitalModel& full) {
   // the points keep their quasi-steady difference from the CM
   ls.f_dc = lin.equilibrium_outputs.head<3>();
   const int nf = static_cast<int>(forces.size()), n = static_cast<int>(lin.ss.A.rows());
-  ls.A = lin.ss.A;
-  ls.C = lin.ss.C;
-  ls.B.resize(n, 6 + 3 * nf);
-  ls.D.resize(lin.ss.D.rows(), 6 + 3 * nf);
-  ls.B.leftCols(6) = lin.ss.B.leftCols(6);
-  ls.D.leftCols(6) = lin.ss.D.leftCols(6);
+  ls.sys.A = lin.ss.A;
+  ls.sys.C = lin.ss.C;
+  ls.sys.output_names = lin.ss.output_names;
+  ls.sys.state_names = lin.ss.state_names;
+  ls.sys.B.resize(n, 6 + 3 * nf);
+  ls.sys.D.resize(lin.ss.D.rows(), 6 + 3 * nf);
+  ls.sys.B.leftCols(6) = lin.ss.B.leftCols(6);
+  ls.sys.D.leftCols(6) = lin.ss.D.leftCols(6);
   const int i_f = linear::parse_input_name("rack.force.x");
   for (int k = 0; k < nf; ++k) {
     linear::FullLinearModel lk;
@@ -246,8 +250,8 @@ LinearSystem linearized_system(const Scenario& sc, const OrbitalModel& full) {
       lk = linear::linearize_full(sc, lf);
       m = &lk;
     }
-    ls.B.middleCols(6 + 3 * k, 3) = m->ss.B.middleCols(i_f, 3);
-    ls.D.middleCols(6 + 3 * k, 3) = m->ss.D.middleCols(i_f, 3);
+    ls.sys.B.middleCols(6 + 3 * k, 3) = m->ss.B.middleCols(i_f, 3);
+    ls.sys.D.middleCols(6 + 3 * k, 3) = m->ss.D.middleCols(i_f, 3);
   }
   set_rack_outputs(ls);
   const auto motion = std::make_shared<const StationMotion>(sc.station_motion);
@@ -284,14 +288,14 @@ LinearSystem linearized_system(const Scenario& sc, const OrbitalModel& full) {
 }
 
 // Exact stepping: x advanced over each output interval by the matrix
-// exponential (linear/discretize.hpp).  First-order hold (default): the input
+// exponential (aris/discretize.hpp).  First-order hold (default): the input
 // linear between its values at the interval's ends; zero-order hold: held at
 // its value at the interval's midpoint.  An interval with an input jump inside
 // (steps, impulses) is split there and each piece discretised on the fly, with
 // the one-sided values at the jump, so piecewise-constant loads are exact.
 class ExactStepper {
  public:
-  ExactStepper(const LinearSystem& ls, double dt, bool first_order)
+  ExactStepper(const LinearRun& ls, double dt, bool first_order)
       : ls_(ls), dt_(dt), foh_(first_order), d_(discretize(dt)) {}
   long pieces() const { return pieces_; }
   // x(t0) -> x(t0 + dt)
@@ -307,12 +311,12 @@ class ExactStepper {
   }
 
  private:
-  linear::DiscreteLti discretize(double h) const { return foh_ ? linear::foh(ls_.A, ls_.B, h) : linear::zoh(ls_.A, ls_.B, h); }
+  aris::HoldStep discretize(double h) const { return foh_ ? aris::foh(ls_.sys.A, ls_.sys.B, h) : aris::zoh(ls_.sys.A, ls_.sys.B, h); }
   void piece(double a, double b, Eigen::VectorXd& x) {
     ++pieces_;
     const bool whole = std::abs((b - a) - dt_) <= 1e-9 * dt_;
-    const linear::DiscreteLti local = whole ? linear::DiscreteLti{} : discretize(b - a);
-    const linear::DiscreteLti& d = whole ? d_ : local;
+    const aris::HoldStep local = whole ? aris::HoldStep{} : discretize(b - a);
+    const aris::HoldStep& d = whole ? d_ : local;
     if (!foh_) {
       x = d.Ad * x + d.Bd * ls_.input(0.5 * (a + b));
       return;
@@ -320,17 +324,17 @@ class ExactStepper {
     const double eps = 1e-9 * dt_;  // one-sided values inside the piece
     x = d.Ad * x + d.Bd * ls_.input(a + eps) + d.Bd1 * ls_.input(b - eps);
   }
-  const LinearSystem& ls_;
+  const LinearRun& ls_;
   double dt_;
   bool foh_;
-  linear::DiscreteLti d_;
+  aris::HoldStep d_;
   long pieces_ = 0;
 };
 
-RunResult run_linear_to_file(const Scenario& sc, const LinearSystem& ls, const RunOptions& opt,
+RunResult run_linear_to_file(const Scenario& sc, const LinearRun& ls, const RunOptions& opt,
                              LinearStepping stepping, std::chrono::steady_clock::time_point t0) {
-  const int n = static_cast<int>(ls.A.rows());
-  auto outputs = [&](double t, const Eigen::VectorXd& x) { return Eigen::VectorXd(ls.C * x + ls.D * ls.input(t)); };
+  const int n = static_cast<int>(ls.sys.A.rows());
+  auto outputs = [&](double t, const Eigen::VectorXd& x) { return Eigen::VectorXd(ls.sys.C * x + ls.sys.D * ls.input(t)); };
 
   Recorder rec(opt.output_path, recorder_info(sc, ls.model), sc.output.chunk, opt.memory);
   rec.set_attribute("/", "specific_force_mode", sc.output.specific_force);
@@ -387,7 +391,7 @@ RunResult run_linear_to_file(const Scenario& sc, const LinearSystem& ls, const R
     } else {
       auto rhs = [&](double t, const std::vector<double>& xs, std::vector<double>& dx) {
         Eigen::Map<const Eigen::VectorXd> xv(xs.data(), n);
-        const Eigen::VectorXd d = ls.A * xv + ls.B * ls.input(t);
+        const Eigen::VectorXd d = ls.sys.A * xv + ls.sys.B * ls.input(t);
         dx.assign(d.data(), d.data() + n);
       };
       // tolerances: positions on length_scale, velocities on length_scale / time_scale

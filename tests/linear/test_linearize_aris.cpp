@@ -53,8 +53,8 @@ TEST(LinearizeAris, StateLayout) {
   EXPECT_EQ(m.controller_states, 74);
   EXPECT_EQ(m.controller_start, 24);
   EXPECT_EQ(m.ss.A.rows(), 98);
-  EXPECT_EQ(m.ss.states.size(), 98u);
-  EXPECT_EQ(m.ss.states[24], "aris.xc.0");
+  EXPECT_EQ(m.ss.state_names.size(), 98u);
+  EXPECT_EQ(m.ss.state_names[24], "aris.xc.0");
   EXPECT_LT(m.equilibrium_residual, 1e-12);
 }
 

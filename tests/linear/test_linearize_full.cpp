@@ -42,7 +42,7 @@ struct PairDiff {
 // resolved to 0.01 dB by any finite-difference linearisation; they are
 // counted, and compared in absolute terms instead.
 constexpr double kMaxCancel = 1e6;
-double cancellation(const StateSpace& ss, int i, int o, double f, std::complex<double>* h = nullptr) {
+double cancellation(const aris::Lti& ss, int i, int o, double f, std::complex<double>* h = nullptr) {
   Eigen::MatrixXcd M = -ss.A.cast<std::complex<double>>();
   M.diagonal().array() += std::complex<double>(0.0, 2.0 * M_PI * f);
   const Eigen::VectorXcd x = M.partialPivLu().solve(ss.B.col(i).cast<std::complex<double>>());

@@ -45,7 +45,7 @@ Scenario two_umbilicals(Scenario s) {
 // Relative size of the terms that cancel in H = C (jw - A)^-1 B + D (see
 // test_linearize_full.cpp): above 1e6 no finite-difference linearisation
 // resolves 1e-4 dB, and those points are compared against the cancelling terms.
-double cancellation(const StateSpace& ss, int i, int o, double f) {
+double cancellation(const aris::Lti& ss, int i, int o, double f) {
   Eigen::MatrixXcd M = -ss.A.cast<std::complex<double>>();
   M.diagonal().array() += std::complex<double>(0.0, 2.0 * M_PI * f);
   const Eigen::VectorXcd x = M.partialPivLu().solve(ss.B.col(i).cast<std::complex<double>>());
@@ -65,7 +65,7 @@ struct Worst {
 
 // every input (9) x output (12), 60 frequencies over [f0, f1]; tol_db plus
 // the finite differences' resolution where terms cancel
-Worst compare_all(const StateSpace& a, const StateSpace& b, double f0, double f1, double tol_db,
+Worst compare_all(const aris::Lti& a, const aris::Lti& b, double f0, double f1, double tol_db,
                   double tol_rot_db) {
   const FreqRespSolver sa(a), sb(b);
   const std::vector<double> f = logspace_hz(f0, f1, 60);

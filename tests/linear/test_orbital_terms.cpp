@@ -263,7 +263,7 @@ TEST(OrbitalTerms, CoriolisSec84) {
       }
       std::printf("  [%s] %s -> rack.accel.x, 1e-3..10 Hz: change %+.1f .. %+.1f dB (max at %.4f Hz), "
                   "phase change up to %.0f deg; peak level %.1f dB without, %.1f dB with\n",
-                  variant == 1 ? "on x'  " : "on x'-y'", m0.ss.inputs[in].c_str(), ddb_min, ddb_max,
+                  variant == 1 ? "on x'  " : "on x'-y'", m0.ss.input_names[in].c_str(), ddb_min, ddb_max,
                   fmax, dph, lvl0, lvl1);
       if (in == 0) {
         EXPECT_LT(std::max(ddb_max, -ddb_min), 0.5);  // diagonal damping dominates

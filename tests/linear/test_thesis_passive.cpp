@@ -183,7 +183,7 @@ TEST(ThesisPassive, MatchesDirectFrequencySolve) {
         const double scale = H.row(o).cwiseAbs().maxCoeff();
         const double err = std::abs(G(o, i) - H(o, i)) / scale;
         worst = std::max(worst, err);
-        EXPECT_LT(err, 1e-9) << "f=" << f << " " << m.ss.outputs[o] << " <- " << m.ss.inputs[i];
+        EXPECT_LT(err, 1e-9) << "f=" << f << " " << m.ss.output_names[o] << " <- " << m.ss.input_names[i];
       }
   }
   std::printf("state-space vs direct solve, worst relative error: %.2e\n", worst);

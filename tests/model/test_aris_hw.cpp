@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "arisim/aris/controller.hpp"
+#include "arisim/aris/discretize.hpp"
 #include "arisim/error.hpp"
 #include "arisim/io/recorder.hpp"
 #include "arisim/model/aris_force.hpp"
@@ -162,7 +163,7 @@ TEST(ArisDiscrete, ZohOfAFirstOrderBlockIsTheExponential) {
   g.B = Eigen::MatrixXd::Constant(1, 1, 2.0);
   g.C = Eigen::MatrixXd::Constant(1, 1, 1.0);
   g.D = Eigen::MatrixXd::Zero(1, 1);
-  const aris::Lti d = aris::c2d_zoh(g, T);
+  const aris::Lti d = aris::zoh(g, T);
   EXPECT_NEAR(d.A(0, 0), std::exp(a * T), 1e-15);
   EXPECT_NEAR(d.B(0, 0), 2.0 * (std::exp(a * T) - 1.0) / a, 1e-15);
 }

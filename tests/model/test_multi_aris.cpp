@@ -311,7 +311,7 @@ TEST(MultiArisLinear, EveryControllerInTheLinearisedModel) {
   EXPECT_EQ(m.controller_states, 148);
   EXPECT_EQ(m.controllers[1].start, m.controllers[0].start + 74);
   EXPECT_EQ(m.rack, "rack_b");
-  EXPECT_EQ(m.ss.states[m.controllers[1].start], "aris.rack_b.xc.0");
+  EXPECT_EQ(m.ss.state_names[m.controllers[1].start], "aris.rack_b.xc.0");
 }
 
 TEST(MultiArisLinear, PrescribedStationPolesAreTheSingleRackLoopsPoles) {

@@ -13,7 +13,7 @@
 #include "arisim/aris/controller.hpp"
 #include "arisim/elements/stiffness.hpp"
 #include "arisim/io/recorder.hpp"
-#include "arisim/linear/discretize.hpp"
+#include "arisim/aris/discretize.hpp"
 #include "arisim/model/aris_force.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/thesis_run.hpp"
@@ -58,7 +58,7 @@ Eigen::VectorXd reference(const Scenario& s, double zeta, double f_hz) {
   const double dt = 1.0 / s.output.rate;
   const long n = static_cast<long>(std::floor(s.duration / dt + 1e-9));
   const Eigen::MatrixXd B = cl.loop.B.col(6);
-  const linear::DiscreteLti d = linear::foh(cl.loop.A, B, dt);
+  const aris::HoldStep d = aris::foh(cl.loop.A, B, dt);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(cl.loop.A.rows()), y(n + 1);
   auto force = [&](double t) { return std::sin(kTwoPi * f_hz * t); };
   for (long k = 0; k <= n; ++k) {

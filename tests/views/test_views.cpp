@@ -348,7 +348,7 @@ TEST(Views, TermsOffClosedLoopsAgree) {
     T.block<3, 3>(0, 3) = skew(tm.angaccel_center) * R_RS;
     T.block<3, 3>(3, 3) = R_RS;
     T.block<3, 3>(6, 6) = Mat3::Identity();
-    linear::StateSpace same = tv.ss;
+    aris::Lti same = tv.ss;
     same.A = L.A;
     same.B = L.B * T;
     same.C = L.C.topRows(12);

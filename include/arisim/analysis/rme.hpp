@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "arisim/elements/amplitude_stiffness.hpp"
+#include "arisim/linear/linearize_full.hpp"
 #include "arisim/linear/thesis_loop.hpp"
 #include "arisim/linear/thesis_model.hpp"
 #include "arisim/model/aris_force.hpp"
@@ -112,17 +113,13 @@ struct RmeResult {
 RmeResult rme_compare(const Scenario& sc, const RmeOptions& o = {});
 
 // Sine dwell on the full nonlinear model with ARIS for station.accel along
-// `axis` -> rack.accel same axis: H at each f.  The start state is the
-// steady-state response of `start` (a ThesisClosedLoop of the same scenario).
-struct ArisDwellPoint {
-  double f_hz = 0, amplitude = 0;
-  std::complex<double> h;
-  double residual_rel = 0;
-};
+// `axis` -> rack.accel same axis: linear::sine_dwell at each f (settle
+// max(settle_min, 1 period), fit >= fit_min, integrator max_step), started on
+// the steady-state response of `start` (a ThesisClosedLoop of the same scenario).
 // start(f): the linear closed loop whose steady state at f starts the run.
-using StartLoop = std::function<linear::StateSpace(double f_hz)>;
-std::vector<ArisDwellPoint> aris_sine_dwell(const Scenario& sc, int axis, const std::vector<double>& f_hz,
-                                            double amplitude, const StartLoop& start, const RmeOptions& o);
+using StartLoop = std::function<aris::Lti(double f_hz)>;
+std::vector<linear::SineDwellPoint> aris_sine_dwell(const Scenario& sc, int axis, const std::vector<double>& f_hz,
+                                                    double amplitude, const StartLoop& start, const RmeOptions& o);
 
 // The describing-function closed loop of the amplitude-dependent umbilicals at
 // f for station.accel along `axis` of amplitude a: fixed point of

@@ -47,7 +47,7 @@ struct ViewOptions {
 };
 
 struct LinearView {
-  linear::StateSpace ss;               // inputs linear::input_names(), outputs linear::output_names() (SI)
+  aris::Lti ss;               // inputs linear::input_names(), outputs linear::output_names() (SI)
   std::string model;                   // "thesis" | "linearized" (the linearised full model)
   std::string loop;                    // "closed" | "open": the ARIS loop of the analysed rack
   std::string rack;                    // the analysed rack

@@ -72,7 +72,7 @@ ArisClosedLoop close_aris_loop(const Mat6& M, const Mat6& K_umb, const Mat6& K, 
 
 // The same loop with the controller in discrete time at period T (its inputs
 // sampled at t_k, its outputs held by a ZOH; the controller and the plant
-// discretised with c2d_zoh, the plant's disturbance inputs held too, a small
+// discretised with aris::zoh (aris/discretize.hpp), the plant's disturbance inputs held too, a small
 // error for f << 1/T).  cl.plant: 12 outputs [a6; z6], the wrench as its last
 // 6 inputs (rack_plant, or any plant of connect_aris's form).  States [plant;
 // controller; wrench held from the previous sample (6)]; inputs the plant's

@@ -1,6 +1,8 @@
-// Small LTI toolkit for the ARIS controller: SISO transfer functions and MIMO
-// state-space blocks with series / parallel / feedback / append interconnection
-// and frequency response.  Continuous time, real coefficients.  docs/aris.md.
+// The LTI toolkit every linear view uses: the one state-space type (Lti, with
+// optional input, output and state names), SISO transfer functions, series /
+// parallel / feedback / append interconnection, frequency response, balancing
+// and poles.  Real coefficients; continuous time unless a block comes from
+// aris/discretize.hpp (zoh, foh).  docs/aris.md, docs/model.md.
 #pragma once
 
 #include <Eigen/Dense>
@@ -13,9 +15,13 @@ namespace arisim::aris {
 
 using cplx = std::complex<double>;
 
-// MIMO state-space block  x' = A x + B u,  y = C x + D u.
+// MIMO state-space block  x' = A x + B u,  y = C x + D u  (SI units).  The
+// names are optional: empty, or one per input (B.cols()), output (C.rows()),
+// state (A.rows()); the interconnections below carry them when every block
+// they join has them.
 struct Lti {
   Eigen::MatrixXd A, B, C, D;
+  std::vector<std::string> input_names, output_names, state_names;
   int states() const { return static_cast<int>(A.rows()); }
   int inputs() const { return static_cast<int>(D.cols()); }
   int outputs() const { return static_cast<int>(D.rows()); }
@@ -24,10 +30,13 @@ struct Lti {
   // H(s) = C (sI - A)^-1 B + D, outputs x inputs.
   Eigen::MatrixXcd eval(cplx s) const;
   Eigen::MatrixXcd freq_hz(double f_hz) const { return eval(cplx(0.0, 6.283185307179586 * f_hz)); }
-  Eigen::VectorXcd poles() const;  // eig(A), after Parlett-Reinsch balancing
+  // eig(A), after Parlett-Reinsch balancing (for a discrete block: the z-plane poles)
+  Eigen::VectorXcd poles() const;
   // (which the interconnected controller needs: entries span 1e-3..1e9)
-  // Throws std::invalid_argument when A, B, C, D have inconsistent sizes.
+  // Throws std::invalid_argument when A, B, C, D (or non-empty names) have
+  // inconsistent sizes.
   void check() const;
+  bool named() const { return !input_names.empty() && !output_names.empty(); }
 };
 
 // Polynomials are coefficient vectors, highest power first (MATLAB order).
@@ -107,19 +116,14 @@ Lti feedback(const Lti& g, const Lti& h, int sign = -1);
 Lti close_loop(const Lti& P, const Lti& K, const std::vector<int>& y_idx,
                const std::vector<int>& u_idx, const std::vector<int>& k_idx);
 
-// Diagonal similarity D^-1 A D (powers of 2) equalising row and column norms.
-Eigen::MatrixXd balance(Eigen::MatrixXd a);
+// Parlett-Reinsch balancing: the diagonal similarity scaling d (powers of 2)
+// such that diag(d)^-1 M diag(d) has equalised off-diagonal row and column
+// norms, and that balanced matrix (exact: powers of 2 only).
+Eigen::VectorXd balance_scaling(const Eigen::MatrixXd& M);
+Eigen::MatrixXd balance(const Eigen::MatrixXd& M);
 
 // Submatrix of a block: the given inputs and outputs (all states kept).
 Lti select(const Lti& g, const std::vector<int>& inputs, const std::vector<int>& outputs);
-
-// Zero-order-hold discretisation at period T > 0: x[k+1] = Ad x[k] + Bd u[k],
-// y[k] = C x[k] + D u[k], with [Ad, Bd; 0, I] = exp([A, B; 0, 0] T) (exact
-// when u is held constant over each period).  Returns {Ad, Bd, C, D} in an Lti.
-Lti c2d_zoh(const Lti& g, double T);
-
-// Poles of a discrete block (eig of Ad, balanced).
-Eigen::VectorXcd discrete_poles(const Lti& gd);
 
 // Elliptic (Cauer) low-pass of order n: passband edge fp_hz (|H| = 10^(-ripple/20)
 // at fp), equiripple passband ripple_db, stopband attenuation >= stop_db.  The DC

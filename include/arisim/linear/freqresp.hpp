@@ -1,4 +1,4 @@
-// Frequency response of a StateSpace: H(jw) = C (jw I - A)^-1 B + D.
+// Frequency response of an aris::Lti: H(jw) = C (jw I - A)^-1 B + D.
 // A is reduced once to Hessenberg form A = Q H Q^T (Eigen::HessenbergDecomposition);
 // each frequency then costs one O(n^2) elimination of the Hessenberg matrix
 // (jw I - H) (adjacent-row partial pivoting) for all inputs at once:
@@ -29,7 +29,7 @@ struct FreqResp {
 
 class FreqRespSolver {
  public:
-  explicit FreqRespSolver(const StateSpace& ss);
+  explicit FreqRespSolver(const aris::Lti& ss);
   // Full matrix H(j 2 pi f), outputs x inputs.
   Eigen::MatrixXcd evaluate(double f_hz) const;
   // Column `input` of H at f: all outputs for one input.
@@ -37,10 +37,10 @@ class FreqRespSolver {
   FreqResp response(int input, int output, const std::vector<double>& freqs_hz) const;
   // Every (input, output) pair, indexed [input][output]; one solve per frequency.
   std::vector<std::vector<FreqResp>> all(const std::vector<double>& freqs_hz) const;
-  const StateSpace& state_space() const { return ss_; }
+  const aris::Lti& state_space() const { return ss_; }
 
  private:
-  StateSpace ss_;
+  aris::Lti ss_;
   Eigen::MatrixXcd H_;   // Hessenberg form of A (complex copy)
   Eigen::MatrixXcd QtB_; // Q^T B
   Eigen::MatrixXcd CQ_;  // C Q
@@ -49,7 +49,7 @@ class FreqRespSolver {
 };
 
 // One pair; reduces A for this call (use FreqRespSolver for many pairs).
-FreqResp freqresp(const StateSpace& ss, int input_index, int output_index,
+FreqResp freqresp(const aris::Lti& ss, int input_index, int output_index,
                   const std::vector<double>& freqs_hz);
 
 // Build a FreqResp from complex samples (magnitude, dB, unwrapped phase).

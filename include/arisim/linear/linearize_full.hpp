@@ -1,5 +1,5 @@
 // Linearisation of the full nonlinear Simbody model (model/orbital_model.hpp)
-// about its equilibrium, as an LTI StateSpace with the same input and output
+// about its equilibrium, as an LTI aris::Lti with the same input and output
 // names as the thesis model (linear/thesis_model.hpp), so that the two can be
 // compared pair by pair with linear/freqresp.hpp.  Equations and conventions:
 // docs/linear-model.md, section "Full-model linearisation".
@@ -105,7 +105,7 @@ struct FullLinearOptions {
 };
 
 struct FullLinearModel {
-  StateSpace ss;                     // A, B, C, D as described above
+  aris::Lti ss;                     // A, B, C, D as described above
   int n_mech = 0;                    // 6 per free body; states [0, 2 n_mech) are [x; x']
   bool station_states = false;       // states [2 n_mech, 2 n_mech + 12) are [y; y']
   int controller_states = 0;         // ARIS on: every controller's states (74 each) ...
@@ -205,14 +205,6 @@ void write_full_modes_json(std::ostream& os, const FullModalResult& r);
 // The integration is left to `run` (the sim module's Simulator; this library
 // sits below it): run(model, t_end, dt, on_sample) must call on_sample at
 // t = 0, dt, 2 dt, ... (Simulator::run does).
-struct SineOptions {
-  double amplitude = 0.0;      // SI unit of the input; 0: automatic (above)
-  bool steady_start = true;
-  double settle_time = 0.0;    // [s] discarded (whole periods)
-  int fit_periods = 0;         // 0: max(2, enough periods to cover min_fit_time)
-  double min_fit_time = 20.0;  // [s]
-  int samples_per_period = 64;
-};
 struct SineDwellPoint {
   double frequency_hz = 0.0, amplitude = 0.0;
   std::complex<double> h;         // output / input, SI
@@ -220,6 +212,21 @@ struct SineDwellPoint {
   int periods = 0;
   double residual_rel = 0.0;      // RMS of the fit residual / fitted amplitude
   double dc = 0.0;                // fitted constant (quasi-steady part of the output)
+};
+struct SineOptions {
+  double amplitude = 0.0;      // SI unit of the input; 0: automatic (above)
+  bool steady_start = true;
+  double settle_time = 0.0;    // [s] discarded (whole periods)
+  int min_settle_periods = 0;  // ... and at least this many periods
+  int fit_periods = 0;         // 0: max(2, enough periods to cover min_fit_time)
+  double min_fit_time = 20.0;  // [s]
+  int samples_per_period = 64;
+  // With steady_start: sets the start state of the run's scenario (racks[i].
+  // initial_*, aris.initial_states) for the sine of f_hz and amplitude, in
+  // place of the linearised full model's steady state (rme starts on the
+  // thesis closed loop's).  The sine is already in run.station_motion.
+  std::function<void(Scenario& run, double f_hz, double amplitude)> start;
+  std::function<void(const SineDwellPoint&)> on_point;  // after each frequency's fit (progress)
 };
 struct SineDwellResult {
   FreqResp resp;                  // SI; make_freqresp of the fitted h

@@ -59,7 +59,7 @@ struct LoopModalResult {
   std::vector<double> natural_hz, damped_hz, damping_ratio, participation;
   std::vector<Eigen::VectorXd> shapes;
 };
-LoopModalResult loop_modes(const StateSpace& ss, const std::vector<int>& keep, const std::vector<int>& group,
+LoopModalResult loop_modes(const aris::Lti& ss, const std::vector<int>& keep, const std::vector<int>& group,
                            const std::vector<int>& shape);
 
 // Modes as the `modes` command reports them (analysis/views.hpp view_modes):

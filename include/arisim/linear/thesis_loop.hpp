@@ -29,7 +29,7 @@
 namespace arisim::linear {
 
 struct ThesisClosedLoop {
-  StateSpace ss;             // the closed loop, thesis inputs and outputs
+  aris::Lti ss;             // the closed loop, thesis inputs and outputs
   ArisSetup setup;           // the rack's ARIS (controller designed on the nominal K)
   Mat6 K_plant = Mat6::Zero();  // plant stiffness at the CM (umbilicals + K_act when passive)
   Mat6 C = Mat6::Zero();        // plant damping at the CM (the umbilicals', model/rack_at_cm.hpp)
@@ -49,7 +49,7 @@ ThesisClosedLoop thesis_closed_loop(const Scenario& sc, int rack_index, const Th
 
 // The thesis model as the scenario has it: closed by the rack's ARIS when the
 // rack has an enabled one (unless open_loop), else the passive model.
-StateSpace thesis_system(const Scenario& sc, int rack_index, const ThesisOptions& options = {},
+aris::Lti thesis_system(const Scenario& sc, int rack_index, const ThesisOptions& options = {},
                          bool open_loop = false);
 
 }  // namespace arisim::linear

@@ -92,6 +92,7 @@
 //   Quasi-steady constants (Eqs. 74-79) are not in a linear perturbation model.
 #pragma once
 
+#include "arisim/aris/lti.hpp"
 #include "arisim/scenario/scenario.hpp"
 
 #include <Eigen/Dense>
@@ -137,14 +138,6 @@ struct ThesisOptions {
   std::string specific_force = "consistent";  // consistent | kinematic
 };
 
-// Continuous LTI system  s' = A s + B u,  out = C s + D u  (SI units).
-struct StateSpace {
-  Eigen::MatrixXd A, B, C, D;
-  std::vector<std::string> inputs;   // size B.cols()
-  std::vector<std::string> outputs;  // size C.rows()
-  std::vector<std::string> states;   // size A.rows()
-};
-
 struct ThesisModel {
   std::string rack;          // rack name
   double mass = 0.0;         // [kg]
@@ -167,7 +160,7 @@ struct ThesisModel {
   Vec3 angaccel_center = Vec3::Zero(); // station.angaccel centre [m]
   ThesisOptions options;
   bool augmented = false;    // state-space carries [y; y'] (12 extra states)
-  StateSpace ss;
+  aris::Lti ss;              // named inputs, outputs and states
 };
 
 // Body-fixed 1-2-3 rotation R_PC = Rx(a1) Ry(a2) Rz(a3) (Simbody's
@@ -180,7 +173,7 @@ ThesisModel build_thesis_model(const Scenario& s, int rack_index = 0,
                                const ThesisOptions& options = {});
 
 // (Re)build the state-space of a model (after editing M, K_umb, C_umb, G, Kx...).
-StateSpace make_state_space(const ThesisModel& m);
+aris::Lti make_state_space(const ThesisModel& m);
 
 // Names in the order of the state-space's inputs / outputs.
 const std::vector<std::string>& input_names();
