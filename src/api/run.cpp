@@ -52,7 +52,9 @@ Result run(const Scenario& scenario, const RunOptions& o) {
       // keep_partial: the recorder has closed the output flagged incomplete;
       // a run that wrote nothing rethrows
       if (!o.keep_partial || (o.output.empty() && image.bytes.empty())) throw;
-      Result r = read_back();
+      // a file output that did not complete stays in its working file (the
+      // target is replaced only by a complete run)
+      Result r = o.output.empty() ? read_back() : read_result_file(working_path(o.output));
       r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return r;
     }

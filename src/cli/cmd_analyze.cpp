@@ -1,6 +1,8 @@
 // arisim analyze: Welch PSD, 1/3-octave band RMS against a requirement curve and
 // the quasi-steady mean of specific-force records (docs/analysis.md).
+#include <cmath>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include "arisim/analysis/analyze.hpp"
@@ -16,7 +18,7 @@ struct AnalyzeArgs {
   std::string file;
   std::vector<std::string> signals;
   std::string requirement = "iss";
-  double segment = 0.0;
+  double segment = std::numeric_limits<double>::quiet_NaN();  // NaN: not given
   double overlap = 0.5;
   double min_bins = 1.0;
   bool json = false;
@@ -57,8 +59,7 @@ Registrar analyze_cmd("analyze", 30, [](CLI::App& app) -> std::function<int()> {
                  "default: the first sample");
   app.add_option("--to", a->to, "end of the analysis window (as --from); default: the last sample");
   add_quantity_option(app, "--segment", a->segment, units::kTime,
-                      "Welch segment length (default: min(100 s, record)); sets the lowest band reported")
-      ->check(CLI::PositiveNumber);
+                      "Welch segment length (default: min(100 s, record)); sets the lowest band reported");
   app.add_option("--overlap", a->overlap, "fraction of a segment shared with the next, [0, 1) (default 0.5)")
       ->check(CLI::Range(0.0, 0.999999));
   app.add_option("--min-bins", a->min_bins,
@@ -71,7 +72,9 @@ Registrar analyze_cmd("analyze", 30, [](CLI::App& app) -> std::function<int()> {
   return [a]() {
     analysis::AnalysisOptions opt;
     opt.requirement = a->requirement;
-    opt.segment_seconds = a->segment;
+    if (!std::isnan(a->segment) && !(a->segment > 0.0))
+      throw InputError("", 0, "--segment", "must be a positive time, got " + std::to_string(a->segment) + " s");
+    opt.segment_seconds = std::isnan(a->segment) ? 0.0 : a->segment;
     opt.overlap = a->overlap;
     opt.min_bins = a->min_bins;
     opt.from_s = time_option(a->from, "--from");

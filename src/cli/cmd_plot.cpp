@@ -94,7 +94,7 @@ bool analyse_into(const std::string& run, const PlotArgs& a, const std::string& 
   if (!a.requirement.empty()) opt.requirement = a.requirement;
   const analysis::FileReport r = analysis::analyze_file(run, a.signals, opt, false);
   for (const auto& w : r.warnings) std::cerr << "arisim: warning: " << w << "\n";
-  for (const auto& s : r.signals) analysis::write_analysis(tmp, s, r.requirement);
+  for (const auto& s : r.signals) analysis::write_analysis(tmp, s, r.curve);
   return !r.signals.empty();
 }
 

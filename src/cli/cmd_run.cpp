@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "arisim/error.hpp"
+#include "arisim/units/format.hpp"
 #include "arisim/scenario/check_sampling.hpp"
 #include "arisim/io/checkpoint.hpp"
 #include "arisim/io/output_lock.hpp"
@@ -170,8 +171,8 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
                           ? "; arisim run --resume " + opt.output_path + " continues it)"
                           : ")"));
     }
-    std::printf("wrote %s: %ld samples over %.17g s simulated, %ld steps, %.3f s wall (%.0fx real time)\n",
-                opt.output_path.c_str(), r.stats.samples, r.stats.t_end, r.stats.steps, r.wall_seconds,
+    std::printf("wrote %s: %ld samples over %s s simulated, %ld steps, %.3f s wall (%.0fx real time)\n",
+                opt.output_path.c_str(), r.stats.samples, units::shortest_text(r.stats.t_end).c_str(), r.stats.steps, r.wall_seconds,
                 r.stats.t_end / std::max(r.wall_seconds, 1e-9));
     const std::vector<const ArisSpec*> on = enabled_aris(sc);
     if (r.aris_saturated_samples >= 0 &&

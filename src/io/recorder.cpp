@@ -448,6 +448,7 @@ struct Recorder::Impl {
   bool resume_pending = false;
   std::vector<std::pair<std::string, std::pair<std::string, std::string>>> pending_string_attrs;
   std::vector<std::pair<std::string, std::pair<std::string, double>>> pending_double_attrs;
+  std::vector<std::pair<std::string, std::pair<std::string, std::vector<double>>>> pending_array_attrs;
   std::vector<Series> series;
   bool finished = false;
   long resume_rows = -1;  // >= 0: reopened to continue from a checkpoint (Recorder(path, Resume))
@@ -590,8 +591,10 @@ struct Recorder::Impl {
     }
     for (const auto& [obj, kv] : pending_string_attrs) set_attr(obj, kv.first, kv.second);
     for (const auto& [obj, kv] : pending_double_attrs) set_attr(obj, kv.first, kv.second);
+    for (const auto& [obj, kv] : pending_array_attrs) set_attr(obj, kv.first, kv.second);
     pending_string_attrs.clear();
     pending_double_attrs.clear();
+    pending_array_attrs.clear();
     flush_file();
   }
 
@@ -601,6 +604,7 @@ struct Recorder::Impl {
     if (!object_exists(file, p, path)) ensure_group(file, p, path);
     Handle obj = make(H5Oopen(file, p.c_str(), H5P_DEFAULT), H5Oclose, path, "cannot open '" + p + "'");
     if constexpr (std::is_same_v<T, double>) write_double_attribute(obj.get(), name, value, path, p);
+    else if constexpr (std::is_same_v<T, std::vector<double>>) write_double_array_attribute(obj.get(), name, value, path, p);
     else write_string_attribute(obj.get(), name, value, path, p);
     obj.reset();
     flush_file();
@@ -820,12 +824,8 @@ void Recorder::set_attribute(const std::string& object_path, const std::string& 
   quiet_hdf5();
   Impl& m = *impl_;
   m.require_open("set_attribute");
-  const std::string p = norm_path(object_path);
-  if (!object_exists(m.file, p, m.path)) ensure_group(m.file, p, m.path);
-  Handle obj = make(H5Oopen(m.file, p.c_str(), H5P_DEFAULT), H5Oclose, m.path, "cannot open '" + p + "'");
-  write_double_array_attribute(obj.get(), name, value, m.path, p);
-  obj.reset();
-  m.flush_file();
+  if (m.resume_pending) m.pending_array_attrs.push_back({object_path, {name, value}});
+  else m.set_attr(object_path, name, value);
 }
 
 void Recorder::finish(bool complete, const std::string& status) {

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arisim/error.hpp"
+#include "arisim/units/format.hpp"
 #include "arisim/model/aris_force.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/outputs.hpp"
@@ -24,11 +25,7 @@ std::atomic<int> g_stop_signal{0};
 
 namespace {
 // A time in messages, with the digits that round-trip (not std::to_string's %f).
-std::string secs(double t) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", t);
-  return buf;
-}
+std::string secs(double t) { return units::shortest_text(t); }
 extern "C" void on_stop_signal(int sig) { g_stop_signal.store(sig); }
 }  // namespace
 

@@ -12,6 +12,7 @@
 #include "arisim/error.hpp"
 #include "arisim/io/recorder.hpp"
 #include "arisim/model/aris_stability.hpp"
+#include "arisim/scenario/check_sampling.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/outputs.hpp"
 #include "arisim/sim/simulation.hpp"
@@ -178,6 +179,7 @@ CaseResult run_case(const SweepSpec& sp, size_t id, const std::string& work_dir)
   std::vector<std::string> scratch;
   try {
     const Scenario sc = load_scenario(sp.base_path, sp.case_overrides(id));
+    check_sampling(sc);  // a case whose excitation would alias fails like any bad case (its notes are not needed)
     const YAML::Node resolved = YAML::Load(scenario_to_json(sc));
     for (size_t k = 0; k < sp.param_keys.size(); ++k) {
       const auto v = param_values(resolved, sp.param_keys[k], c.values[k], sp.param_width[k]);

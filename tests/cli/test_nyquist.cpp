@@ -45,3 +45,26 @@ TEST(Nyquist, EightyHertzFanAtOneHundredHertzExitsTwoInValidateAndRun) {
   EXPECT_EQ(vok.status, 0) << vok.output();
   EXPECT_TRUE(has(vok.err, "aliased at 20 Hz")) << vok.err;
 }
+
+// The aliased case, run with its opt-in, is exactly the silent wrong answer the
+// check exists for: analyze then sees the 80 Hz fan in the 20 Hz band, flags it
+// as exceeding, and --check makes the exit status say so (1).  A 20 kg rotor
+// (m_p e Omega^2 = 12.6 N at 80 Hz) puts about 1600 ug in the 19.95 Hz band
+// against its 359 ug limit.
+TEST(Nyquist, AliasedFanRunWithItsOptInFailsAnalyzeCheck) {
+  const std::string out = ::testing::TempDir() + "/fan80_check.h5";
+  std::filesystem::remove(out);
+  const auto ok = run_arisim_argv({"run", kScenario, "--duration", "20 s", "--no-progress", "-o", out, "--set",
+                                   "disturbers[0].speed=80 Hz", "--set", "output.rate=100 Hz", "--set",
+                                   "output.allow_aliasing=true", "--set", "disturbers[0].rotor_mass=20 kg"});
+  ASSERT_EQ(ok.status, 0) << ok.output();
+  const auto a = run_arisim_argv({"analyze", out, "--signal", "/rack/specific_force_cm", "--segment", "10 s",
+                                  "--check", "--json", "--no-write"});
+  EXPECT_EQ(a.status, 1) << a.output();
+  EXPECT_TRUE(has(a.out, "\"exceeds\": true") || has(a.out, "\"exceeds\":true")) << a.out.substr(0, 2000);
+  // the band that exceeds is the alias (20 Hz), not the fan's own 80 Hz, which 100 Hz sampling cannot show
+  const auto txt = run_arisim_argv({"analyze", out, "--signal", "/rack/specific_force_cm", "--segment", "10 s",
+                                    "--no-write"});
+  EXPECT_EQ(txt.status, 0) << txt.output();
+  EXPECT_TRUE(has(txt.out, "EXCEEDS")) << txt.out;
+}

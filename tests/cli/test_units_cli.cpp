@@ -78,11 +78,11 @@ TEST(UnitsCli, OptionsTakeUnits) {
   const CommandResult r = run_arisim_argv({"run", kSrc + "/scenarios/baseline_passive.yaml", "--duration", "0.5 s", "-o", out,
                                       "--no-progress"});
   EXPECT_EQ(r.status, 0) << r.output();
-  EXPECT_TRUE(has(r.out, "over 0.500 s simulated")) << r.out;
+  EXPECT_TRUE(has(r.out, "over 0.5 s simulated")) << r.out;
   const CommandResult m = run_arisim_argv({"run", kSrc + "/scenarios/baseline_passive.yaml", "--duration", "0.01 min", "-o",
                                       out, "--no-progress"});
   EXPECT_EQ(m.status, 0) << m.output();
-  EXPECT_TRUE(has(m.out, "over 0.600 s simulated")) << m.out;
+  EXPECT_TRUE(has(m.out, "over 0.6 s simulated")) << m.out;
   const CommandResult bad = run_arisim_argv({"run", kSrc + "/scenarios/baseline_passive.yaml", "--duration", "10 m", "-o", out});
   EXPECT_EQ(bad.status, 2) << bad.output();
   EXPECT_TRUE(has(bad.output(), "--duration")) << bad.output();

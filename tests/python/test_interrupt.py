@@ -58,7 +58,9 @@ class Interrupt(unittest.TestCase):
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "stopped.h5")
             r = self.interrupted_run(progress=progress, output=out)
-            f = arisim.open(out)
+            # the target is written only by a complete run: the stopped run is in its working file
+            self.assertFalse(os.path.exists(out))
+            f = arisim.open(out + ".partial")
             self.assertFalse(f.complete)
             self.assertEqual(f.time.tobytes(), r.time.tobytes())
 
