@@ -45,7 +45,9 @@ run_target() {  # target seconds seed-dirs...
 }
 run_target fuzz_scenario "$T_SCEN" ../fuzz/seeds/fuzz_scenario ../scenarios ../tests/bad_inputs
 run_target fuzz_csv "$T_CSV" ../fuzz/seeds/fuzz_csv ../tests/bad_inputs/csv
-if ls build-fuzz/crash-* build-fuzz/timeout-* build-fuzz/leak-* build-fuzz/oom-* >/dev/null 2>&1; then
-  echo "FINDINGS:"; ls build-fuzz/crash-* build-fuzz/timeout-* build-fuzz/leak-* build-fuzz/oom-* 2>/dev/null
+# (one `ls` of four globs fails when any of them matches nothing: find lists what there is)
+findings=$(find build-fuzz -maxdepth 1 -type f \( -name 'crash-*' -o -name 'timeout-*' -o -name 'leak-*' -o -name 'oom-*' \))
+if [ -n "$findings" ]; then
+  echo "FINDINGS:"; echo "$findings"
   exit 1
 fi

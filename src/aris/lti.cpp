@@ -392,23 +392,29 @@ Lti series(const Lti& g1, const Lti& g2) {
   return g;
 }
 
+// Copies `x` into `m` at (r, c); an empty block is skipped (Eigen's block of an
+// empty matrix offsets a null pointer: undefined behaviour, as UBSan reports).
+static void place(MatrixXd& m, Eigen::Index r, Eigen::Index c, const MatrixXd& x) {
+  if (x.size() > 0) m.block(r, c, x.rows(), x.cols()) = x;
+}
+
 Lti append(const Lti& g1, const Lti& g2) {
   g1.check();
   g2.check();
   const int n1 = g1.states(), n2 = g2.states();
   Lti g;
   g.A = MatrixXd::Zero(n1 + n2, n1 + n2);
-  g.A.topLeftCorner(n1, n1) = g1.A;
-  g.A.bottomRightCorner(n2, n2) = g2.A;
+  place(g.A, 0, 0, g1.A);
+  place(g.A, n1, n1, g2.A);
   g.B = MatrixXd::Zero(n1 + n2, g1.inputs() + g2.inputs());
-  g.B.topLeftCorner(n1, g1.inputs()) = g1.B;
-  g.B.bottomRightCorner(n2, g2.inputs()) = g2.B;
+  place(g.B, 0, 0, g1.B);
+  place(g.B, n1, g1.inputs(), g2.B);
   g.C = MatrixXd::Zero(g1.outputs() + g2.outputs(), n1 + n2);
-  g.C.topLeftCorner(g1.outputs(), n1) = g1.C;
-  g.C.bottomRightCorner(g2.outputs(), n2) = g2.C;
+  place(g.C, 0, 0, g1.C);
+  place(g.C, g1.outputs(), n1, g2.C);
   g.D = MatrixXd::Zero(g1.outputs() + g2.outputs(), g1.inputs() + g2.inputs());
-  g.D.topLeftCorner(g1.outputs(), g1.inputs()) = g1.D;
-  g.D.bottomRightCorner(g2.outputs(), g2.inputs()) = g2.D;
+  place(g.D, 0, 0, g1.D);
+  place(g.D, g1.outputs(), g1.inputs(), g2.D);
   g.input_names = join(g1.input_names, g2.input_names);
   g.output_names = join(g1.output_names, g2.output_names);
   g.state_names = join(g1.state_names, g2.state_names);
