@@ -1049,36 +1049,39 @@ bool h5_exists(const std::string& file, const std::string& path) {
 
 namespace arisim {
 
-void h5_write_string_attribute(const std::string& file, const std::string& object_path, const std::string& name,
-                               const std::string& value) {
+namespace {
+// Opens `file` for writing (creating it when `create` and it is missing), makes
+// sure group `object_path` exists, runs write(object, normalised path) on it,
+// then flushes and closes the file, checking each step.
+template <class Write>
+void write_to_object(const std::string& file, const std::string& object_path, bool create, Write write) {
   quiet_hdf5();
   const std::string p = norm_path(object_path);
   Handle f;
-  if (file_exists(file))
+  if (!create || file_exists(file))
     f = make(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, file, "cannot open file for writing");
   else
     f = create_file(file, H5F_ACC_EXCL);
   ensure_group(f.get(), p, file);
   Handle obj = make(H5Oopen(f.get(), p.c_str(), H5P_DEFAULT), H5Oclose, file, "cannot open '" + p + "'");
-  write_string_attribute(obj.get(), name, value, file, p);
+  write(obj.get(), p);
   obj.reset();
   check(H5Fflush(f.get(), H5F_SCOPE_LOCAL), file, "cannot flush file");
   hid_t fid = f.release();
   check(H5Fclose(fid), file, "cannot close file");
 }
+}  // namespace
+
+void h5_write_string_attribute(const std::string& file, const std::string& object_path, const std::string& name,
+                               const std::string& value) {
+  write_to_object(file, object_path, true,
+                  [&](hid_t obj, const std::string& p) { write_string_attribute(obj, name, value, file, p); });
+}
 
 void h5_write_number_attribute(const std::string& file, const std::string& object_path, const std::string& name,
                                double value) {
-  quiet_hdf5();
-  const std::string p = norm_path(object_path);
-  Handle f = make(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, file, "cannot open file for writing");
-  ensure_group(f.get(), p, file);
-  Handle obj = make(H5Oopen(f.get(), p.c_str(), H5P_DEFAULT), H5Oclose, file, "cannot open '" + p + "'");
-  write_double_attribute(obj.get(), name, value, file, p);
-  obj.reset();
-  check(H5Fflush(f.get(), H5F_SCOPE_LOCAL), file, "cannot flush file");
-  hid_t fid = f.release();
-  check(H5Fclose(fid), file, "cannot close file");
+  write_to_object(file, object_path, false,
+                  [&](hid_t obj, const std::string& p) { write_double_attribute(obj, name, value, file, p); });
 }
 
 }  // namespace arisim
