@@ -9,7 +9,7 @@ $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake pkg-config git \
   libeigen3-dev libsimbody-dev libsundials-dev libhdf5-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfftw3-dev \
   python3 python3-numpy python3-h5py python3-matplotlib openmpi-bin libopenmpi-dev \
   python3-dev pybind11-dev python3-pybind11 \
   clang libclang-rt-14-dev >/dev/null

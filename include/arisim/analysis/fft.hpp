@@ -1,28 +1,29 @@
-// A self-contained complex FFT of any length (iterative radix-2 for powers of
-// two, Bluestein's chirp-z for the rest), so the analysis module needs no FFT
-// library.  Forward transform, no scaling: X_k = sum_n x_n exp(-2 pi i k n / N).
+// Complex FFT of any length, on FFTW3 (Debian's libfftw3-dev).  Forward
+// transform, no scaling: X_k = sum_n x_n exp(-2 pi i k n / N).
+//
+// A plan is made once per length (FFTW_ESTIMATE: no timing runs, so the same
+// input gives the same output on every run) and executed on any array of that
+// length (FFTW's new-array execute, unaligned), so one plan serves every
+// segment of a Welch PSD and may be shared by threads.  FFTW's planner is not
+// thread-safe: plan creation and destruction take one process-wide lock.
 #pragma once
 
 #include <complex>
+#include <memory>
 #include <vector>
 
 namespace arisim::analysis {
 
 class FftPlan {
  public:
-  explicit FftPlan(int n);  // n >= 1; precomputes twiddles / the Bluestein chirp
+  explicit FftPlan(int n);  // n >= 1
   int size() const { return n_; }
   // In place: `data` must have size() elements.
   void forward(std::vector<std::complex<double>>& data) const;
 
  private:
   int n_;
-  int m_;  // radix-2 length used (n_ itself, or the Bluestein convolution length)
-  bool bluestein_;
-  std::vector<std::complex<double>> twiddle_;  // exp(-2 pi i k / m), k < m/2
-  std::vector<std::complex<double>> chirp_;    // exp(-i pi k^2 / n), k < n
-  std::vector<std::complex<double>> chirp_fft_;  // FFT_m of the conjugate chirp, padded
-  void radix2(std::vector<std::complex<double>>& a, bool inverse) const;
+  std::shared_ptr<void> plan_;  // fftw_plan, destroyed under the planner lock
 };
 
 // Convenience: forward FFT of a sequence of any length.
