@@ -13,7 +13,7 @@ target_link_libraries(arisim_base INTERFACE
 
 # One static library per module folder under src/ (files globbed, so adding one
 # needs no edit here), in dependency order: a module links those before it.
-set(ARISIM_MODULES units json elements aris orbit scenario io disturbance model integrate linear sim analysis study api)
+set(ARISIM_MODULES units json numeric elements aris orbit scenario io disturbance model integrate linear sim analysis study api)
 set(ARISIM_MODULE_LIBS "")
 foreach(mod ${ARISIM_MODULES})
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/*.cpp)
@@ -24,8 +24,8 @@ foreach(mod ${ARISIM_MODULES})
       target_link_libraries(arisim_${mod} PUBLIC arisim_sundials)
     endif()
     list(PREPEND ARISIM_MODULE_LIBS arisim_${mod})
-    if(mod STREQUAL "analysis")
-      target_link_libraries(arisim_analysis PRIVATE PkgConfig::FFTW3)
+    if(mod STREQUAL "numeric")
+      target_link_libraries(arisim_numeric PRIVATE PkgConfig::FFTW3)
     endif()
   endif()
 endforeach()

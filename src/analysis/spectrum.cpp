@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "arisim/analysis/fft.hpp"
+#include "arisim/numeric/fft.hpp"
 
 namespace arisim::analysis {
 namespace {
@@ -57,7 +57,7 @@ class Periodogram {
     for (int i = 0; i < L_; ++i) acc += x(start + i, c) - x0;
     const double mean = x0 + acc / L_;
     for (int i = 0; i < L_; ++i) buf_[i] = std::complex<double>((x(start + i, c) - mean) * w_[i], 0.0);
-    plan_.forward(buf_);
+    plan_.execute(buf_);
     // one-sided: double everything but DC and (L even) Nyquist
     const int last_doubled = (L_ % 2 == 0) ? nf_ - 2 : nf_ - 1;
     for (int k = 0; k < nf_; ++k) out(k) += (k >= 1 && k <= last_doubled ? 2.0 : 1.0) * scale_ * std::norm(buf_[k]);
@@ -67,7 +67,7 @@ class Periodogram {
   int L_, nf_;
   Eigen::VectorXd w_;
   double scale_;
-  FftPlan plan_;
+  numeric::FftPlan plan_;
   std::vector<std::complex<double>> buf_;
 };
 

@@ -2,23 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 namespace arisim {
 namespace {
 constexpr double kTwoPi = 6.283185307179586;
-
-double interp_psd(const RandomSpec& r, double f) {
-  const auto& fx = r.psd_frequency;
-  const auto& fy = r.psd_value;
-  if (fx.empty()) return 0.0;
-  if (f <= fx.front()) return fy.front();
-  if (f >= fx.back()) return fy.back();
-  const auto it = std::upper_bound(fx.begin(), fx.end(), f);
-  const size_t k = static_cast<size_t>(it - fx.begin());
-  const double u = (f - fx[k - 1]) / (fx[k] - fx[k - 1]);
-  return fy[k - 1] + u * (fy[k] - fy[k - 1]);
-}
 
 // The periodic solution times the envelope E, and its exact derivatives.
 void add_sine(Kinematics3& k, const Vec3& axis, double amp, double omega, double phase, const Envelope& env,
@@ -42,17 +29,7 @@ StationMotion::StationMotion(const StationMotionSpec& spec) {
   for (const auto& s : spec.sines)
     sines_.push_back({s.kind == "rotation", s.axis.normalized(), s.amplitude, kTwoPi * s.frequency, s.phase,
                       Envelope{s.start, s.ramp}});
-  for (const auto& r : spec.random) {
-    std::mt19937 gen(r.seed);
-    std::uniform_real_distribution<double> phase(0.0, kTwoPi);
-    const int n = std::max(1, r.components);
-    const double df = (r.f_max - r.f_min) / n;
-    for (int k = 0; k < n; ++k) {
-      const double f = r.f_min + (k + 0.5) * df;
-      const double amp = std::sqrt(2.0 * interp_psd(r, f) * df);
-      sines_.push_back({r.kind == "rotation", r.axis.normalized(), amp, kTwoPi * f, phase(gen), Envelope{}});
-    }
-  }
+  for (const auto& r : spec.random) records_.push_back({r.kind == "rotation", r.axis.normalized(), PsdRecord(r)});
   if (spec.csv) add_csv(*spec.csv);
 }
 
@@ -72,6 +49,25 @@ void StationMotion::add_csv(const CsvSeriesSpec& csv) {
   }
 }
 
+// The cell i with t_i <= t < t_{i+1} (t inside the record): integrators ask
+// for nearby times, so the search walks from the last cell and falls back to
+// bisection on a jump.
+size_t StationMotion::csv_cell(double t) const {
+  size_t i = csv_last_;
+  for (int walk = 0; walk < 4; ++walk) {
+    if (csv_t_[i] <= t && t < csv_t_[i + 1]) return csv_last_ = i;
+    if (t < csv_t_[i]) {
+      if (i == 0) break;
+      --i;
+    } else {
+      if (i + 2 >= csv_t_.size()) break;
+      ++i;
+    }
+  }
+  i = static_cast<size_t>(std::upper_bound(csv_t_.begin(), csv_t_.end(), t) - csv_t_.begin()) - 1;
+  return csv_last_ = i;
+}
+
 Kinematics3 StationMotion::csv_at(double t) const {
   Kinematics3 k;
   if (csv_t_.empty() || t <= csv_t_.front()) return k;
@@ -83,8 +79,7 @@ Kinematics3 StationMotion::csv_at(double t) const {
     k.x = csv_x_[n - 1] + dt * csv_v_[n - 1] + 0.5 * dt * dt * k.a;
     return k;
   }
-  const size_t i =
-      static_cast<size_t>(std::upper_bound(csv_t_.begin(), csv_t_.end(), t) - csv_t_.begin()) - 1;
+  const size_t i = csv_cell(t);
   const double h = csv_t_[i + 1] - csv_t_[i], s = t - csv_t_[i];
   const Vec3& a0 = csv_a_[i];
   const Vec3 j = (csv_a_[i + 1] - a0) / h;
@@ -98,6 +93,13 @@ void StationMotion::evaluate(double t) const {
   if (cached_ && t == cached_t_) return;
   Kinematics3 x = csv_at(t), r;
   for (const auto& s : sines_) add_sine(s.rotation ? r : x, s.axis, s.amplitude, s.omega, s.phase, s.envelope, t);
+  for (const auto& p : records_) {
+    const ScalarKinematics k = p.record.at(t);
+    Kinematics3& to = p.rotation ? r : x;
+    to.x += p.axis * k.x;
+    to.v += p.axis * k.v;
+    to.a += p.axis * k.a;
+  }
   cached_translation_ = x;
   cached_rotation_ = r;
   cached_t_ = t;

@@ -6,10 +6,11 @@
 #include <complex>
 #include <random>
 
-#include "arisim/analysis/fft.hpp"
+#include "arisim/numeric/fft.hpp"
 #include "arisim/analysis/spectrum.hpp"
 
 using namespace arisim::analysis;
+using arisim::numeric::fft;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;

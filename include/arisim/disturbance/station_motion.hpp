@@ -12,14 +12,17 @@
 //         v = E' x_p + E v_p,  a = E'' x_p + 2 E' v_p + E a_p; the station rests
 //         until start and moves as the periodic solution after the ramp.
 //   PSD   sum of N sines at f_k spread over [f_min, f_max] with amplitude
-//         sqrt(2 S(f_k) df_k) and phases drawn from std::mt19937(seed)
+//         sqrt(2 S(f_k) df_k) and phases drawn from std::mt19937(seed),
+//         evaluated in O(1) from a table (disturbance/psd_record.hpp)
 //   CSV   acceleration linear between samples (zero before the first and held
-//         after the last), integrated exactly from rest at t = 0.
+//         after the last), integrated exactly from rest at t = 0; the cell
+//         search starts from the last one (O(1) for an integrator's times).
 #pragma once
 
 #include <vector>
 
 #include "arisim/disturbance/envelope.hpp"
+#include "arisim/disturbance/psd_record.hpp"
 #include "arisim/scenario/scenario.hpp"
 
 namespace arisim {
@@ -28,15 +31,16 @@ struct Kinematics3 {
   Vec3 x = Vec3::Zero(), v = Vec3::Zero(), a = Vec3::Zero();
 };
 
-// One evaluation sums every sine (a PSD record has hundreds), and Simbody asks
-// for the motion several times per state (q, q', q''): the last time's
-// result is kept, so an object must not be shared between threads.
+// One evaluation sums every listed sine and reads each PSD record's table, and
+// Simbody asks for the motion several times per state (q, q', q''): the last
+// time's result is kept (and the CSV's last cell), so an object must not be
+// shared between threads.
 class StationMotion {
  public:
   explicit StationMotion(const StationMotionSpec& spec);
   Kinematics3 translation(double t) const;
   Kinematics3 rotation(double t) const;
-  bool empty() const { return sines_.empty() && csv_t_.empty(); }
+  bool empty() const { return sines_.empty() && records_.empty() && csv_t_.empty(); }
 
  private:
   struct Sine {
@@ -46,10 +50,18 @@ class StationMotion {
     Envelope envelope;
   };
   std::vector<Sine> sines_;
+  struct Record {
+    bool rotation;
+    Vec3 axis;
+    PsdRecord record;
+  };
+  std::vector<Record> records_;
   std::vector<double> csv_t_;
   std::vector<Vec3> csv_a_, csv_v_, csv_x_;
   void add_csv(const CsvSeriesSpec& csv);
   Kinematics3 csv_at(double t) const;
+  size_t csv_cell(double t) const;
+  mutable size_t csv_last_ = 0;
   void evaluate(double t) const;  // fills the cache at t
   mutable double cached_t_ = 0.0;
   mutable bool cached_ = false;

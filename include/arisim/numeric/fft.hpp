@@ -1,5 +1,6 @@
-// Complex FFT of any length, on FFTW3 (Debian's libfftw3-dev).  Forward
-// transform, no scaling: X_k = sum_n x_n exp(-2 pi i k n / N).
+// Complex FFT of any length, on FFTW3 (Debian's libfftw3-dev), unscaled:
+//   forward   X_k = sum_n x_n exp(-2 pi i k n / N)
+//   backward  x_n = sum_k X_k exp(+2 pi i k n / N)  (no 1/N)
 //
 // A plan is made once per length (FFTW_ESTIMATE: no timing runs, so the same
 // input gives the same output on every run) and executed on any array of that
@@ -12,14 +13,16 @@
 #include <memory>
 #include <vector>
 
-namespace arisim::analysis {
+namespace arisim::numeric {
+
+enum class FftSign { Forward, Backward };
 
 class FftPlan {
  public:
-  explicit FftPlan(int n);  // n >= 1
+  explicit FftPlan(int n, FftSign sign = FftSign::Forward);  // n >= 1
   int size() const { return n_; }
   // In place: `data` must have size() elements.
-  void forward(std::vector<std::complex<double>>& data) const;
+  void execute(std::vector<std::complex<double>>& data) const;
 
  private:
   int n_;
@@ -29,4 +32,4 @@ class FftPlan {
 // Convenience: forward FFT of a sequence of any length.
 std::vector<std::complex<double>> fft(std::vector<std::complex<double>> x);
 
-}  // namespace arisim::analysis
+}  // namespace arisim::numeric

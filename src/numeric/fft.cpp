@@ -1,4 +1,4 @@
-#include "arisim/analysis/fft.hpp"
+#include "arisim/numeric/fft.hpp"
 
 #include <fftw3.h>
 
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace arisim::analysis {
+namespace arisim::numeric {
 namespace {
 using cd = std::complex<double>;
 std::mutex& planner_lock() {
@@ -16,14 +16,14 @@ std::mutex& planner_lock() {
 fftw_complex* as_fftw(cd* p) { return reinterpret_cast<fftw_complex*>(p); }
 }  // namespace
 
-FftPlan::FftPlan(int n) : n_(n) {
+FftPlan::FftPlan(int n, FftSign sign) : n_(n) {
   if (n < 1) throw std::invalid_argument("FftPlan: length must be >= 1");
   // FFTW_ESTIMATE leaves the arrays alone, so a scratch buffer serves for planning.
   std::vector<cd> scratch(static_cast<size_t>(n));
   fftw_plan p;
   {
     std::lock_guard<std::mutex> g(planner_lock());
-    p = fftw_plan_dft_1d(n, as_fftw(scratch.data()), as_fftw(scratch.data()), FFTW_FORWARD,
+    p = fftw_plan_dft_1d(n, as_fftw(scratch.data()), as_fftw(scratch.data()), sign == FftSign::Forward ? FFTW_FORWARD : FFTW_BACKWARD,
                          FFTW_ESTIMATE | FFTW_UNALIGNED);
   }
   if (!p) throw std::runtime_error("FftPlan: FFTW could not plan a transform of length " + std::to_string(n));
@@ -33,16 +33,16 @@ FftPlan::FftPlan(int n) : n_(n) {
   });
 }
 
-void FftPlan::forward(std::vector<cd>& data) const {
-  if (static_cast<int>(data.size()) != n_) throw std::invalid_argument("FftPlan::forward: wrong length");
+void FftPlan::execute(std::vector<cd>& data) const {
+  if (static_cast<int>(data.size()) != n_) throw std::invalid_argument("FftPlan::execute: wrong length");
   fftw_execute_dft(static_cast<fftw_plan>(plan_.get()), as_fftw(data.data()), as_fftw(data.data()));
 }
 
 std::vector<cd> fft(std::vector<cd> x) {
   if (x.empty()) return x;
   FftPlan p(static_cast<int>(x.size()));
-  p.forward(x);
+  p.execute(x);
   return x;
 }
 
-}  // namespace arisim::analysis
+}  // namespace arisim::numeric
