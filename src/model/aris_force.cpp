@@ -9,7 +9,6 @@
 #include "arisim/elements/stiffness.hpp"
 #include "arisim/error.hpp"
 #include "arisim/elements/convert.hpp"
-#include "arisim/model/orbital_model.hpp"
 #include "arisim/model/rack_at_cm.hpp"
 #include "arisim/orbit/terms.hpp"
 
@@ -64,18 +63,17 @@ double aris_gaussian(unsigned long seed, long k, int channel) {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
 
-ArisForceImpl::ArisForceImpl(const OrbitalModel* model, const ArisSpec& spec, int rack_body,
-                             SimTK::SubsystemIndex forces, const SimTK::MobilizedBody& station,
-                             const SimTK::Transform& X_SF, const SimTK::MobilizedBody& rack, ArisSetup setup)
-    : model_(model),
+ArisForceImpl::ArisForceImpl(const ArisSpec& spec, ArisPlacement placement, SimTK::SubsystemIndex forces,
+                             ArisSetup setup)
+    : at_(std::move(placement)),
       rack_name_(spec.rack),
       record_states_(spec.record_states),
       initial_states_(spec.initial_states),
-      rack_body_(rack_body), sub_(forces), station_(station), rack_(rack), setup_(std::move(setup)) {
+      sub_(forces), station_(at_.station), rack_(at_.rack.mobod), setup_(std::move(setup)) {
   reader_params_.name = "aris_pose";
   reader_params_.preload = PreloadMode::None;
-  reader_ = std::make_unique<UmbilicalForceImpl>(station, X_SF, rack, SimTK::Transform(), &reader_params_);
-  const Scenario& sc = model->scenario();
+  reader_ = std::make_unique<UmbilicalForceImpl>(station_, at_.X_SF, rack_, SimTK::Transform(), &reader_params_);
+  const std::string& source_file = at_.source_file;
   const aris::Lti& ss = setup_.controller.ss_axes;
   n_ = ss.states();
   A_ = ss.A;
@@ -84,7 +82,7 @@ ArisForceImpl::ArisForceImpl(const OrbitalModel* model, const ArisSpec& spec, in
   Du_ = ss.D.topRows(8);
   const double duw = Du_.leftCols(8).cwiseAbs().maxCoeff();
   if (duw != 0.0 && !(setup_.controller.spec.sample_rate > 0.0))
-    throw InputError(sc.source_file, 0, "aris.controller",
+    throw InputError(source_file, 0, "aris.controller",
                      "the controller has a direct feedthrough from acceleration to force (" + std::to_string(duw) +
                          "): the continuous force element needs a strictly proper acceleration path "
                          "(or give aris.controller.sample_rate)");
@@ -101,13 +99,12 @@ ArisForceImpl::ArisForceImpl(const OrbitalModel* model, const ArisSpec& spec, in
   if (acc_.noise_density > 0.0) {
     const double rate = acc_.noise_rate > 0.0 ? acc_.noise_rate : discrete() ? 1.0 / sample_period_ : 1000.0;
     if (discrete() && acc_.noise_rate > 0.0 && std::abs(acc_.noise_rate * sample_period_ - 1.0) > 1e-12)
-      throw InputError(sc.source_file, 0, "aris.sensors.accelerometers.noise_rate",
+      throw InputError(source_file, 0, "aris.sensors.accelerometers.noise_rate",
                        "with a discrete controller the noise is sampled at its sample_rate; leave noise_rate out");
     noise_period_ = 1.0 / rate;
     // white noise of one-sided density nd held over 1/rate: variance nd^2 rate / 2
     noise_sigma_ = acc_.noise_density * std::sqrt(rate / 2.0);
   }
-  f_terms_ = specific_force_terms(sc);
 }
 
 void ArisForceImpl::realizeTopology(SimTK::State& s) const {
@@ -195,10 +192,10 @@ void ArisForceImpl::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spati
 }
 
 Vec8 ArisForceImpl::axis_readings(const SimTK::State& s) const {
-  const TermBody& b = model_->bodies()[rack_body_].term;
-  const FrameState fs = model_->orbit().at(s.getTime());
+  const TermBody& b = at_.rack;
+  const FrameState fs = at_.orbit->at(s.getTime());
   if (!heads_) {
-    const CmAcceleration acc = cm_acceleration(b, motion_with_acceleration_of(b.mobod, s), fs, f_terms_);
+    const CmAcceleration acc = cm_acceleration(b, motion_with_acceleration_of(b.mobod, s), fs, at_.sensor_terms);
     Vec6 a6;
     a6 << acc.specific_force_B, acc.angular_acceleration_B;
     return Twtom_ * (Txtow_ * a6);
@@ -206,7 +203,7 @@ Vec8 ArisForceImpl::axis_readings(const SimTK::State& s) const {
   const aris::ArisGeometrySpec& gs = setup_.geometry.spec;
   std::array<Vec3, aris::kHeads> f;
   const BodyMotion m = motion_with_acceleration_of(b.mobod, s);
-  for (int h = 0; h < aris::kHeads; ++h) f[h] = point_specific_force(b, gs.head[h], m, fs, f_terms_);
+  for (int h = 0; h < aris::kHeads; ++h) f[h] = point_specific_force(b, gs.head[h], m, fs, at_.sensor_terms);
   Vec8 w;
   for (int i = 0; i < aris::kAxes; ++i) w[i] = gs.axis[i].dot(f[gs.axis_head[i]]);
   return w;
@@ -312,75 +309,6 @@ void ArisSampleSchedule::update(double t, const SimTK::State& s, double* y) {
     const int z0 = entries_[k].element->y_start(s);
     for (Eigen::Index i = 0; i < v.size(); ++i) y[z0 + i] = v[i];
     ++entries_[k].next;
-  }
-}
-
-}  // namespace arisim
-
-namespace arisim {
-
-const ArisForceImpl* OrbitalModel::aris(const std::string& rack) const {
-  for (const ArisForceImpl* a : aris_)
-    if (a->rack() == rack) return a;
-  return nullptr;
-}
-
-void OrbitalModel::add_aris(const ArisSpec& a) {
-  using namespace SimTK;
-  const int ri = body_index(a.rack);
-  if (ri < 0 || bodies_[ri].kind != "rack") throw InputError(sc_.source_file, 0, "aris.rack", "no rack named '" + a.rack + "'");
-  const RackSpec& rs = sc_.racks[ri - 1];
-  const Mat3 R_SR = to_eigen(rotation_123(rs.attitude).asMat33());
-  const Transform X_SF(Rotation(to_simtk(R_SR)), to_simtk(rs.position));  // rack CM at equilibrium, rack axes
-  auto* impl = new ArisForceImpl(this, a, ri, forces_->getMySubsystemIndex(), bodies_[0].term.mobod, X_SF,
-                                 bodies_[ri].term.mobod, build_aris_setup(sc_, a));
-  aris_.push_back(impl);
-  Force::Custom(*forces_, impl);
-  if (a.passive_stiffness) {
-    // the actuators' flex-joint stiffness K_act at the CM: a 6x6 element, no damping, no preload
-    auto params = std::make_unique<UmbilicalParams>();
-    params->name = "aris_passive";
-    params->K = impl->setup().geometry.K_act;
-    params->preload = PreloadMode::None;
-    Force::Custom(*forces_, new UmbilicalForceImpl(bodies_[0].term.mobod, X_SF, bodies_[ri].term.mobod, Transform(),
-                                                   params.get()));
-    umbilical_params_.push_back(std::move(params));  // kept alive with the model (not an umbilicals() entry)
-  }
-}
-
-void OrbitalModel::capture_aris_bias() {
-  // The readings at the equilibrium of the quasi-steady loads alone (the load
-  // the preload carries), as solve_equilibrium sees it: the station at rest at
-  // its TEA, no time-dependent loads, rotating imbalances averaged over 8
-  // phases.  Not the readings at t = 0: a disturbance's instantaneous value
-  // there (a fan's m e W^2 at its start phase, the station sine's damping
-  // force) would become a constant offset the controller acts on forever.
-  // Every controller's at once, from the same states.
-  if (aris_.empty()) return;
-  quiet_ = true;
-  std::vector<Vec8> sum(aris_.size(), Vec8::Zero());
-  const int phases = equilibrium_phases();
-  for (int ph = 0; ph < phases; ++ph) {
-    SimTK::State s = equilibrium_state(ph);
-    try {
-      realize_acceleration(s);
-    } catch (...) {
-      quiet_ = false;
-      throw;
-    }
-    for (size_t k = 0; k < aris_.size(); ++k) sum[k] += aris_[k]->axis_readings(s);
-  }
-  quiet_ = false;
-  for (size_t k = 0; k < aris_.size(); ++k) {
-    ArisForceImpl& a = *aris_[k];
-    a.set_bias(sum[k] / phases);
-    const std::vector<double>& x0 = a.initial_states();
-    if (x0.empty()) continue;
-    if (static_cast<int>(x0.size()) != a.controller_states())
-      throw InputError(sc_.source_file, 0, "aris.initial_states",
-                       "rack '" + a.rack() + "': expected " + std::to_string(a.controller_states()) +
-                           " values, got " + std::to_string(x0.size()));
-    a.set_states(state0_, Eigen::Map<const Eigen::VectorXd>(x0.data(), static_cast<Eigen::Index>(x0.size())));
   }
 }
 

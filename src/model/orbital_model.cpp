@@ -6,10 +6,15 @@
 #include <cstdlib>
 
 #include "arisim/disturbance/envelope.hpp"
+#include "arisim/elements/convert.hpp"
+#include "arisim/elements/station_attitude_control.hpp"
 #include "arisim/elements/stiffness.hpp"
 #include "arisim/error.hpp"
-#include "arisim/elements/convert.hpp"
+#include "arisim/model/aris_force.hpp"
+#include "arisim/model/imbalance_force.hpp"
+#include "arisim/model/point_load_force.hpp"
 #include "arisim/model/rack_at_cm.hpp"
+#include "arisim/model/station_motion_load.hpp"
 
 namespace arisim {
 namespace {
@@ -19,18 +24,18 @@ constexpr double kTwoPi = 6.283185307179586;
 // station interface motion (small angles: the angle rates are the angular velocity).
 class StationMotionImpl : public SimTK::Motion::Custom::Implementation {
  public:
-  StationMotionImpl(const StationMotion* m, const bool* quiet) : m_(m), quiet_(quiet) {}
+  StationMotionImpl(const StationMotion* m, const LoadClock* clock) : m_(m), clock_(clock) {}
   SimTK::Motion::Level getLevel(const SimTK::State&) const override { return SimTK::Motion::Position; }
   void calcPrescribedPosition(const SimTK::State& s, int nq, SimTK::Real* q) const override {
-    if (*quiet_) return fill(Vec3::Zero(), Vec3::Zero(), q);
+    if (clock_->quiet()) return fill(Vec3::Zero(), Vec3::Zero(), q);
     fill(m_->rotation(s.getTime()).x, m_->translation(s.getTime()).x, q);
   }
   void calcPrescribedPositionDot(const SimTK::State& s, int nq, SimTK::Real* qd) const override {
-    if (*quiet_) return fill(Vec3::Zero(), Vec3::Zero(), qd);
+    if (clock_->quiet()) return fill(Vec3::Zero(), Vec3::Zero(), qd);
     fill(m_->rotation(s.getTime()).v, m_->translation(s.getTime()).v, qd);
   }
   void calcPrescribedPositionDotDot(const SimTK::State& s, int nq, SimTK::Real* qdd) const override {
-    if (*quiet_) return fill(Vec3::Zero(), Vec3::Zero(), qdd);
+    if (clock_->quiet()) return fill(Vec3::Zero(), Vec3::Zero(), qdd);
     fill(m_->rotation(s.getTime()).a, m_->translation(s.getTime()).a, qdd);
   }
 
@@ -42,7 +47,7 @@ class StationMotionImpl : public SimTK::Motion::Custom::Implementation {
     }
   }
   const StationMotion* m_;
-  const bool* quiet_;  // true while the equilibrium is solved: the station rests at its TEA
+  const LoadClock* clock_;  // quiet while the equilibrium is solved: the station rests at its TEA
 };
 
 // A rotor's prescribed speed u = Omega(t) (disturbance/envelope.hpp): its angle
@@ -63,58 +68,6 @@ class RotorSpinImpl : public SimTK::Motion::Custom::Implementation {
 };
 
 }  // namespace
-
-// Time-dependent loads (point forces, prescribed imbalance forces, the free
-// station's interface motion as force and torque) and the station's attitude
-// control: one force element so that there is one place that reads the clock.
-struct OrbitalModel::Control : SimTK::Force::Custom::Implementation {
-  const OrbitalModel* model = nullptr;
-  int station = -1;
-  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bf, SimTK::Vector_<SimTK::Vec3>&,
-                 SimTK::Vector&) const override {
-    const double t = model->load_time(s.getTime());
-    const Scenario& sc = model->sc_;
-    const bool loads = !model->quiet_;  // no time-dependent loads while the equilibrium is solved
-    for (const auto& f : sc.forces) {
-      if (!loads) break;
-      const int bi = model->body_index(f.body);
-      const auto& mb = model->bodies_[bi].term.mobod;
-      const double mag = point_force_magnitude(f, t);
-      if (!std::isfinite(mag))
-        throw RunError("NaN or Inf in load '" + f.name + "' on body '" + f.body + "' at t = " + std::to_string(t) + " s");
-      const SimTK::Vec3 F_G = mb.getBodyRotation(s) * to_simtk(Vec3(mag * f.direction.normalized()));
-      mb.applyForceToBodyPoint(s, to_simtk(f.point), F_G, bf);
-    }
-    for (const auto& d : sc.disturbers) {
-      if (d.model != "force" || !loads) continue;
-      const int bi = model->body_index(d.body);
-      const auto& mb = model->bodies_[bi].term.mobod;
-      const Vec3 F_B = imbalance_force(d, t);
-      mb.applyForceToBodyPoint(s, to_simtk(d.position), mb.getBodyRotation(s) * to_simtk(F_B), bf);
-    }
-    if (station >= 0 && !model->bodies_[station].prescribed) {
-      const BodyEntry& st = model->bodies_[station];
-      const auto& mb = st.term.mobod;
-      const SimTK::Rotation& R_GS = mb.getBodyRotation(s);
-      // interface motion as force and torque (free station)
-      if (loads && model->station_motion_ && !model->station_motion_->empty()) {
-        const Vec3 a = model->station_motion_->translation(t).a;
-        const Vec3 al = model->station_motion_->rotation(t).a;
-        mb.applyForceToBodyPoint(s, SimTK::Vec3(0), R_GS * to_simtk(Vec3(st.term.mass * a)), bf);
-        mb.applyBodyTorque(s, R_GS * to_simtk(Vec3(st.term.inertia_B * al)), bf);
-      }
-      // PD attitude control about the TEA (the mobilizer's inboard frame) + feed-forward
-      const Vec3& kp = sc.station.attitude_kp;
-      const Vec3& kd = sc.station.attitude_kd;
-      const SimTK::Rotation R_FS = ~mb.getInboardFrame(s).R() * R_GS;
-      const Vec3 err_S = rotation_vector(to_eigen(R_FS.asMat33()));  // F and S axes agree to first order
-      const Vec3 w_S = to_eigen(~R_GS * mb.getBodyAngularVelocity(s));
-      const Vec3 tau_S = -kp.cwiseProduct(err_S) - kd.cwiseProduct(w_S) + model->station_ff_torque_;
-      mb.applyBodyTorque(s, R_GS * to_simtk(tau_S), bf);
-    }
-  }
-  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
-};
 
 OrbitalModel::OrbitalModel(const Scenario& sc) : sc_(sc) {
   build();
@@ -200,7 +153,7 @@ void OrbitalModel::build() {
     e.prescribed = sc_.station.mode == "prescribed";
     if (e.prescribed) {
       MobilizedBody::Bushing mb(matter_->updGround(), X_GF, body, Transform());
-      Motion::Custom(mb, new StationMotionImpl(station_motion_.get(), &quiet_));
+      Motion::Custom(mb, new StationMotionImpl(station_motion_.get(), clock_.get()));
       e.term.mobod = mb;
     } else {
       MobilizedBody::Free mb(matter_->updGround(), X_GF, body, Transform());
@@ -288,14 +241,11 @@ void OrbitalModel::build() {
     umbilical_params_.push_back(std::move(params));
   }
 
-  for (const ArisSpec* a : enabled_aris(sc_)) add_aris(*a);  // the ARIS controllers (model/aris_force.cpp)
+  for (const ArisSpec* a : enabled_aris(sc_)) add_aris(*a);  // the ARIS controllers (model/aris_force.hpp)
 
   // --- orbital terms, loads and station control
   Force::Custom(*forces_, new OrbitalForceImpl(orbit_.get(), &sc_.terms, term_bodies));
-  auto* ctl = new Control;
-  ctl->model = this;
-  ctl->station = 0;
-  Force::Custom(*forces_, ctl);
+  add_loads_and_station_control();
 
   system_->realizeTopology();
   state0_ = system_->getDefaultState();
@@ -323,9 +273,28 @@ std::vector<double> OrbitalModel::load_breakpoints(double t_end) const {
   return bp;
 }
 
-double OrbitalModel::load_time(double t) const {
-  const double eps = 1e-9 * std::max(1.0, std::abs(t));
-  return std::min(std::max(t, window_lo_ + eps), window_hi_ - eps);
+// One element per law, in the order their forces are summed (the point loads,
+// the imbalance forces, a free station's interface motion, its attitude control).
+void OrbitalModel::add_loads_and_station_control() {
+  auto mobod_of = [&](const std::string& body, const std::string& key) -> const SimTK::MobilizedBody& {
+    const int bi = body_index(body);
+    if (bi < 0) throw InputError(sc_.source_file, 0, key, "no body named '" + body + "'");
+    return bodies_[bi].term.mobod;
+  };
+  std::vector<PointLoad> loads;
+  for (const auto& f : sc_.forces) loads.push_back({f, mobod_of(f.body, "disturbances.forces.body")});
+  if (!loads.empty()) SimTK::Force::Custom(*forces_, new PointLoadForce(std::move(loads), clock_.get()));
+  std::vector<Imbalance> imbalances;
+  for (const auto& d : sc_.disturbers)
+    if (d.model == "force") imbalances.push_back({d, mobod_of(d.body, "disturbers.body")});
+  if (!imbalances.empty()) SimTK::Force::Custom(*forces_, new ImbalanceForce(std::move(imbalances), clock_.get()));
+  const BodyEntry& st = bodies_[0];
+  if (st.prescribed) return;
+  if (!station_motion_->empty())
+    SimTK::Force::Custom(*forces_, new StationMotionLoad(st.term.mobod, st.term.mass, st.term.inertia_B,
+                                                         station_motion_.get(), clock_.get()));
+  attitude_ = new StationAttitudeControl(st.term.mobod, sc_.station.attitude_kp, sc_.station.attitude_kd);
+  SimTK::Force::Custom(*forces_, attitude_);
 }
 
 void OrbitalModel::realize_acceleration(SimTK::State& s) const {
@@ -374,7 +343,7 @@ void OrbitalModel::body_motions(double t, const double* y, const double* ydot, s
     Vec3 ang, pos, w, v, al, a;
     if (k.bushing) {
       Vec3 qd, qdd;
-      if (quiet_) {
+      if (clock_->quiet()) {
         ang = pos = qd = qdd = v = a = Vec3(0);
       } else {
         const Kinematics3 r = station_motion_->rotation(t), x = station_motion_->translation(t);
@@ -411,8 +380,8 @@ void OrbitalModel::set_prescribed_udot(const SimTK::State& s, SimTK::Vector& udo
       udot[u0] = disturber_spin(sc_.disturbers[b.disturber], s.getTime()).acceleration;
     } else if (b.kind == "station" && b.prescribed) {  // Bushing (u = q'): q'' of StationMotionImpl
       const double t = s.getTime();
-      const Vec3 ra = quiet_ ? Vec3::Zero() : Vec3(station_motion_->rotation(t).a);
-      const Vec3 xa = quiet_ ? Vec3::Zero() : Vec3(station_motion_->translation(t).a);
+      const Vec3 ra = clock_->quiet() ? Vec3::Zero() : Vec3(station_motion_->rotation(t).a);
+      const Vec3 xa = clock_->quiet() ? Vec3::Zero() : Vec3(station_motion_->translation(t).a);
       for (int j = 0; j < 3; ++j) {
         udot[u0 + j] = ra[j];
         udot[u0 + 3 + j] = xa[j];
@@ -465,11 +434,7 @@ void OrbitalModel::solve_equilibrium() {
   if (n == 0) return;
   // the equilibrium is that of the quasi-steady loads alone: station at rest at
   // its TEA, no point forces, no prescribed imbalance forces
-  struct Quiet {
-    bool& q;
-    explicit Quiet(bool& b) : q(b) { q = true; }
-    ~Quiet() { q = false; }
-  } quiet(quiet_);
+  const LoadClock::QuietScope quiet(*clock_);
 
   // equations: u-dots of the racks (6 each) and the station's rotation (3)
   std::vector<std::pair<int, int>> eqs;  // (body, u index)
@@ -485,11 +450,12 @@ void OrbitalModel::solve_equilibrium() {
       u.params->w0.setZero();
       u.params->x0.setZero();
     }
-    station_ff_torque_.setZero();
+    Vec3 ff = Vec3::Zero();
     for (int i = 0; i < n; ++i) {
-      if (unknown_owner[i] < 0) station_ff_torque_[unknown_comp[i]] = x[i];
+      if (unknown_owner[i] < 0) ff[unknown_comp[i]] = x[i];
       else umbilicals_[unknown_owner[i]].params->w0[unknown_comp[i]] = x[i];
     }
+    if (attitude_) attitude_->set_feed_forward(ff);
   };
   auto residual = [&](const Eigen::VectorXd& x) {
     set_unknowns(x);
@@ -536,7 +502,7 @@ void OrbitalModel::solve_equilibrium() {
     }
     eq_.preload.push_back(p.w0);
   }
-  eq_.station_torque = station_ff_torque_;
+  if (attitude_) eq_.station_torque = attitude_->feed_forward();
 }
 
 void OrbitalModel::set_initial_offsets() {
@@ -554,6 +520,75 @@ void OrbitalModel::set_initial_offsets() {
     for (int j = 0; j < 3; ++j) mb.setOneU(state0_, 3 + j, r.initial_velocity[j]);
   }
   realize_acceleration(state0_);
+}
+
+// --- the ARIS elements: each is handed what it reads (model/aris_force.hpp)
+const ArisForceImpl* OrbitalModel::aris(const std::string& rack) const {
+  for (const ArisForceImpl* a : aris_)
+    if (a->rack() == rack) return a;
+  return nullptr;
+}
+
+void OrbitalModel::add_aris(const ArisSpec& a) {
+  using namespace SimTK;
+  const int ri = body_index(a.rack);
+  if (ri < 0 || bodies_[ri].kind != "rack") throw InputError(sc_.source_file, 0, "aris.rack", "no rack named '" + a.rack + "'");
+  const RackSpec& rs = sc_.racks[ri - 1];
+  const Mat3 R_SR = to_eigen(rotation_123(rs.attitude).asMat33());
+  const Transform X_SF(Rotation(to_simtk(R_SR)), to_simtk(rs.position));  // rack CM at equilibrium, rack axes
+  ArisPlacement at;
+  at.station = bodies_[0].term.mobod;
+  at.X_SF = X_SF;
+  at.rack = bodies_[ri].term;
+  at.rack_body = ri;
+  at.orbit = orbit_.get();
+  at.sensor_terms = specific_force_terms(sc_);
+  at.source_file = sc_.source_file;
+  auto* impl = new ArisForceImpl(a, std::move(at), forces_->getMySubsystemIndex(), build_aris_setup(sc_, a));
+  aris_.push_back(impl);
+  Force::Custom(*forces_, impl);
+  if (a.passive_stiffness) {
+    // the actuators' flex-joint stiffness K_act at the CM: a 6x6 element, no damping, no preload
+    auto params = std::make_unique<UmbilicalParams>();
+    params->name = "aris_passive";
+    params->K = impl->setup().geometry.K_act;
+    params->preload = PreloadMode::None;
+    Force::Custom(*forces_, new UmbilicalForceImpl(bodies_[0].term.mobod, X_SF, bodies_[ri].term.mobod, Transform(),
+                                                   params.get()));
+    umbilical_params_.push_back(std::move(params));  // kept alive with the model (not an umbilicals() entry)
+  }
+}
+
+void OrbitalModel::capture_aris_bias() {
+  // The readings at the equilibrium of the quasi-steady loads alone (the load
+  // the preload carries), as solve_equilibrium sees it: the station at rest at
+  // its TEA, no time-dependent loads, rotating imbalances averaged over 8
+  // phases.  Not the readings at t = 0: a disturbance's instantaneous value
+  // there (a fan's m e W^2 at its start phase, the station sine's damping
+  // force) would become a constant offset the controller acts on forever.
+  // Every controller's at once, from the same states.
+  if (aris_.empty()) return;
+  std::vector<Vec8> sum(aris_.size(), Vec8::Zero());
+  const int phases = equilibrium_phases();
+  {
+    const LoadClock::QuietScope quiet(*clock_);
+    for (int ph = 0; ph < phases; ++ph) {
+      SimTK::State s = equilibrium_state(ph);
+      realize_acceleration(s);
+      for (size_t k = 0; k < aris_.size(); ++k) sum[k] += aris_[k]->axis_readings(s);
+    }
+  }
+  for (size_t k = 0; k < aris_.size(); ++k) {
+    ArisForceImpl& a = *aris_[k];
+    a.set_bias(sum[k] / phases);
+    const std::vector<double>& x0 = a.initial_states();
+    if (x0.empty()) continue;
+    if (static_cast<int>(x0.size()) != a.controller_states())
+      throw InputError(sc_.source_file, 0, "aris.initial_states",
+                       "rack '" + a.rack() + "': expected " + std::to_string(a.controller_states()) +
+                           " values, got " + std::to_string(x0.size()));
+    a.set_states(state0_, Eigen::Map<const Eigen::VectorXd>(x0.data(), static_cast<Eigen::Index>(x0.size())));
+  }
 }
 
 }  // namespace arisim

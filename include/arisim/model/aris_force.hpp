@@ -33,12 +33,12 @@
 #include "arisim/aris/controller.hpp"
 #include "arisim/aris/geometry.hpp"
 #include "arisim/elements/umbilical.hpp"
+#include "arisim/model/orbital_force.hpp"
 #include "arisim/model/sample.hpp"
+#include "arisim/orbit/reference_orbit.hpp"
 #include "arisim/scenario/scenario.hpp"
 
 namespace arisim {
-
-class OrbitalModel;
 
 struct ArisSetup {
   aris::ArisGeometry geometry;
@@ -65,11 +65,20 @@ using Vec8 = Eigen::Matrix<double, 8, 1>;
 // sample index only, never on how the integrator stepped.
 double aris_gaussian(unsigned long seed, long k, int channel);
 
+// What an ARIS element pushes on and reads, handed to it by the model builder.
+struct ArisPlacement {
+  SimTK::MobilizedBody station;           // the station body: the actuators' reaction, the pose reference
+  SimTK::Transform X_SF;                  // rack CM at equilibrium, rack axes, in the station frame
+  TermBody rack;                          // the isolated rack: mobilized body, mass, CM, inertia
+  int rack_body = -1;                     // its index in OrbitalModel::bodies()
+  const ReferenceOrbit* orbit = nullptr;  // the reference orbit the accelerometers read in (outlives the element)
+  TermSwitches sensor_terms;              // the terms in the specific force they read (specific_force_terms)
+  std::string source_file;                // the scenario file, for error messages
+};
+
 class ArisForceImpl : public SimTK::Force::Custom::Implementation {
  public:
-  ArisForceImpl(const OrbitalModel* model, const ArisSpec& spec, int rack_body, SimTK::SubsystemIndex forces,
-                const SimTK::MobilizedBody& station, const SimTK::Transform& X_SF, const SimTK::MobilizedBody& rack,
-                ArisSetup setup);
+  ArisForceImpl(const ArisSpec& spec, ArisPlacement placement, SimTK::SubsystemIndex forces, ArisSetup setup);
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                  SimTK::Vector_<SimTK::Vec3>& particleForces, SimTK::Vector& mobilityForces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
@@ -119,7 +128,7 @@ class ArisForceImpl : public SimTK::Force::Custom::Implementation {
   std::vector<double> state_atol(double accuracy) const;
   const ArisSetup& setup() const { return setup_; }
   const std::string& rack() const { return rack_name_; }  // the isolated rack's name
-  int rack_body() const { return rack_body_; }            // its index in OrbitalModel::bodies()
+  int rack_body() const { return at_.rack_body; }        // its index in OrbitalModel::bodies()
   bool record_states() const { return record_states_; }   // aris.record_states
   // aris.initial_states (empty: zeros), applied after the equilibrium solve
   const std::vector<double>& initial_states() const { return initial_states_; }
@@ -127,11 +136,10 @@ class ArisForceImpl : public SimTK::Force::Custom::Implementation {
  private:
   Vec8 noise(long k) const;
   Vec8 commands(const SimTK::State& s, const Vec6& zrel) const;  // z from s (no stage needed)
-  const OrbitalModel* model_;
+  ArisPlacement at_;
   std::string rack_name_;
   bool record_states_ = false;
   std::vector<double> initial_states_;
-  int rack_body_;
   SimTK::SubsystemIndex sub_;
   SimTK::MobilizedBody station_, rack_;
   ArisSetup setup_;
@@ -145,7 +153,6 @@ class ArisForceImpl : public SimTK::Force::Custom::Implementation {
   bool heads_ = false;
   double sample_period_ = 0.0, noise_period_ = 0.0, noise_sigma_ = 0.0;
   ArisSpec::Accelerometers acc_;
-  TermSwitches f_terms_;
   Vec8 bias_ = Vec8::Zero();
   mutable SimTK::ZIndex z0_;
 };

@@ -5,9 +5,14 @@
 // torque), each rack (Free), each disturber with model "body" (a rotor on a Pin
 // joint on its host, spun by Motion::Steady).  Free mobilizers use 1-2-3 angles
 // about an inboard frame placed at the body's equilibrium pose, so that q stays
-// small and needs no normalisation.  Forces: the orbital force element, one
-// umbilical element each, the disturbance element and the station attitude
-// control.  The constructor also solves the equilibrium (see solve_equilibrium).
+// small and needs no normalisation.  Forces, one element per law: the orbital
+// force element, one umbilical element each, the ARIS elements, the point
+// loads (model/point_load_force.hpp), the prescribed imbalance forces
+// (model/imbalance_force.hpp), a free station's interface motion
+// (model/station_motion_load.hpp) and attitude control
+// (elements/station_attitude_control.hpp).  The time-dependent ones read the
+// model's LoadClock (model/load_clock.hpp).  The constructor also solves the
+// equilibrium (see solve_equilibrium).
 #pragma once
 
 #include <Simbody.h>
@@ -20,6 +25,7 @@
 
 #include "arisim/disturbance/station_motion.hpp"
 #include "arisim/elements/umbilical.hpp"
+#include "arisim/model/load_clock.hpp"
 #include "arisim/model/orbital_force.hpp"
 #include "arisim/orbit/reference_orbit.hpp"
 #include "arisim/scenario/scenario.hpp"
@@ -27,6 +33,7 @@
 namespace arisim {
 
 class ArisForceImpl;  // model/aris_force.hpp
+class StationAttitudeControl;  // elements/station_attitude_control.hpp
 
 struct BodyEntry {
   std::string name;       // HDF5 group: "station", rack names, "rotor_NAME"
@@ -97,17 +104,18 @@ class OrbitalModel {
   std::vector<double> load_breakpoints(double t_end) const;
   // The integrator works on [lo, hi] between two breakpoints: loads are
   // evaluated inside it (the one-sided limit at its ends), so a jump at an
-  // end belongs to the interval on its far side.
-  void set_load_window(double lo, double hi) const {
-    window_lo_ = lo;
-    window_hi_ = hi;
-  }
+  // end belongs to the interval on its far side.  The window is no part of
+  // the model's definition: it lives in the LoadClock the loads read (owned
+  // here, beside the system it drives), which a run moves.
+  void set_load_window(double lo, double hi) const { clock_->set_window(lo, hi); }
+  const LoadClock& load_clock() const { return *clock_; }
 
  private:
   void build();
   void solve_equilibrium();
   void set_initial_offsets();
-  void add_aris(const ArisSpec& a);  // model/aris_force.cpp
+  void add_aris(const ArisSpec& a);
+  void add_loads_and_station_control();
   void capture_aris_bias();
   // The equilibrium is that of the quasi-steady loads with the rotating
   // imbalances averaged: over equilibrium_phases() rotor phases (8 with rotor
@@ -128,12 +136,11 @@ class OrbitalModel {
   SimTK::State state0_;
   EquilibriumReport eq_;
   double total_mass_ = 0.0;
-  Vec3 station_ff_torque_ = Vec3::Zero();  // read by the attitude controller
-  bool quiet_ = false;  // set during the equilibrium solve: time-dependent loads off
-  mutable double window_lo_ = -1e300, window_hi_ = 1e300;
-  double load_time(double t) const;
-  struct Control;
-  std::unique_ptr<Control> control_;
+  // The loads' clock (window and quiet switch), read by the time-dependent
+  // elements and the station motion through a pointer: a separate object, so
+  // that a run moves the window without changing the model.
+  std::unique_ptr<LoadClock> clock_ = std::make_unique<LoadClock>();
+  StationAttitudeControl* attitude_ = nullptr;  // a free station's, owned by its Force::Custom (else none)
   std::vector<ArisForceImpl*> aris_;  // each owned by its Force::Custom
   struct KinBody {
     int mobod = 0;           // MobilizedBodyIndex

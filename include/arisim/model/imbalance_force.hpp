@@ -1,0 +1,42 @@
+// The rotating imbalances of the disturbers with model "force" as one Simbody
+// force element: each applies, at its rotor position on its host body, the
+// prescribed force of its imbalance mass m_p at radius e,
+//   F = m_p e (Omega(t)^2 r - alpha(t) t),   (disturbance/envelope.hpp: imbalance_force)
+// Omega(t) = Omega E(t) with the spin-up envelope E (start, ramp); at constant
+// speed the classic m_p e Omega^2 force rotating at Omega about the spin axis.
+// Evaluated at the LoadClock's load time; off while the clock is quiet (the
+// equilibrium is that of the quasi-steady loads: a rotating force of zero mean).
+#pragma once
+
+#include <Simbody.h>
+
+#include <vector>
+
+#include "arisim/model/load_clock.hpp"
+#include "arisim/scenario/scenario.hpp"
+
+namespace arisim {
+
+// One force-model disturber and its host body.
+struct Imbalance {
+  DisturberSpec spec;
+  SimTK::MobilizedBody host;
+};
+
+class ImbalanceForce : public SimTK::Force::Custom::Implementation {
+ public:
+  ImbalanceForce(std::vector<Imbalance> imbalances, const LoadClock* clock)
+      : imbalances_(std::move(imbalances)), clock_(clock) {}
+  // Imbalance i's force at the load time t [N], its host's axes.
+  Vec3 force_B(size_t i, double t) const;
+  const std::vector<Imbalance>& imbalances() const { return imbalances_; }
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                 SimTK::Vector_<SimTK::Vec3>& particleForces, SimTK::Vector& mobilityForces) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+ private:
+  std::vector<Imbalance> imbalances_;
+  const LoadClock* clock_;
+};
+
+}  // namespace arisim

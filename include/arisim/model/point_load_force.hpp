@@ -1,0 +1,39 @@
+// The scenario's point forces (disturbances.forces) as one Simbody force
+// element: each force F(t) = magnitude(t) * direction (body axes, normalised)
+// at its point of its body, the magnitude from point_force_magnitude
+// (disturbance/envelope.hpp: sine, step or impulse, with the envelope's
+// start and ramp).  Evaluated at the LoadClock's load time; off while the
+// clock is quiet (the equilibrium solve).
+#pragma once
+
+#include <Simbody.h>
+
+#include <vector>
+
+#include "arisim/model/load_clock.hpp"
+#include "arisim/scenario/scenario.hpp"
+
+namespace arisim {
+
+// One point force and the body it acts on.
+struct PointLoad {
+  PointForceSpec spec;
+  SimTK::MobilizedBody body;
+};
+
+class PointLoadForce : public SimTK::Force::Custom::Implementation {
+ public:
+  PointLoadForce(std::vector<PointLoad> loads, const LoadClock* clock) : loads_(std::move(loads)), clock_(clock) {}
+  // Load i's force at the load time t [N], its body's axes; throws RunError when not finite.
+  Vec3 force_B(size_t i, double t) const;
+  const std::vector<PointLoad>& loads() const { return loads_; }
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                 SimTK::Vector_<SimTK::Vec3>& particleForces, SimTK::Vector& mobilityForces) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+ private:
+  std::vector<PointLoad> loads_;
+  const LoadClock* clock_;
+};
+
+}  // namespace arisim

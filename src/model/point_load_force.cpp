@@ -1,0 +1,31 @@
+#include "arisim/model/point_load_force.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "arisim/disturbance/envelope.hpp"
+#include "arisim/elements/convert.hpp"
+#include "arisim/error.hpp"
+
+namespace arisim {
+
+Vec3 PointLoadForce::force_B(size_t i, double t) const {
+  const PointForceSpec& f = loads_[i].spec;
+  const double mag = point_force_magnitude(f, t);
+  if (!std::isfinite(mag))
+    throw RunError("NaN or Inf in load '" + f.name + "' on body '" + f.body + "' at t = " + std::to_string(t) + " s");
+  return Vec3(mag * f.direction.normalized());
+}
+
+void PointLoadForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bf,
+                               SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
+  if (clock_->quiet()) return;  // no time-dependent loads while the equilibrium is solved
+  const double t = clock_->load_time(s.getTime());
+  for (size_t i = 0; i < loads_.size(); ++i) {
+    const SimTK::MobilizedBody& mb = loads_[i].body;
+    const SimTK::Vec3 F_G = mb.getBodyRotation(s) * to_simtk(force_B(i, t));
+    mb.applyForceToBodyPoint(s, to_simtk(loads_[i].spec.point), F_G, bf);
+  }
+}
+
+}  // namespace arisim
