@@ -49,8 +49,6 @@ run_target fuzz_csv "$T_CSV" ../fuzz/seeds/fuzz_csv ../tests/bad_inputs/csv
 findings=$(find build-fuzz -maxdepth 1 -type f \( -name 'crash-*' -o -name 'timeout-*' -o -name 'leak-*' -o -name 'oom-*' \))
 if [ -n "$findings" ]; then
   echo "FINDINGS:"; echo "$findings"
-  # FUZZ_CI=1 (.ci/run): listed, not fatal, while known findings are open
-  # (docs/validation.md, "Fuzzing"); a target that does not build or link still fails
-  [ "${FUZZ_CI:-0}" = 1 ] && exit 0
-  exit 1
+  exit 1  # also under FUZZ_CI=1: a finding fails CI
 fi
+echo "fuzz: no findings"

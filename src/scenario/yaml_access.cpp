@@ -414,9 +414,14 @@ Mat6 read_mat6(const Ctx& c, const std::array<units::Dimension, 4>& blocks) {
   return out;
 }
 
-void check_inertia(const Ctx& c, const Mat3& inertia) {
+void check_inertia(const Ctx& c, Mat3& inertia) {
   check_symmetric(c, inertia, "inertia matrix");
-  Eigen::SelfAdjointEigenSolver<Mat3> es(0.5 * (inertia + inertia.transpose()));
+  // Within the tolerance above (1e-9 of the largest element) the matrix is
+  // made exactly symmetric: the model's Inertia(Mat33) accepts only
+  // elementwise equality to about 1e-14, so an input differing in the 12th
+  // digit would pass here and fail there.
+  inertia = 0.5 * (inertia + inertia.transpose()).eval();
+  Eigen::SelfAdjointEigenSolver<Mat3> es(inertia);
   const Vec3 p = es.eigenvalues();  // ascending
   if (!(p(0) > 1e-12 * std::max(1.0, p(2))))
     c.fail("inertia matrix is not positive definite (principal moments " + fmt(p(0)) + ", " + fmt(p(1)) +

@@ -104,7 +104,9 @@ Mat3 read_mat3(const Ctx& c, const units::Dimension& d);
 Mat6 read_mat6(const Ctx& c, const std::array<units::Dimension, 4>& blocks);
 
 // Physical checks (fail at c).
-void check_inertia(const Ctx& c, const Mat3& inertia);
+// check_inertia also makes an inertia that is symmetric within its tolerance
+// exactly symmetric (the mean of it and its transpose).
+void check_inertia(const Ctx& c, Mat3& inertia);
 void check_sym_psd(const Ctx& c, const Mat6& m, const std::string& what);
 
 }  // namespace arisim::scen

@@ -21,6 +21,8 @@
 #include <thread>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "arisim/error.hpp"
 #include "arisim/io/checkpoint.hpp"
 #include "arisim/io/output_lock.hpp"
@@ -543,4 +545,60 @@ TEST(BadInput, CsvWithAByteOrderMarkIsAccepted) {
   EXPECT_EQ(json[0], json[1]);
   EXPECT_NE(json[0].find("2.9419"), std::string::npos) << json[0];  // 0.3 ug in m/s^2
 
+}
+
+// An inertia whose off-diagonals differ in the 12th digit passes the loader's
+// symmetry check (1e-9 of the largest element) and is made exactly symmetric
+// there: Simbody's Inertia(Mat33) accepts only about 1e-14, and the run once
+// ended "internal error" (exit 1).  A difference in the 6th digit is refused
+// with FILE:LINE: KEY, exit 2.
+TEST(BadInput, InertiaAsymmetricWithinTheToleranceRunsBeyondItIsRefused) {
+  auto yaml = [](double rel) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.17g", -7.1478 * (1 + rel));
+    return std::string("name: asym\n"
+                       "duration: 1 s\n"
+                       "orbit: {altitude: 400 km, eccentricity: 0}\n"
+                       "station: {mode: prescribed, mass: 4.0e5 kg, inertia: {diagonal: [1.02e8, 0.91e8, 1.64e8], unit: kg*m^2}}\n"
+                       "racks:\n"
+                       "  - name: rack\n"
+                       "    mass: 800 kg\n"
+                       "    inertia:\n"
+                       "      value:\n"
+                       "        - [183, -0.0076831, 0.11565]\n"
+                       "        - [-0.0076831, 194.99, -7.1478]\n"
+                       "        - [0.11565, ") +
+           b +
+           ", 81.279]\n"
+           "      unit: slug*ft^2\n"
+           "    position: [0 m, 3 m, 1.5 m]\n"
+           "umbilicals:\n"
+           "  - {name: umbilical, rack: rack, k_translation: [1200 N/m, 1500 N/m, 1500 N/m],\n"
+           "     k_rotation: [70 N*m/rad, 150 N*m/rad, 100 N*m/rad], point: [0 m, 0 m, -0.7 m], damping_ratio: 0.015}\n";
+  };
+  for (double rel : {1e-12, 1e-10}) {
+    const std::string f = tmp("asym_ok.yaml"), out = tmp("asym_ok.h5");
+    write_text(f, yaml(rel));
+    CommandResult r = run_arisim_argv({"validate", f});
+    ASSERT_EQ(r.status, 0) << rel << r.output();
+    r = run_arisim_argv({"run", f, "--no-progress", "-o", out});
+    ASSERT_EQ(r.status, 0) << rel << r.output();
+    // the stored inertia is exactly symmetric, the mean of the two given values
+    const auto j = nlohmann::json::parse(arisim::h5_read_string_attribute(out, "/", "scenario_json"));
+    const auto& in = j["racks"][0]["inertia"];
+    EXPECT_EQ(in[1][2].get<double>(), in[2][1].get<double>());
+    const double slug_ft2 = 14.593902937206364 * 0.3048 * 0.3048;
+    EXPECT_NEAR(in[1][2].get<double>(), -7.1478 * (1 + rel / 2) * slug_ft2, 1e-13);
+  }
+  const std::string f = tmp("asym_bad.yaml");
+  write_text(f, yaml(1e-6));
+  for (const std::string cmd : {"validate", "run"}) {
+    std::vector<std::string> args = {cmd, f};
+    if (cmd == "run") args.insert(args.end(), {"--no-progress", "-o", tmp("asym_bad.h5")});
+    const CommandResult r = run_arisim_argv(args);
+    EXPECT_EQ(r.status, 2) << cmd << r.output();
+    EXPECT_NE(r.output().find("asym_bad.yaml:8: racks[0].inertia: inertia matrix is not symmetric"), std::string::npos)
+        << r.output();
+  }
+  EXPECT_FALSE(fs::exists(tmp("asym_bad.h5")));
 }
