@@ -1,6 +1,7 @@
 // Checkpoint file: see include/arisim/io/checkpoint.hpp.  Built on the
 // recorder's free HDF5 functions (one way of writing HDF5 in the project).
 #include "arisim/io/checkpoint.hpp"
+#include "arisim/io/stored_json.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -51,10 +52,10 @@ void write_checkpoint_file(const std::string& tmp, const Checkpoint& c) {
        std::vector<std::pair<std::string, std::string>>{{"output_file", c.output_file},
                                                         {"scenario_file", c.scenario_file},
                                                         {"scenario_yaml", c.scenario_yaml},
-                                                        {"scenario_json", c.scenario_json},
                                                         {"model", c.model},
                                                         {"overrides", std::to_string(c.overrides.size())}})
     h5_write_string_attribute(tmp, "/", name, value);
+  h5_write_stored_json(tmp, "scenario_json", c.scenario_json);  // a large CSV input as datasets
   for (size_t i = 0; i < c.overrides.size(); ++i)
     h5_write_string_attribute(tmp, "/", "override_" + std::to_string(i), c.overrides[i]);
 }
@@ -90,7 +91,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   c.output_file = h5_read_string_attribute(path, "/", "output_file");
   c.scenario_file = h5_read_string_attribute(path, "/", "scenario_file");
   c.scenario_yaml = h5_read_string_attribute(path, "/", "scenario_yaml");
-  c.scenario_json = h5_read_string_attribute(path, "/", "scenario_json");
+  c.scenario_json = read_scenario_json(path);
   c.model = h5_read_string_attribute(path, "/", "model");
   const std::string count = h5_read_string_attribute(path, "/", "overrides");
   char* end = nullptr;

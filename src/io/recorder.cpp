@@ -25,6 +25,7 @@
 //    (InputError for missing objects in the readers) naming the file, what
 //    failed and the innermost HDF5 message.
 #include "arisim/io/recorder.hpp"
+#include "arisim/io/stored_json.hpp"
 
 #include "arisim/error.hpp"
 
@@ -650,6 +651,34 @@ struct Recorder::Impl {
   }
 };
 
+namespace {
+// A fixed-size (rows x columns, IEEE f64) dataset `p` of the open file `f`,
+// replacing one of that name, with its units, frame and description.
+void write_dataset(hid_t f, const std::string& p, const Eigen::MatrixXd& mat, const std::string& units,
+                   const std::string& frame, const std::string& description, const std::string& file) {
+  const std::string what = "cannot write dataset '" + p + "'";
+  ensure_group(f, parent_path(p), file);
+  htri_t e = H5Lexists(f, p.c_str(), H5P_DEFAULT);
+  if (e < 0) fail(file, "cannot look up '" + p + "'");
+  if (e > 0) check(H5Ldelete(f, p.c_str(), H5P_DEFAULT), file, "cannot replace dataset '" + p + "'");
+
+  hsize_t dims[2] = {static_cast<hsize_t>(mat.rows()), static_cast<hsize_t>(mat.cols())};
+  Handle space = make(H5Screate_simple(2, dims, nullptr), H5Sclose, file, what);
+  Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, file, what);
+  check(H5Pset_obj_track_times(dcpl.get(), 0), file, what);
+  Handle dset = make(H5Dcreate2(f, p.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                     H5Dclose, file, what);
+  if (mat.size() > 0) {
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm = mat;
+    check(H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, rm.data()), file, what);
+  }
+  write_string_attribute(dset.get(), "units", units, file, p);
+  write_string_attribute(dset.get(), "frame", frame, file, p);
+  write_string_attribute(dset.get(), "description", description, file, p);
+}
+
+}  // namespace
+
 std::string working_path(const std::string& output_file) { return output_file + ".partial"; }
 
 Recorder::Recorder(const std::string& path, const RecorderInfo& info, int chunk_rows, FileImage* memory)
@@ -668,7 +697,13 @@ Recorder::Recorder(const std::string& path, const RecorderInfo& info, int chunk_
     write_string_attribute(r, "program_version", info.program_version, w, "/");
     write_string_attribute(r, "git_commit", info.git_commit, w, "/");
     write_string_attribute(r, "scenario_yaml", info.scenario_yaml, w, "/");
-    write_string_attribute(r, "scenario_json", info.scenario_json, w, "/");
+    // large numeric arrays (a CSV input) as datasets under /inputs (io/stored_json.hpp)
+    const StoredJson sj = split_stored_json(info.scenario_json);
+    for (const auto& a : sj.arrays) {
+      impl_->reserve(static_cast<hsize_t>(a.values.size()) * sizeof(double), "cannot write dataset '" + a.dataset + "'");
+      write_dataset(impl_->file, a.dataset, a.values, "SI", "", stored_array_description(a), w);
+    }
+    write_string_attribute(r, "scenario_json", sj.text, w, "/");
     write_string_attribute(r, "model", info.model, w, "/");
     write_string_attribute(r, "created", iso_now_utc(), w, "/");
     write_int_attribute(r, "complete", 0, w, "/");
@@ -888,32 +923,13 @@ void h5_write_matrix(const std::string& file, const std::string& path, const Eig
   quiet_hdf5();
   const std::string p = norm_path(path);
   if (p == "/") throw RunError(file + ": HDF5: h5_write_matrix: empty dataset path");
-  const std::string what = "cannot write dataset '" + p + "'";
   Handle f;
   if (file_exists(file))
     f = make(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, file, "cannot open file for writing");
   else
     f = create_file(file, H5F_ACC_EXCL);
 
-  ensure_group(f.get(), parent_path(p), file);
-  htri_t e = H5Lexists(f.get(), p.c_str(), H5P_DEFAULT);
-  if (e < 0) fail(file, "cannot look up '" + p + "'");
-  if (e > 0) check(H5Ldelete(f.get(), p.c_str(), H5P_DEFAULT), file, "cannot replace dataset '" + p + "'");
-
-  hsize_t dims[2] = {static_cast<hsize_t>(mat.rows()), static_cast<hsize_t>(mat.cols())};
-  Handle space = make(H5Screate_simple(2, dims, nullptr), H5Sclose, file, what);
-  Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, file, what);
-  check(H5Pset_obj_track_times(dcpl.get(), 0), file, what);
-  Handle dset = make(H5Dcreate2(f.get(), p.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-                     H5Dclose, file, what);
-  if (mat.size() > 0) {
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm = mat;
-    check(H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, rm.data()), file, what);
-  }
-  write_string_attribute(dset.get(), "units", units, file, p);
-  write_string_attribute(dset.get(), "frame", frame, file, p);
-  write_string_attribute(dset.get(), "description", description, file, p);
-  dset.reset();
+  write_dataset(f.get(), p, mat, units, frame, description, file);
   check(H5Fflush(f.get(), H5F_SCOPE_LOCAL), file, "cannot flush file");
   hid_t fid = f.release();
   check(H5Fclose(fid), file, "cannot close file");

@@ -1,4 +1,5 @@
 #include "arisim/sim/simulation.hpp"
+#include "arisim/io/stored_json.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -543,7 +544,7 @@ ResumePlan prepare_resume(const std::string& output_file, const std::optional<Sc
   const Checkpoint& c = plan.checkpoint;
   if (c.model != "full") throw InputError(ckpt_path, 0, "model", "cannot resume a run of model '" + c.model + "'");
   // the output must be the run of this checkpoint
-  if (!same_resolved(h5_read_string_attribute(work, "/", "scenario_json"), c.scenario_json))
+  if (!same_resolved(read_scenario_json(work), c.scenario_json))  // a large CSV input read back from /inputs
     throw InputError(work, 0, "scenario_json",
                      "cannot resume: the file was written by another scenario than its checkpoint " + ckpt_path);
   if (given) {
