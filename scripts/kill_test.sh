@@ -12,12 +12,12 @@
 #  * with a checkpoint, `arisim run --resume` on the working file must either
 #    exit 0 with every dataset bit-identical to the uninterrupted run, or exit 2
 #    with the working file unchanged.
-# Needs build/arisim and a python3 with h5py and numpy (Debian's /usr/bin/python3).
+# Needs build/arisim (or ARISIM_BIN) and a python3 with h5py and numpy (Debian's /usr/bin/python3).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 KILLS=${1:-200}
 DUR=${2:-300}
-BIN=$PWD/build/arisim
+BIN=${ARISIM_BIN:-$PWD/build/arisim}  # ARISIM_BIN: another build of it
 SCEN=$PWD/scenarios/baseline_passive.yaml
 PY=""
 for p in /usr/bin/python3 python3; do
@@ -25,6 +25,7 @@ for p in /usr/bin/python3 python3; do
 done
 [ -n "$PY" ] || { echo "kill_test: no python3 with h5py and numpy"; exit 2; }
 WORK=$(mktemp -d /tmp/arisim_kill_XXXXXX)
+KEEP=${KEEP:-$PWD/build/kill-test-failures}  # the files of a failed check are copied here
 trap 'rm -rf "$WORK"' EXIT
 
 # every dataset of A, B equal (bit for bit), or every dataset of A the same rows, finite
@@ -38,11 +39,21 @@ mode, a = sys.argv[1], sys.argv[2]
 with h5py.File(a, "r") as fa:
     da = sets(fa)
     if mode == "rows":
+        # no series yet (killed right after creation) is consistent too
         rows = {v.shape[0] for v in da.values()}
-        ok = len(rows) == 1 and all(np.all(np.isfinite(v)) for v in da.values())
-        sys.exit(0 if ok else 1)
+        finite = all(np.all(np.isfinite(v)) for v in da.values())
+        if len(rows) > 1 or not finite: print(f"  rows {sorted(rows)}, all finite {finite}")
+        sys.exit(0 if len(rows) <= 1 and finite else 1)
     with h5py.File(sys.argv[3], "r") as fb:
         db = sets(fb)
+        if mode == "diff":  # where A and B differ
+            for k in sorted(set(da) | set(db)):
+                if k not in da or k not in db: print(f"  {k}: only in one"); continue
+                x, y = da[k], db[k]
+                if x.shape != y.shape: print(f"  {k}: shape {x.shape} vs {y.shape}"); continue
+                bad = np.nonzero(np.any((x != y).reshape(x.shape[0], -1), axis=1))[0] if x.ndim else []
+                if len(bad): print(f"  {k}: {len(bad)} rows differ, first {bad[0]}, last {bad[-1]} of {x.shape[0]}")
+            sys.exit(0)
         ok = da.keys() == db.keys() and all(da[k].tobytes() == db[k].tobytes() for k in da)
         sys.exit(0 if ok else 1)
 PY
@@ -81,18 +92,25 @@ for ((i = 1; i <= KILLS; i++)); do
   [ -e "$out.partial" ] || continue
   n_work=$((n_work + 1))
   cp "$out.partial" "$WORK/copy.h5.partial"
-  if "$BIN" repair "$WORK/copy.h5" >/dev/null 2>&1 && "$PY" "$WORK/check.py" rows "$WORK/copy.h5.partial"; then
+  if "$BIN" repair "$WORK/copy.h5" >"$WORK/repair.txt" 2>&1 && "$PY" "$WORK/check.py" rows "$WORK/copy.h5.partial"; then
     n_repair_ok=$((n_repair_ok + 1))
   else
-    n_repair_bad=$((n_repair_bad + 1)); echo "kill $i: repair failed (chunk $chunk, ckpt $ck, $delay s)"
+    n_repair_bad=$((n_repair_bad + 1))
+    echo "kill $i: repair failed (chunk $chunk, ckpt $ck, $delay s): $(tail -c 300 "$WORK/repair.txt"); kept in $KEEP/kill_$i"
+    mkdir -p "$KEEP/kill_$i" && cp "$out.partial" "$KEEP/kill_$i/"
   fi
   rm -f "$WORK/copy.h5.partial"
   [ -e "$out.ckpt" ] || continue
   n_ckpt=$((n_ckpt + 1))
-  cp "$out.partial" "$WORK/before.partial"
+  cp "$out.partial" "$WORK/before.partial"; cp "$out.ckpt" "$WORK/before.ckpt"
   if "$BIN" run --resume "$out" --no-progress >/dev/null 2>&1; then
     if "$PY" "$WORK/check.py" same "$out" "${REF[${chunk}_${ck}]}"; then n_resume_same=$((n_resume_same + 1))
-    else n_resume_bad=$((n_resume_bad + 1)); echo "kill $i: resumed file differs from the uninterrupted run"; fi
+    else
+      n_resume_bad=$((n_resume_bad + 1))
+      echo "kill $i: resumed file differs from the uninterrupted run (chunk $chunk, ckpt $ck, $delay s); kept in $KEEP/kill_$i"
+      mkdir -p "$KEEP/kill_$i" && cp "$WORK/before.partial" "$WORK/before.ckpt" "$out" "$KEEP/kill_$i/"
+      "$PY" "$WORK/check.py" diff "$out" "${REF[${chunk}_${ck}]}" || true
+    fi
   elif cmp -s "$out.partial" "$WORK/before.partial"; then n_resume_refused=$((n_resume_refused + 1))
   else n_resume_bad=$((n_resume_bad + 1)); echo "kill $i: refused resume changed the working file"; fi
 done

@@ -1,5 +1,6 @@
 // arisim run / arisim validate
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
 
@@ -57,6 +58,65 @@ void check_output_size(const Scenario& sc, const std::string& output, bool allow
     throw InputError(sc.source_file, 0, "duration", buf);
   }
 }
+
+// An output written in place by an arisim from before working files: FILE
+// itself incomplete (complete = 0, a /time series), FILE.ckpt beside it, no
+// FILE.partial.  It is moved to FILE.partial, the layout a resume continues,
+// and moved back at the end unless the resume wrote to it (a refused resume,
+// or a stop before its first write: the file as it was, where it was).
+struct InPlaceOutput {
+  std::string target, work;
+  bool adopted = false;
+  struct stat before {};
+
+  static bool incomplete_run(const std::string& f) {
+    try {
+      return h5_exists(f, "/time") && h5_read_number_attribute(f, "/", "complete").value_or(0) != 1.0;
+    } catch (const InputError&) {
+      return false;  // not a readable run file: prepare_resume says what it found
+    }
+  }
+
+  explicit InPlaceOutput(const std::string& out) : target(out), work(working_path(out)) {
+    namespace fs = std::filesystem;
+    if (fs::exists(work) || !fs::exists(out) || !incomplete_run(out)) return;
+    if (!fs::exists(checkpoint_path(out)))
+      throw InputError(out, 0, "",
+                       "cannot resume: an incomplete output written in place (by an arisim from before working "
+                       "files), with no checkpoint " + checkpoint_path(out) + " to continue from");
+    std::error_code ec;
+    fs::rename(out, work, ec);
+    if (ec)
+      throw InputError(out, 0, "", "cannot resume: an incomplete output written in place (by an arisim from before "
+                                   "working files) cannot be moved to " + work + ": " + ec.message());
+    adopted = true;
+    ::stat(work.c_str(), &before);
+    std::fprintf(stderr, "arisim: %s: an incomplete output written in place (by an arisim from before working "
+                 "files): continued as %s\n", out.c_str(), work.c_str());
+  }
+  // "written in place by arisim VERSION (git COMMIT)"
+  std::string written_by() const {
+    std::string v;
+    try {
+      v = " " + h5_read_string_attribute(work, "/", "program_version") + " (git " +
+          h5_read_string_attribute(work, "/", "git_commit") + ")";
+    } catch (const InputError&) {
+    }
+    return "written in place by arisim" + v + ", before working files";
+  }
+  InPlaceOutput(const InPlaceOutput&) = delete;
+  InPlaceOutput& operator=(const InPlaceOutput&) = delete;
+  // Back to FILE if the working file is as it was (a completed run renamed it
+  // onto FILE already; an interrupted one wrote to it: it stays FILE.partial).
+  ~InPlaceOutput() {
+    struct stat now {};
+    if (!adopted || ::stat(work.c_str(), &now) != 0 || now.st_size != before.st_size ||
+        now.st_mtim.tv_sec != before.st_mtim.tv_sec || now.st_mtim.tv_nsec != before.st_mtim.tv_nsec)
+      return;
+    std::error_code ec;
+    std::filesystem::rename(work, target, ec);
+  }
+};
 
 struct RunArgs {
   std::string scenario;
@@ -126,6 +186,7 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
     RunOptions opt;
     std::optional<ResumePlan> plan;
     std::unique_ptr<OutputLock> lock;
+    std::unique_ptr<InPlaceOutput> in_place;
     if (!a->resume.empty()) {
       // FILE, or its working file FILE.partial, names the run
       const std::string suffix = ".partial";
@@ -139,7 +200,14 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
       if (!a->scenario.empty()) given = load_scenario(a->scenario, sets);
       else if (!sets.empty())
         throw InputError("", 0, "--resume", "--set, --duration or --checkpoint-interval need the scenario named too");
-      plan = prepare_resume(a->resume, given);
+      in_place = std::make_unique<InPlaceOutput>(a->resume);
+      try {
+        plan = prepare_resume(a->resume, given);
+      } catch (const InputError& e) {
+        if (!in_place->adopted) throw;
+        throw InputError(e.file, e.line, e.key, e.reason + " [" + a->resume + ": " + in_place->written_by() +
+                                                    "; it is left as it was]");
+      }
       opt.resume = &plan->checkpoint;
       opt.output_path = a->resume;
     }

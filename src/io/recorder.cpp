@@ -372,6 +372,38 @@ hsize_t disk_size(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0 ? static_cast<hsize_t>(st.st_size) : 0;
 }
 
+// 64-bit FNV-1a, continued over `n` doubles (their bytes as written: IEEE f64
+// little-endian, which is the native layout here)
+constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
+std::uint64_t fnv1a(std::uint64_t h, const double* v, size_t n) {
+  const auto* b = reinterpret_cast<const unsigned char*>(v);
+  for (size_t i = 0; i < n * sizeof(double); ++i) {
+    h ^= b[i];
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+// The digest of the first `rows` rows of series `dset` (read in blocks).
+std::uint64_t series_digest(hid_t dset, long rows, int width, const std::string& fname) {
+  const std::string what = "cannot read a dataset to check it";
+  const int rank = width == 1 ? 1 : 2;
+  std::uint64_t h = kFnvOffset;
+  std::vector<double> buf;
+  const long step = 4096;
+  for (long r0 = 0; r0 < rows; r0 += step) {
+    const hsize_t n = static_cast<hsize_t>(std::min(step, rows - r0));
+    buf.resize(static_cast<size_t>(n) * static_cast<size_t>(width));
+    Handle fspace = make(H5Dget_space(dset), H5Sclose, fname, what);
+    hsize_t start[2] = {static_cast<hsize_t>(r0), 0}, count[2] = {n, static_cast<hsize_t>(width)};
+    check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), fname, what);
+    Handle mspace = make(H5Screate_simple(rank, count, nullptr), H5Sclose, fname, what);
+    check(H5Dread(dset, H5T_NATIVE_DOUBLE, mspace.get(), fspace.get(), H5P_DEFAULT, buf.data()), fname, what);
+    h = fnv1a(h, buf.data(), buf.size());
+  }
+  return h;
+}
+
 // The rows of a series (an extendible chunked dataset, rows along dimension 0)
 // that hold what was written: counted from the start up to the first row that
 // lies in a chunk never written (no address in the chunk index), in a chunk
@@ -438,6 +470,7 @@ struct Recorder::Impl {
     std::vector<double> buf;  // chunk_rows x width, row-major
     int nbuf = 0;             // rows in buf
     long written = 0;         // rows in the file
+    std::uint64_t digest = kFnvOffset;  // of the `written` rows (SeriesDigest)
   };
 
   std::string path;        // the file being written: the working file (or the target, in memory)
@@ -453,6 +486,7 @@ struct Recorder::Impl {
   std::vector<Series> series;
   bool finished = false;
   long resume_rows = -1;  // >= 0: reopened to continue from a checkpoint (Recorder(path, Resume))
+  std::vector<SeriesDigest> resume_digests;  // from the checkpoint (empty: not checked)
   int fd = -1;             // the same file, for posix_fallocate (see the design notes)
   hsize_t reserved_end = 0;  // [0, reserved_end) allocated by reserve() (while the file is not cut below it)
   std::string full;        // set when space could not be reserved: no more writes
@@ -517,6 +551,7 @@ struct Recorder::Impl {
     check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), path, what);
     Handle mspace = make(H5Screate_simple(rank, count, nullptr), H5Sclose, path, what);
     check(H5Dwrite(s.dset, H5T_NATIVE_DOUBLE, mspace.get(), fspace.get(), H5P_DEFAULT, s.buf.data()), path, what);
+    s.digest = fnv1a(s.digest, s.buf.data(), static_cast<size_t>(s.nbuf) * static_cast<size_t>(s.width));
     s.written += s.nbuf;
     s.nbuf = 0;
   }
@@ -559,10 +594,24 @@ struct Recorder::Impl {
       throw RunError(path + ": cannot resume: dataset '" + p + "' holds " + std::to_string(valid) +
                      " valid rows, fewer than the checkpoint's " + std::to_string(resume_rows) +
                      " (damaged by the interruption; `arisim repair` keeps the valid rows, then run it again)");
+    // the rows are the ones the run wrote (a finite row can still be wrong)
+    const std::uint64_t digest = series_digest(dset.get(), resume_rows, width, path);
+    if (!resume_digests.empty()) {
+      const auto d = std::find_if(resume_digests.begin(), resume_digests.end(),
+                                  [&](const SeriesDigest& x) { return x.path == p; });
+      if (d == resume_digests.end() || d->rows != resume_rows)
+        throw RunError(path + ": cannot resume: the checkpoint records no digest of the " + std::to_string(resume_rows) +
+                       " rows of dataset '" + p + "' (not the checkpoint of this file)");
+      if (d->digest != digest)
+        throw RunError(path + ": cannot resume: the first " + std::to_string(resume_rows) + " rows of dataset '" + p +
+                       "' are not the ones the run wrote (their digest differs from the checkpoint's: damaged by "
+                       "the interruption; `arisim repair` keeps the valid rows, then run it again)");
+    }
     Series s;
     s.path = p;
     s.width = width;
     s.written = resume_rows;
+    s.digest = digest;
     s.buf.assign(static_cast<size_t>(chunk_rows) * static_cast<size_t>(width), 0.0);
     series.push_back(std::move(s));
     return static_cast<int>(series.size()) - 1;
@@ -689,6 +738,11 @@ Recorder::Recorder(const std::string& path, const RecorderInfo& info, int chunk_
   if (chunk_rows < 1) throw RunError(path + ": HDF5: chunk_rows must be positive (got " + std::to_string(chunk_rows) + ")");
   impl_->chunk_rows = chunk_rows;
   impl_->memory = memory;
+  // Created as FILE.partial.tmp and renamed onto FILE.partial once its root
+  // attributes are flushed: a kill during creation leaves no working file
+  // that is not an HDF5 file (a later run truncates the .tmp).
+  const std::string work = impl_->path;
+  if (!memory) impl_->path = work + ".tmp";
   try {
     impl_->file = create_file(impl_->path, H5F_ACC_TRUNC, memory != nullptr).release();
     const std::string& w = impl_->path;
@@ -710,6 +764,13 @@ Recorder::Recorder(const std::string& path, const RecorderInfo& info, int chunk_
     write_string_attribute(r, "status", "running", w, "/");
     root.reset();
     impl_->flush_file();
+    if (!memory) {
+      if (::rename(impl_->path.c_str(), work.c_str()) != 0) {
+        const int err = errno;
+        throw RunError(work + ": cannot rename " + impl_->path + " onto it: " + std::strerror(err));
+      }
+      impl_->path = work;
+    }
   } catch (...) {
     // a working file that could not even be set up holds nothing: remove it
     impl_->close_all();
@@ -727,6 +788,7 @@ Recorder::Recorder(const std::string& path, Resume at, int chunk_rows) : impl_(n
   if (at.rows < 0) throw RunError(path + ": HDF5: cannot resume at a negative row count");
   impl_->chunk_rows = chunk_rows;
   impl_->resume_rows = at.rows;
+  impl_->resume_digests = at.digests;
   if (!file_exists(w)) throw RunError(w + ": cannot resume: the working file of " + path + " does not exist");
   impl_->file = make(H5Fopen(w.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, w, "cannot open file to resume").release();
   impl_->resume_pending = true;
@@ -915,6 +977,12 @@ long Recorder::rows(int id) const {
 }
 
 const std::string& Recorder::path() const { return impl_->target; }
+
+std::vector<SeriesDigest> Recorder::digests() const {
+  std::vector<SeriesDigest> out;
+  for (const auto& x : impl_->series) out.push_back({x.path, x.written, x.digest});
+  return out;
+}
 
 // ====================================================================== free functions
 

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -28,6 +29,7 @@
 #include "arisim/io/output_lock.hpp"
 #include "arisim/io/output_name.hpp"
 #include "arisim/io/recorder.hpp"
+#include "arisim/io/stored_json.hpp"
 #include "common/cli_run.hpp"
 
 namespace fs = std::filesystem;
@@ -44,7 +46,7 @@ std::string tmp(const std::string& name) {
   const fs::path dir = fs::path(ARISIM_BINARY_DIR) / "integrity-test-tmp";
   fs::create_directories(dir);
   const fs::path p = dir / name;
-  for (const char* ext : {"", ".partial", ".ckpt", ".lock", ".ckpt.tmp", ".tmp"}) fs::remove(p.string() + ext);
+  for (const char* ext : {"", ".partial", ".ckpt", ".lock", ".ckpt.tmp", ".tmp", ".partial.tmp"}) fs::remove(p.string() + ext);
   return p.string();
 }
 
@@ -601,4 +603,140 @@ TEST(BadInput, InertiaAsymmetricWithinTheToleranceRunsBeyondItIsRefused) {
         << r.output();
   }
   EXPECT_FALSE(fs::exists(tmp("asym_bad.h5")));
+}
+
+// An output written in place by an arisim from before working files (the
+// incomplete run in FILE itself, FILE.ckpt beside it, no FILE.partial; made
+// here by moving a stopped run's working file onto FILE): `--resume` continues
+// it, bit-identical to the uninterrupted run; a refused resume (another
+// scenario) leaves it in place, byte for byte.
+TEST(Resume, AnOutputWrittenInPlaceBeforeWorkingFilesIsContinuedOrLeftAsItWas) {
+  const std::string out = tmp("in_place.h5"), ref = tmp("in_place_ref.h5");
+  const std::vector<std::string> run = {"run", kPassive, "--duration", "600", "--no-progress", "--checkpoint-interval",
+                                        "20"};
+  auto with_output = [&](const std::string& o) {
+    std::vector<std::string> a = run;
+    a.insert(a.end(), {"-o", o});
+    return a;
+  };
+  ASSERT_EQ(run_arisim_argv(with_output(ref)).status, 0);
+  CommandOptions opt;
+  opt.signal = SIGTERM;
+  opt.send_signal_when = [&](double) { return fs::exists(out + ".ckpt"); };
+  const CommandResult stopped = run_arisim_argv(with_output(out), opt);
+  ASSERT_EQ(stopped.status, 2) << stopped.output();
+  fs::rename(arisim::working_path(out), out);  // the in-place layout
+  const std::string before = bytes_of(out), ckpt = bytes_of(out + ".ckpt");
+
+  CommandResult r = run_arisim_argv({"run", "--resume", out, kSrc + "/scenarios/rotating_disturber.yaml", "--no-progress"});
+  EXPECT_EQ(r.status, 2) << r.output();
+  EXPECT_NE(r.output().find("written in place by arisim"), std::string::npos) << r.output();
+  EXPECT_NE(r.output().find("it is left as it was"), std::string::npos) << r.output();
+  EXPECT_EQ(bytes_of(out), before);
+  EXPECT_EQ(bytes_of(out + ".ckpt"), ckpt);
+  EXPECT_FALSE(fs::exists(arisim::working_path(out)));
+
+  r = run_arisim_argv({"run", "--resume", out, "--no-progress"});
+  ASSERT_EQ(r.status, 0) << r.output();
+  EXPECT_NE(r.output().find("continued as " + arisim::working_path(out)), std::string::npos) << r.output();
+  EXPECT_FALSE(fs::exists(arisim::working_path(out)));
+  EXPECT_FALSE(fs::exists(out + ".ckpt"));
+  expect_complete_run(out, 60001);
+  for (const auto& d : datasets(ref)) {
+    const Eigen::MatrixXd a = arisim::h5_read_matrix(out, d), b = arisim::h5_read_matrix(ref, d);
+    ASSERT_EQ(a.rows(), b.rows()) << d;
+    EXPECT_EQ(0, std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size()))) << d;
+  }
+}
+
+// A CSV input of a million rows is stored as two datasets (/inputs/...), not
+// spelled out in the scenario_json root attribute (it was 94 MB there); the
+// resume comparison reads it back.
+TEST(Recorder, AMillionRowCsvInputIsStoredAsDatasets) {
+  const std::string csv = tmp("million.csv"), yaml = tmp("million.yaml"), out = tmp("million.h5");
+  {
+    std::ofstream f(csv);
+    f << "time,ax,ay,az\n";
+    char line[128];
+    for (long i = 0; i < 1000000; ++i) {
+      const double t = 1e-3 * static_cast<double>(i);
+      std::snprintf(line, sizeof line, "%.17g,%.17g,0,%.17g\n", t, 0.1 * std::sin(0.2 * M_PI * t), 0.02 * std::cos(t));
+      f << line;
+    }
+  }
+  write_text(yaml,
+             "name: million\n"
+             "duration: 2 s\n"
+             "orbit: {altitude: 400 km, eccentricity: 0}\n"
+             "station: {mode: prescribed, mass: 4.0e5 kg, inertia: {diagonal: [1.02e8, 0.91e8, 1.64e8], unit: kg*m^2}}\n"
+             "racks:\n"
+             "  - {name: rack, mass: 800 kg, inertia: {diagonal: [250, 260, 110], unit: kg*m^2}, position: [0 m, 3 m, 1.5 m]}\n"
+             "umbilicals:\n"
+             "  - {name: umbilical, rack: rack, k_translation: [1200 N/m, 1500 N/m, 1500 N/m],\n"
+             "     k_rotation: [70 N*m/rad, 150 N*m/rad, 100 N*m/rad], point: [0 m, 0 m, -0.7 m], damping_ratio: 0.015}\n"
+             "disturbances:\n"
+             "  station:\n"
+             "    csv: {file: " + csv + ", columns: [ax, ay, az], unit: ug}\n");
+  const CommandResult r = run_arisim_argv({"run", yaml, "--no-progress", "-o", out});
+  ASSERT_EQ(r.status, 0) << r.output();
+  const std::string attr = arisim::h5_read_string_attribute(out, "/", "scenario_json");
+  EXPECT_LT(attr.size(), 20000u);
+  const Eigen::MatrixXd t = arisim::h5_read_matrix(out, "/inputs/disturbances.station.csv.t");
+  const Eigen::MatrixXd a = arisim::h5_read_matrix(out, "/inputs/disturbances.station.csv.a");
+  ASSERT_EQ(t.rows(), 1000000);
+  ASSERT_EQ(a.rows(), 1000000);
+  ASSERT_EQ(a.cols(), 3);
+  EXPECT_EQ(t(999999, 0), 999.999);
+  const double ug = 9.80665e-6;
+  EXPECT_NEAR(a(250000, 0), 0.1 * std::sin(0.2 * M_PI * 250.0) * ug, 1e-18);
+  // read back: the scenario the run was started from, number for number
+  const auto j = nlohmann::json::parse(arisim::read_scenario_json(out));
+  const auto& c = j["disturbances"]["station"]["csv"];
+  ASSERT_EQ(c["t"].size(), 1000000u);
+  EXPECT_EQ(c["t"][999999].get<double>(), 999.999);
+  EXPECT_EQ(c["a"][250000][0].get<double>(), a(250000, 0));
+  fs::remove(csv);
+  fs::remove(out);
+}
+
+// A checkpointed row that is finite but not what the run wrote (after a kill,
+// a torn chunk index can point a chunk at other data) passes every validity
+// check; the checkpoint's digest of each series' rows catches it: refused,
+// nothing changed.  Untouched, the same file resumes.
+TEST(Resume, AFiniteButWrongCheckpointedRowIsRefusedByItsDigest) {
+  const std::string out = tmp("digest.h5");
+  interrupted_run(out);
+  const std::string work = arisim::working_path(out);
+  const arisim::Checkpoint ck = arisim::read_checkpoint(arisim::checkpoint_path(out));
+  ASSERT_GT(ck.samples, 10);
+  ASSERT_FALSE(ck.digests.empty());
+  for (const auto& d : ck.digests) EXPECT_EQ(d.rows, ck.samples) << d.path;
+  const std::string pristine = bytes_of(work);
+  {  // row 3 of /station/position: finite, and off by one unit in the last place
+    hid_t f = H5Fopen(work.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    hid_t d = H5Dopen2(f, "/station/position", H5P_DEFAULT);
+    ASSERT_GE(d, 0);
+    hid_t fsp = H5Dget_space(d);
+    hsize_t start[2] = {3, 0}, count[2] = {1, 3};
+    H5Sselect_hyperslab(fsp, H5S_SELECT_SET, start, nullptr, count, nullptr);
+    hid_t msp = H5Screate_simple(2, count, nullptr);
+    double row[3];
+    ASSERT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, msp, fsp, H5P_DEFAULT, row), 0);
+    row[1] = std::nextafter(row[1], 1e300);
+    ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, msp, fsp, H5P_DEFAULT, row), 0);
+    H5Sclose(msp);
+    H5Sclose(fsp);
+    H5Dclose(d);
+    H5Fclose(f);
+  }
+  const std::string before = bytes_of(work), ck_before = bytes_of(arisim::checkpoint_path(out));
+  CommandResult r = run_arisim_argv({"run", "--resume", out, "--no-progress"});
+  EXPECT_EQ(r.status, 2) << r.output();
+  EXPECT_NE(r.output().find("are not the ones the run wrote"), std::string::npos) << r.output();
+  EXPECT_EQ(bytes_of(work), before);
+  EXPECT_EQ(bytes_of(arisim::checkpoint_path(out)), ck_before);
+  EXPECT_FALSE(fs::exists(out));
+  write_text(work, pristine);
+  r = run_arisim_argv({"run", "--resume", out, "--no-progress"});
+  EXPECT_EQ(r.status, 0) << r.output();
 }

@@ -41,7 +41,7 @@ std::string bytes_of(const std::string& path) {
 }
 
 void remove_run(const std::string& out) {
-  for (const char* ext : {"", ".partial", ".ckpt", ".ckpt.tmp", ".lock", ".partial.repair"}) fs::remove(out + ext);
+  for (const char* ext : {"", ".partial", ".ckpt", ".ckpt.tmp", ".lock", ".partial.repair", ".partial.tmp"}) fs::remove(out + ext);
 }
 
 // Every dataset of a file (recursive), by path.
@@ -70,8 +70,9 @@ bool bit_identical(const std::map<std::string, Eigen::MatrixXd>& a, const std::m
   return true;
 }
 
-// rows shared by every dataset (all finite), or -1
+// rows shared by every dataset (all finite; 0 without any), or -1
 long consistent_rows(const std::map<std::string, Eigen::MatrixXd>& d) {
+  if (d.empty()) return 0;  // killed right after creation: no series yet
   long rows = -1;
   for (const auto& [k, x] : d) {
     if (!x.allFinite()) return -1;
