@@ -15,7 +15,11 @@ cd "$(dirname "$0")/.."
 T_SCEN=${1:-300}
 T_CSV=${2:-300}
 CXX=${CXX_FUZZ:-clang++}
-cmake -S . -B build-fuzz -DARISIM_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+LAUNCH=()  # ccache, when there is one: a sanitizer build of the whole project is slow
+if command -v ccache >/dev/null 2>&1; then
+  LAUNCH=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+cmake -S . -B build-fuzz -DARISIM_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo "${LAUNCH[@]}" \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER="$CXX" \
   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
