@@ -58,14 +58,14 @@ void write_checkpoint_file(const std::string& tmp, const Checkpoint& c) {
                                                         {"overrides", std::to_string(c.overrides.size())}})
     h5_write_string_attribute(tmp, "/", name, value);
   h5_write_stored_json(tmp, "scenario_json", c.scenario_json);  // a large CSV input as datasets
-  // one line per series: rows, digest (16 hex digits), path
-  std::string digests;
-  for (const auto& d : c.digests) {
+  // one line per series: rows, checksum (16 hex digits), path
+  std::string checksums;
+  for (const auto& d : c.checksums) {
     char head[64];
-    std::snprintf(head, sizeof head, "%ld %016llx ", d.rows, static_cast<unsigned long long>(d.digest));
-    digests += head + d.path + "\n";
+    std::snprintf(head, sizeof head, "%ld %016llx ", d.rows, static_cast<unsigned long long>(d.checksum));
+    checksums += head + d.path + "\n";
   }
-  if (!c.digests.empty()) h5_write_string_attribute(tmp, "/", "series_digests", digests);
+  if (!c.checksums.empty()) h5_write_string_attribute(tmp, "/", "series_checksums", checksums);
   for (size_t i = 0; i < c.overrides.size(); ++i)
     h5_write_string_attribute(tmp, "/", "override_" + std::to_string(i), c.overrides[i]);
 }
@@ -102,24 +102,24 @@ Checkpoint read_checkpoint(const std::string& path) {
   c.scenario_file = h5_read_string_attribute(path, "/", "scenario_file");
   c.scenario_yaml = h5_read_string_attribute(path, "/", "scenario_yaml");
   c.scenario_json = read_scenario_json(path);
-  std::string digests;
+  std::string checksums;
   try {
-    digests = h5_read_string_attribute(path, "/", "series_digests");
+    checksums = h5_read_string_attribute(path, "/", "series_checksums");
   } catch (const InputError&) {
     // absent in older checkpoints: the resume checks the rows' validity only
   }
   {
-    std::istringstream in(digests);
+    std::istringstream in(checksums);
     std::string line;
     while (std::getline(in, line)) {
-      SeriesDigest d;
+      SeriesChecksum d;
       char* end = nullptr;
       d.rows = std::strtol(line.c_str(), &end, 10);
       const char* p = end;
-      d.digest = std::strtoull(p, &end, 16);
-      if (end == p || *end != ' ' || d.rows < 0) throw InputError(path, 0, "series_digests", "malformed checkpoint");
+      d.checksum = std::strtoull(p, &end, 16);
+      if (end == p || *end != ' ' || d.rows < 0) throw InputError(path, 0, "series_checksums", "malformed checkpoint");
       d.path = std::string(end + 1);
-      c.digests.push_back(d);
+      c.checksums.push_back(d);
     }
   }
   c.model = h5_read_string_attribute(path, "/", "model");

@@ -384,8 +384,8 @@ std::uint64_t fnv1a(std::uint64_t h, const double* v, size_t n) {
   return h;
 }
 
-// The digest of the first `rows` rows of series `dset` (read in blocks).
-std::uint64_t series_digest(hid_t dset, long rows, int width, const std::string& fname) {
+// The checksum of the first `rows` rows of series `dset` (read in blocks).
+std::uint64_t series_checksum(hid_t dset, long rows, int width, const std::string& fname) {
   const std::string what = "cannot read a dataset to check it";
   const int rank = width == 1 ? 1 : 2;
   std::uint64_t h = kFnvOffset;
@@ -470,7 +470,7 @@ struct Recorder::Impl {
     std::vector<double> buf;  // chunk_rows x width, row-major
     int nbuf = 0;             // rows in buf
     long written = 0;         // rows in the file
-    std::uint64_t digest = kFnvOffset;  // of the `written` rows (SeriesDigest)
+    std::uint64_t checksum = kFnvOffset;  // of the `written` rows (SeriesChecksum)
   };
 
   std::string path;        // the file being written: the working file (or the target, in memory)
@@ -486,7 +486,7 @@ struct Recorder::Impl {
   std::vector<Series> series;
   bool finished = false;
   long resume_rows = -1;  // >= 0: reopened to continue from a checkpoint (Recorder(path, Resume))
-  std::vector<SeriesDigest> resume_digests;  // from the checkpoint (empty: not checked)
+  std::vector<SeriesChecksum> resume_checksums;  // from the checkpoint (empty: not checked)
   int fd = -1;             // the same file, for posix_fallocate (see the design notes)
   hsize_t reserved_end = 0;  // [0, reserved_end) allocated by reserve() (while the file is not cut below it)
   std::string full;        // set when space could not be reserved: no more writes
@@ -551,7 +551,7 @@ struct Recorder::Impl {
     check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), path, what);
     Handle mspace = make(H5Screate_simple(rank, count, nullptr), H5Sclose, path, what);
     check(H5Dwrite(s.dset, H5T_NATIVE_DOUBLE, mspace.get(), fspace.get(), H5P_DEFAULT, s.buf.data()), path, what);
-    s.digest = fnv1a(s.digest, s.buf.data(), static_cast<size_t>(s.nbuf) * static_cast<size_t>(s.width));
+    s.checksum = fnv1a(s.checksum, s.buf.data(), static_cast<size_t>(s.nbuf) * static_cast<size_t>(s.width));
     s.written += s.nbuf;
     s.nbuf = 0;
   }
@@ -595,23 +595,23 @@ struct Recorder::Impl {
                      " valid rows, fewer than the checkpoint's " + std::to_string(resume_rows) +
                      " (damaged by the interruption; `arisim repair` keeps the valid rows, then run it again)");
     // the rows are the ones the run wrote (a finite row can still be wrong)
-    const std::uint64_t digest = series_digest(dset.get(), resume_rows, width, path);
-    if (!resume_digests.empty()) {
-      const auto d = std::find_if(resume_digests.begin(), resume_digests.end(),
-                                  [&](const SeriesDigest& x) { return x.path == p; });
-      if (d == resume_digests.end() || d->rows != resume_rows)
-        throw RunError(path + ": cannot resume: the checkpoint records no digest of the " + std::to_string(resume_rows) +
+    const std::uint64_t checksum = series_checksum(dset.get(), resume_rows, width, path);
+    if (!resume_checksums.empty()) {
+      const auto d = std::find_if(resume_checksums.begin(), resume_checksums.end(),
+                                  [&](const SeriesChecksum& x) { return x.path == p; });
+      if (d == resume_checksums.end() || d->rows != resume_rows)
+        throw RunError(path + ": cannot resume: the checkpoint records no checksum of the " + std::to_string(resume_rows) +
                        " rows of dataset '" + p + "' (not the checkpoint of this file)");
-      if (d->digest != digest)
+      if (d->checksum != checksum)
         throw RunError(path + ": cannot resume: the first " + std::to_string(resume_rows) + " rows of dataset '" + p +
-                       "' are not the ones the run wrote (their digest differs from the checkpoint's: damaged by "
+                       "' are not the ones the run wrote (their checksum differs from the checkpoint's: damaged by "
                        "the interruption; `arisim repair` keeps the valid rows, then run it again)");
     }
     Series s;
     s.path = p;
     s.width = width;
     s.written = resume_rows;
-    s.digest = digest;
+    s.checksum = checksum;
     s.buf.assign(static_cast<size_t>(chunk_rows) * static_cast<size_t>(width), 0.0);
     series.push_back(std::move(s));
     return static_cast<int>(series.size()) - 1;
@@ -788,7 +788,7 @@ Recorder::Recorder(const std::string& path, Resume at, int chunk_rows) : impl_(n
   if (at.rows < 0) throw RunError(path + ": HDF5: cannot resume at a negative row count");
   impl_->chunk_rows = chunk_rows;
   impl_->resume_rows = at.rows;
-  impl_->resume_digests = at.digests;
+  impl_->resume_checksums = at.checksums;
   if (!file_exists(w)) throw RunError(w + ": cannot resume: the working file of " + path + " does not exist");
   impl_->file = make(H5Fopen(w.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, w, "cannot open file to resume").release();
   impl_->resume_pending = true;
@@ -978,9 +978,9 @@ long Recorder::rows(int id) const {
 
 const std::string& Recorder::path() const { return impl_->target; }
 
-std::vector<SeriesDigest> Recorder::digests() const {
-  std::vector<SeriesDigest> out;
-  for (const auto& x : impl_->series) out.push_back({x.path, x.written, x.digest});
+std::vector<SeriesChecksum> Recorder::checksums() const {
+  std::vector<SeriesChecksum> out;
+  for (const auto& x : impl_->series) out.push_back({x.path, x.written, x.checksum});
   return out;
 }
 

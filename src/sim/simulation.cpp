@@ -437,7 +437,7 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
     throw InputError(sc.source_file, 0, "output.checkpoint_interval",
                      "checkpoints need an output file (the run is held in memory)");
   std::unique_ptr<Recorder> rec_ptr =
-      opt.resume ? std::make_unique<Recorder>(opt.output_path, Recorder::Resume{opt.resume->samples, opt.resume->digests},
+      opt.resume ? std::make_unique<Recorder>(opt.output_path, Recorder::Resume{opt.resume->samples, opt.resume->checksums},
                                               sc.output.chunk)
                  : std::make_unique<Recorder>(opt.output_path, recorder_info(sc, "full"), sc.output.chunk, opt.memory);
   Recorder& rec = *rec_ptr;
@@ -454,7 +454,7 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
     sim.set_checkpoints(sc.output.checkpoint_interval, [&](const RestartPoint& p) {
       rec.flush();  // every sample up to the checkpoint is in the file before the checkpoint says so
       Checkpoint c = make_checkpoint(sc, opt.output_path, p, std::max(0L, out.aris_saturated_samples()));
-      c.digests = rec.digests();  // what a resume checks the rows against
+      c.checksums = rec.checksums();  // what a resume checks the rows against
       write_checkpoint(ckpt_path, c);
     });
   RunResult res;

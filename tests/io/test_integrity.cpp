@@ -701,16 +701,16 @@ TEST(Recorder, AMillionRowCsvInputIsStoredAsDatasets) {
 
 // A checkpointed row that is finite but not what the run wrote (after a kill,
 // a torn chunk index can point a chunk at other data) passes every validity
-// check; the checkpoint's digest of each series' rows catches it: refused,
+// check; the checkpoint's checksum of each series' rows catches it: refused,
 // nothing changed.  Untouched, the same file resumes.
-TEST(Resume, AFiniteButWrongCheckpointedRowIsRefusedByItsDigest) {
-  const std::string out = tmp("digest.h5");
+TEST(Resume, AFiniteButWrongCheckpointedRowIsRefusedByItsChecksum) {
+  const std::string out = tmp("checksum.h5");
   interrupted_run(out);
   const std::string work = arisim::working_path(out);
   const arisim::Checkpoint ck = arisim::read_checkpoint(arisim::checkpoint_path(out));
   ASSERT_GT(ck.samples, 10);
-  ASSERT_FALSE(ck.digests.empty());
-  for (const auto& d : ck.digests) EXPECT_EQ(d.rows, ck.samples) << d.path;
+  ASSERT_FALSE(ck.checksums.empty());
+  for (const auto& d : ck.checksums) EXPECT_EQ(d.rows, ck.samples) << d.path;
   const std::string pristine = bytes_of(work);
   {  // row 3 of /station/position: finite, and off by one unit in the last place
     hid_t f = H5Fopen(work.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);

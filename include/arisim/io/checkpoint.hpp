@@ -35,7 +35,7 @@ struct Checkpoint {
   long samples = 0;           // rows in every output series at `time`
   long steps = 0, rejected = 0, evaluations = 0;  // integrator counters so far
   long aris_saturated = 0;    // recorded samples with an ARIS actuator at its force limit so far
-  std::vector<SeriesDigest> digests;  // of every series' rows at `time` (empty in older checkpoints)
+  std::vector<SeriesChecksum> checksums;  // of every series' rows at `time` (empty in older checkpoints)
 };
 
 // FILE.ckpt for output FILE.

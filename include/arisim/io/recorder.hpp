@@ -46,11 +46,11 @@ struct FileImage {
 };
 
 // What a resume checks a series against: its first `rows` rows hash to
-// `digest` (64-bit FNV-1a over their IEEE f64 little-endian bytes, row-major).
-struct SeriesDigest {
+// `checksum` (64-bit FNV-1a over their IEEE f64 little-endian bytes, row-major).
+struct SeriesChecksum {
   std::string path;
   long rows = 0;
-  std::uint64_t digest = 0;
+  std::uint64_t checksum = 0;
 };
 
 class Recorder {
@@ -73,13 +73,13 @@ class Recorder {
   // attributes set meanwhile are written.  So a resume refused (RunError
   // naming the file) before it wrote anything leaves the file as it was.
   //
-  // `digests` (from the checkpoint): the first `rows` rows of each series
-  // must also be the bytes the run wrote, by their digest; a finite row that
+  // `checksums` (from the checkpoint): the first `rows` rows of each series
+  // must also be the bytes the run wrote, by their checksum; a finite row that
   // is not (a torn chunk index after a kill pointing at other data) is
   // refused like an invalid one.  Empty (an older checkpoint): not checked.
   struct Resume {
     long rows = 0;
-    std::vector<SeriesDigest> digests;
+    std::vector<SeriesChecksum> checksums;
   };
   Recorder(const std::string& path, Resume at, int chunk_rows = 1024);
   ~Recorder();  // flushes what is buffered; leaves complete = 0 unless finish(true) ran
@@ -106,9 +106,9 @@ class Recorder {
   // Number of rows appended so far to series `id`.
   long rows(int id) const;
   const std::string& path() const;  // the output (not its working file)
-  // The digest of the rows of every series written to the file so far (after
+  // The checksum of the rows of every series written to the file so far (after
   // flush(): every row recorded), for a checkpoint.
-  std::vector<SeriesDigest> digests() const;
+  std::vector<SeriesChecksum> checksums() const;
 
  private:
   struct Impl;
