@@ -111,7 +111,7 @@ TEST(Checkpoint, RecorderResumeCutsSeriesAndContinues) {
     rec.finish(false, "interrupted");
   }
   {
-    Recorder rec(p, Recorder::Resume{6}, 4);  // continues the working file p.partial
+    Recorder rec(p, Recorder::Resume{6, {}}, 4);  // continues the working file p.partial
     EXPECT_EQ(arisim::h5_read_number_attribute(arisim::working_path(p), "/", "complete").value_or(-1), 0.0);
     const int t = rec.add_series("/time", 1, "s", "");
     const int x = rec.add_series("/rack/position", 3, "m", "lvlh");
@@ -146,13 +146,13 @@ TEST(Checkpoint, RecorderResumeRefusesAFileOfAnotherRun) {
     rec.finish(false, "interrupted");
   }
   {
-    Recorder rec(p, Recorder::Resume{1}, 4);
+    Recorder rec(p, Recorder::Resume{1, {}}, 4);
     EXPECT_THROW(rec.add_series("/time", 2, "s", ""), arisim::RunError);          // other width
     EXPECT_THROW(rec.add_series("/rack/position", 3, "m", ""), arisim::RunError);  // not in the file
   }
   {
-    Recorder rec(p, Recorder::Resume{5}, 4);
+    Recorder rec(p, Recorder::Resume{5, {}}, 4);
     EXPECT_THROW(rec.add_series("/time", 1, "s", ""), arisim::RunError);  // fewer rows than the checkpoint
   }
-  EXPECT_THROW(Recorder(tmp("nofile.h5"), Recorder::Resume{0}, 4), arisim::RunError);
+  EXPECT_THROW(Recorder(tmp("nofile.h5"), Recorder::Resume{0, {}}, 4), arisim::RunError);
 }
