@@ -15,7 +15,11 @@ cd "$(dirname "$0")/.."
 T_SCEN=${1:-300}
 T_CSV=${2:-300}
 CXX=${CXX_FUZZ:-clang++}
-cmake -S . -B build-fuzz -DARISIM_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+LAUNCH=()  # ccache, when there is one: a sanitizer build of the whole project is slow
+if command -v ccache >/dev/null 2>&1; then
+  LAUNCH=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+cmake -S . -B build-fuzz -DARISIM_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo "${LAUNCH[@]}" \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER="$CXX" \
   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
@@ -49,8 +53,6 @@ run_target fuzz_csv "$T_CSV" ../fuzz/seeds/fuzz_csv ../tests/bad_inputs/csv
 findings=$(find build-fuzz -maxdepth 1 -type f \( -name 'crash-*' -o -name 'timeout-*' -o -name 'leak-*' -o -name 'oom-*' \))
 if [ -n "$findings" ]; then
   echo "FINDINGS:"; echo "$findings"
-  # FUZZ_CI=1 (.ci/run): listed, not fatal, while known findings are open
-  # (docs/validation.md, "Fuzzing"); a target that does not build or link still fails
-  [ "${FUZZ_CI:-0}" = 1 ] && exit 0
-  exit 1
+  exit 1  # also under FUZZ_CI=1: a finding fails CI
 fi
+echo "fuzz: no findings"

@@ -1,11 +1,14 @@
 // Checkpoint file: see include/arisim/io/checkpoint.hpp.  Built on the
 // recorder's free HDF5 functions (one way of writing HDF5 in the project).
 #include "arisim/io/checkpoint.hpp"
+#include "arisim/io/stored_json.hpp"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <sstream>
 
 #include <sys/stat.h>
 
@@ -51,10 +54,18 @@ void write_checkpoint_file(const std::string& tmp, const Checkpoint& c) {
        std::vector<std::pair<std::string, std::string>>{{"output_file", c.output_file},
                                                         {"scenario_file", c.scenario_file},
                                                         {"scenario_yaml", c.scenario_yaml},
-                                                        {"scenario_json", c.scenario_json},
                                                         {"model", c.model},
                                                         {"overrides", std::to_string(c.overrides.size())}})
     h5_write_string_attribute(tmp, "/", name, value);
+  h5_write_stored_json(tmp, "scenario_json", c.scenario_json);  // a large CSV input as datasets
+  // one line per series: rows, checksum (16 hex digits), path
+  std::string checksums;
+  for (const auto& d : c.checksums) {
+    char head[64];
+    std::snprintf(head, sizeof head, "%ld %016llx ", d.rows, static_cast<unsigned long long>(d.checksum));
+    checksums += head + d.path + "\n";
+  }
+  if (!c.checksums.empty()) h5_write_string_attribute(tmp, "/", "series_checksums", checksums);
   for (size_t i = 0; i < c.overrides.size(); ++i)
     h5_write_string_attribute(tmp, "/", "override_" + std::to_string(i), c.overrides[i]);
 }
@@ -90,7 +101,27 @@ Checkpoint read_checkpoint(const std::string& path) {
   c.output_file = h5_read_string_attribute(path, "/", "output_file");
   c.scenario_file = h5_read_string_attribute(path, "/", "scenario_file");
   c.scenario_yaml = h5_read_string_attribute(path, "/", "scenario_yaml");
-  c.scenario_json = h5_read_string_attribute(path, "/", "scenario_json");
+  c.scenario_json = read_scenario_json(path);
+  std::string checksums;
+  try {
+    checksums = h5_read_string_attribute(path, "/", "series_checksums");
+  } catch (const InputError&) {
+    // absent in older checkpoints: the resume checks the rows' validity only
+  }
+  {
+    std::istringstream in(checksums);
+    std::string line;
+    while (std::getline(in, line)) {
+      SeriesChecksum d;
+      char* end = nullptr;
+      d.rows = std::strtol(line.c_str(), &end, 10);
+      const char* p = end;
+      d.checksum = std::strtoull(p, &end, 16);
+      if (end == p || *end != ' ' || d.rows < 0) throw InputError(path, 0, "series_checksums", "malformed checkpoint");
+      d.path = std::string(end + 1);
+      c.checksums.push_back(d);
+    }
+  }
   c.model = h5_read_string_attribute(path, "/", "model");
   const std::string count = h5_read_string_attribute(path, "/", "overrides");
   char* end = nullptr;

@@ -1,4 +1,5 @@
 #include "arisim/sim/simulation.hpp"
+#include "arisim/io/stored_json.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -436,7 +437,8 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
     throw InputError(sc.source_file, 0, "output.checkpoint_interval",
                      "checkpoints need an output file (the run is held in memory)");
   std::unique_ptr<Recorder> rec_ptr =
-      opt.resume ? std::make_unique<Recorder>(opt.output_path, Recorder::Resume{opt.resume->samples}, sc.output.chunk)
+      opt.resume ? std::make_unique<Recorder>(opt.output_path, Recorder::Resume{opt.resume->samples, opt.resume->checksums},
+                                              sc.output.chunk)
                  : std::make_unique<Recorder>(opt.output_path, recorder_info(sc, "full"), sc.output.chunk, opt.memory);
   Recorder& rec = *rec_ptr;
   if (!opt.resume && !opt.memory) std::remove(ckpt_path.c_str());  // a stale checkpoint of an earlier run of this file
@@ -451,7 +453,9 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
   if (sc.output.checkpoint_interval > 0.0)
     sim.set_checkpoints(sc.output.checkpoint_interval, [&](const RestartPoint& p) {
       rec.flush();  // every sample up to the checkpoint is in the file before the checkpoint says so
-      write_checkpoint(ckpt_path, make_checkpoint(sc, opt.output_path, p, std::max(0L, out.aris_saturated_samples())));
+      Checkpoint c = make_checkpoint(sc, opt.output_path, p, std::max(0L, out.aris_saturated_samples()));
+      c.checksums = rec.checksums();  // what a resume checks the rows against
+      write_checkpoint(ckpt_path, c);
     });
   RunResult res;
   int last_pct = -1;
@@ -543,7 +547,7 @@ ResumePlan prepare_resume(const std::string& output_file, const std::optional<Sc
   const Checkpoint& c = plan.checkpoint;
   if (c.model != "full") throw InputError(ckpt_path, 0, "model", "cannot resume a run of model '" + c.model + "'");
   // the output must be the run of this checkpoint
-  if (!same_resolved(h5_read_string_attribute(work, "/", "scenario_json"), c.scenario_json))
+  if (!same_resolved(read_scenario_json(work), c.scenario_json))  // a large CSV input read back from /inputs
     throw InputError(work, 0, "scenario_json",
                      "cannot resume: the file was written by another scenario than its checkpoint " + ckpt_path);
   if (given) {
