@@ -172,7 +172,7 @@ std::vector<linear::SineDwellPoint> aris_sine_dwell(const Scenario& sc, int axis
   so.samples_per_period = o.samples_per_period;
   // steady-state start: state = Im(X a e^{jwt}) at t = 0, X = (jw - A)^-1 B e_axis,
   // the loop's states [z (pos, rot, vel, angvel); the controller's]
-  so.start = [&](Scenario& s, double f, double a) {
+  so.start = [&](Scenario& s, ModelStart& ms, double f, double a) {
     const aris::Lti L = start(f);
     Eigen::MatrixXcd Mj = -L.A.cast<std::complex<double>>();
     Mj.diagonal().array() += std::complex<double>(0.0, kTwoPi * f);
@@ -186,7 +186,7 @@ std::vector<linear::SineDwellPoint> aris_sine_dwell(const Scenario& sc, int axis
     rk.initial_rotation = x0.segment<3>(3);
     rk.initial_velocity = x0.segment<3>(6) + y0.v;
     rk.initial_angular_velocity = x0.segment<3>(9);
-    if (ArisSpec* as = find_aris(s, rack_name)) as->initial_states.assign(x0.data() + 12, x0.data() + nx);
+    if (find_aris(s, rack_name)) ms.aris_states[rack_name].assign(x0.data() + 12, x0.data() + nx);
   };
   if (o.progress)
     so.on_point = [&](const linear::SineDwellPoint& p) {

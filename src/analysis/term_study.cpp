@@ -103,7 +103,7 @@ const std::vector<std::string>& term_case_names() {
 Scenario term_case_scenario(const Scenario& base, const std::string& name) {
   Scenario s = base;
   if (name == "disturber_coupling") {
-    for (auto& d : s.disturbers) d.model = d.model == "body" ? "force" : "body";
+    for (auto& d : s.disturbers) d.model = d.model == DisturberModel::Body ? DisturberModel::Force : DisturberModel::Body;
     return s;
   }
   for (const auto& t : kTermTable)

@@ -69,7 +69,7 @@ LinearView linear_view(const Scenario& sc, const ViewOptions& opt) {
     if (sc.racks.size() > 1)
       v.notes.push_back("thesis model: rack '" + v.rack + "' alone on a prescribed station (the other " +
                         std::to_string(sc.racks.size() - 1) + " rack(s) do not move it)");
-    if (sc.station.mode == "free")
+    if (sc.station.mode == StationMode::Free)
       v.notes.push_back("thesis model: the scenario's free station is held (prescribed) for this analysis");
     linear::ThesisOptions to = thesis_options_for(sc, opt.thesis_terms);
     to.force_point = opt.force_point;
@@ -79,7 +79,7 @@ LinearView linear_view(const Scenario& sc, const ViewOptions& opt) {
         throw InputError(sc.source_file, 0, "--thesis-terms",
                          "the thesis model's ARIS closed loop has no orbital terms; use --model full (every term), "
                          "--thesis-terms off, or --open-loop");
-      if (sc.output.specific_force != "consistent")
+      if (sc.output.specific_force != SpecificForceMode::Consistent)
         throw InputError(sc.source_file, 0, "output.specific_force",
                          "the thesis model's ARIS closed loop outputs the consistent specific force only; use "
                          "--model full or --open-loop");

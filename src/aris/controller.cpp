@@ -11,12 +11,8 @@ namespace arisim::aris {
 
 using Eigen::MatrixXd;
 
-TransferFunction tf_zpk_real(const std::vector<double>& zn, const std::vector<double>& pn, double k,
-                             const std::string& name) {
-  std::vector<cplx> z, p;
-  for (double a : zn) z.emplace_back(-a, 0.0);
-  for (double a : pn) p.emplace_back(-a, 0.0);
-  return TransferFunction::from_zpk(z, p, k, name);
+TransferFunction transfer_function(const TfSpec& t) {
+  return t.zpk ? TransferFunction::from_zpk(t.zeros, t.poles, t.gain, t.name) : TransferFunction(t.num, t.den, t.name);
 }
 
 TransferFunction pid_tf(double kp, double ki, double kd, double wd) {
@@ -36,13 +32,11 @@ ArisController build_controller(const ArisGeometry& g, const ArisControllerSpec&
   c.ctm = point_transfer(s.cg);
   c.ctmi = c.ctm.transpose();
   // Stiffness compensation.
-  if (s.pk_mass == "full") {
+  if (s.pk_mass == PkMass::Full) {
     c.pk = s.pk_omega * s.pk_omega * M - K;
-  } else if (s.pk_mass == "diagonal") {
+  } else {
     c.pk = -K;
     for (int i = 0; i < 6; ++i) c.pk(i, i) = s.pk_omega * s.pk_omega * M(i, i) - K(i, i);
-  } else {
-    throw InputError("", 0, "aris.controller.pk_mass", "unknown value '" + s.pk_mass + "'; valid: diagonal, full");
   }
   for (const auto& e : s.pk_zero) {
     if (e.first < 0 || e.first > 5 || e.second < 0 || e.second > 5)
@@ -53,16 +47,16 @@ ArisController build_controller(const ArisGeometry& g, const ArisControllerSpec&
 
   const MatrixXd Twtom = g.Twtom, Txtow = g.Txtow, Tmtox = g.Tmtox, Txtop = g.Txtop, Tptox = g.Tptox;
   // Acceleration path: the 8 sensing-axis readings -> accel command (6).
-  Lti acc = replicate(s.elliptic, 8);
-  acc = series(acc, replicate(s.accel_filter, 8));
+  Lti acc = replicate(transfer_function(s.elliptic), 8);
+  acc = series(acc, replicate(transfer_function(s.accel_filter), 8));
   acc = series(acc, Lti::gain(s.loop_gain * c.ctm * Tmtox));
-  acc = series(acc, replicate(s.accel_comp, 6));
-  acc = series(acc, replicate(s.lag, 6));
+  acc = series(acc, replicate(transfer_function(s.accel_comp), 6));
+  acc = series(acc, replicate(transfer_function(s.lag), 6));
   if (!s.accel_loop) acc = Lti::gain(MatrixXd::Zero(6, 8));
   // Position path: z6 -> position command (6).
-  Lti pos = series(Lti::gain(Txtop), replicate(s.pos_analog, 8));
+  Lti pos = series(Lti::gain(Txtop), replicate(transfer_function(s.pos_analog), 8));
   pos = series(pos, Lti::gain(Tptox));
-  pos = series(pos, replicate(s.pos_filter, 6));
+  pos = series(pos, replicate(transfer_function(s.pos_filter), 6));
   pos = series(pos, replicate(pid_tf(s.kp, s.ki, s.kd, s.deriv_pole), 6));
   if (!s.position_loop) pos = Lti::gain(MatrixXd::Zero(6, 6));
   // Sum3 -> x M -> ctmi, plus pk z; force/torque command F (6) from [a6; z6].
@@ -74,7 +68,7 @@ ArisController build_controller(const ArisGeometry& g, const ArisControllerSpec&
   F = parallel(F, Lti::gain(pkz));
   // Negative feedback -> actuator commands -> actuator dynamics -> [u; w].
   Lti u = series(F, Lti::gain(-MatrixXd(g.Tdelxtou)));
-  u = series(u, replicate(s.actuator, 8));
+  u = series(u, replicate(transfer_function(s.actuator), 8));
   MatrixXd out(14, 8);
   out << MatrixXd::Identity(8, 8), MatrixXd(g.Tutox);
   c.ss_axes = series(u, Lti::gain(out));

@@ -64,10 +64,10 @@ Vec3 imbalance_force(const DisturberSpec& d, double t) {
 }
 
 double point_force_magnitude(const PointForceSpec& f, double t) {
-  if (f.shape == "impulse") return (t >= f.start && t < f.start + f.duration) ? f.amplitude / f.duration : 0.0;
+  if (f.shape == ForceShape::Impulse) return (t >= f.start && t < f.start + f.duration) ? f.amplitude / f.duration : 0.0;
   const double e = Envelope{f.start, f.ramp}.value(t);
   if (e == 0.0) return 0.0;  // not started: exactly zero (and a bad amplitude stays out of the dynamics until then)
-  if (f.shape == "step") return f.amplitude * e;
+  if (f.shape == ForceShape::Step) return f.amplitude * e;
   return e * f.amplitude * std::sin(kTwoPi * f.frequency * t + f.phase);  // sine
 }
 

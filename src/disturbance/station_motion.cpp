@@ -40,7 +40,7 @@ void add_sine(Kinematics3& k, const Vec3& axis, double amp, double omega, double
 
 StationMotion::StationMotion(const StationMotionSpec& spec) {
   for (const auto& s : spec.sines)
-    sines_.push_back({s.kind == "rotation", s.axis.normalized(), s.amplitude, kTwoPi * s.frequency, s.phase,
+    sines_.push_back({s.kind == MotionKind::Rotation, s.axis.normalized(), s.amplitude, kTwoPi * s.frequency, s.phase,
                       Envelope{s.start, s.ramp}});
   for (const auto& r : spec.random) {
     std::mt19937 gen(r.seed);
@@ -50,7 +50,7 @@ StationMotion::StationMotion(const StationMotionSpec& spec) {
     for (int k = 0; k < n; ++k) {
       const double f = r.f_min + (k + 0.5) * df;
       const double amp = std::sqrt(2.0 * interp_psd(r, f) * df);
-      sines_.push_back({r.kind == "rotation", r.axis.normalized(), amp, kTwoPi * f, phase(gen), Envelope{}});
+      sines_.push_back({r.kind == MotionKind::Rotation, r.axis.normalized(), amp, kTwoPi * f, phase(gen), Envelope{}});
     }
   }
   if (spec.csv) add_csv(*spec.csv);

@@ -8,14 +8,6 @@
 
 namespace arisim {
 
-PreloadMode preload_mode_from_name(const std::string& n) {
-  if (n == "spring") return PreloadMode::Spring;
-  if (n == "station") return PreloadMode::Station;
-  if (n == "rack") return PreloadMode::Rack;
-  if (n == "none") return PreloadMode::None;
-  throw std::invalid_argument("unknown preload mode '" + n + "' (spring, station, rack, none)");
-}
-
 Vec3 rotation_vector(const Mat3& R) {
   const Eigen::AngleAxisd aa(R);
   return aa.angle() * aa.axis();

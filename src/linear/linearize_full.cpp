@@ -84,14 +84,8 @@ Scenario linearization_scenario(const Scenario& sc, bool prescribe_free_station,
     rk.initial_angular_velocity.setZero();
   }
   if (offs) note("rack initial offsets/velocities ignored (linearised at the equilibrium)");
-  bool x0 = false;
-  for (auto& a : r.aris) {
-    x0 = x0 || !a.initial_states.empty();
-    a.initial_states.clear();
-  }
-  if (x0) note("aris.initial_states ignored (the controller is linearised at rest)");
-  if (sc.station.mode == "free" && prescribe_free_station) {
-    r.station.mode = "prescribed";
+  if (sc.station.mode == StationMode::Free && prescribe_free_station) {
+    r.station.mode = StationMode::Prescribed;
     note("the scenario's station is free; it is prescribed (held at its TEA, driven by the station inputs) for this analysis");
   }
   return r;
@@ -123,9 +117,9 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
                      "rack index " + std::to_string(opt.rack_index) + " out of range (" +
                          std::to_string(sc.racks.size()) + " racks)");
   FullLinearModel out;
-  out.station_was_free = sc.station.mode == "free";
+  out.station_was_free = sc.station.mode == StationMode::Free;
   out.scenario = linearization_scenario(sc, opt.prescribe_free_station, &out.notes);
-  out.station_prescribed_for_analysis = out.station_was_free && out.scenario.station.mode == "prescribed";
+  out.station_prescribed_for_analysis = out.station_was_free && out.scenario.station.mode == StationMode::Prescribed;
   const RackSpec& rack = sc.racks[opt.rack_index];
   if (!opt.rack_aris)
     if (const ArisSpec* a = find_aris(out.scenario, rack.name); a && a->enabled) {
@@ -548,11 +542,12 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
       else amp = std::max(0.01, rack.mass * w * w * 1e-5);
     }
     Scenario rs = base;
+    ModelStart start;  // the controllers' states at t = 0 (steady start)
     const int axis = input % 3;
     const Vec3 e = Vec3::Unit(axis);
     if (input < 6) {
       SineSpec s;
-      s.kind = input < 3 ? "translation" : "rotation";
+      s.kind = input < 3 ? MotionKind::Translation : MotionKind::Rotation;
       s.axis = e;
       s.amplitude = amp;
       s.frequency = f;
@@ -561,7 +556,7 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
         const Vec3 d = r_c.cross(e);  // translation of the station CM per unit rotation about the centroid
         if (d.norm() > 0.0) {
           SineSpec t = s;
-          t.kind = "translation";
+          t.kind = MotionKind::Translation;
           t.axis = d.normalized();
           t.amplitude = amp * d.norm();
           rs.station_motion.sines.push_back(t);
@@ -573,13 +568,13 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
       pf.body = rack.name;
       pf.point = lin.force_point;
       pf.direction = e;
-      pf.shape = "sine";
+      pf.shape = ForceShape::Sine;
       pf.amplitude = amp;
       pf.frequency = f;
       rs.forces.push_back(pf);
     }
     if (so.steady_start && so.start) {
-      so.start(rs, f, amp);
+      so.start(rs, start, f, amp);
     } else if (so.steady_start) {
       // u = amp sin(w t) = Im(amp e^{jwt}): state s(t) = Im(X amp e^{jwt}), s(0) = amp Im X
       Eigen::MatrixXcd Mj = -lin.ss.A.cast<std::complex<double>>();
@@ -601,7 +596,7 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
         ++i;
       }
       for (const auto& c : lin.controllers)
-        if (ArisSpec* a = find_aris(rs, c.rack)) a->initial_states.assign(s0.data() + c.start, s0.data() + c.start + c.states);
+        if (find_aris(rs, c.rack)) start.aris_states[c.rack].assign(s0.data() + c.start, s0.data() + c.start + c.states);
     }
     const int spp = std::max(8, so.samples_per_period);
     const int n_settle = std::max(so.min_settle_periods, static_cast<int>(std::ceil(so.settle_time / T - 1e-9)));
@@ -611,7 +606,7 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
     const long k0 = static_cast<long>(n_settle) * spp, k1 = k0 + static_cast<long>(periods) * spp;  // [k0, k1)
     const double t_end = (k1 - 1) * dt;
     rs.duration = t_end + 1.0;
-    const OrbitalModel model(rs);  // its equilibrium solve ignores the drive (the loads are quiet during it)
+    const OrbitalModel model(rs, start);  // its equilibrium solve ignores the drive (the loads are quiet during it)
     const int rb = model.body_index(rack.name);
     std::vector<double> tt, yy;
     tt.reserve(k1 - k0);

@@ -71,9 +71,6 @@ ThesisModel build_thesis_model(const Scenario& s, int rack_index, const ThesisOp
     throw InputError(s.source_file, 0, "racks",
                      "rack index " + std::to_string(rack_index) + " out of range (" +
                          std::to_string(s.racks.size()) + " racks)");
-  if (opt.specific_force != "consistent" && opt.specific_force != "kinematic")
-    throw InputError(s.source_file, 0, "specific_force",
-                     "unknown value '" + opt.specific_force + "'; valid: consistent, kinematic");
   const RackSpec& rack = s.racks[rack_index];
   const std::string rk = "racks[" + std::to_string(rack_index) + "]";
   if (!(rack.mass > 0.0)) throw InputError(s.source_file, 0, rk + ".mass", "must be > 0");
@@ -116,7 +113,7 @@ ThesisModel build_thesis_model(const Scenario& s, int rack_index, const ThesisOp
 
   // --- orbital terms ------------------------------------------------------------
   const ThesisTerms& t = opt.terms;
-  const bool kinematic = opt.specific_force == "kinematic";
+  const bool kinematic = opt.specific_force == SpecificForceMode::Kinematic;
   const bool have_orbit = s.orbit.semi_major_axis > 0.0 && s.orbit.mu > 0.0;
   m.orbit_rate = have_orbit ? std::sqrt(s.orbit.mu / std::pow(s.orbit.semi_major_axis, 3)) : 0.0;
   const double n = m.orbit_rate;

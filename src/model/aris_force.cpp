@@ -15,13 +15,6 @@
 
 namespace arisim {
 
-aris::ArisControllerSpec aris_controller_spec(const ArisSpec& a) {
-  aris::ArisControllerSpec cs = a.controller;
-  cs.loop_gain = a.loop_gain;
-  cs.pk_omega = a.target_frequency;
-  return cs;
-}
-
 ArisSetup build_aris_setup(const Scenario& sc, const ArisSpec& a) {
   bool known = false;
   for (const auto& r : sc.racks) known = known || r.name == a.rack;
@@ -41,7 +34,7 @@ ArisSetup build_aris_setup(const Scenario& sc, const ArisSpec& a) {
   out.K = out.K_umb;
   if (a.passive_stiffness) out.K += out.geometry.K_act;
   try {
-    out.controller = aris::build_controller(out.geometry, aris_controller_spec(a), out.M, out.K);
+    out.controller = aris::build_controller(out.geometry, a.controller, out.M, out.K);
   } catch (const std::invalid_argument& e) {
     throw InputError(sc.source_file, 0, "aris.controller", e.what());
   }
@@ -70,7 +63,6 @@ ArisForceImpl::ArisForceImpl(const OrbitalModel* model, const ArisSpec& spec, in
     : model_(model),
       rack_name_(spec.rack),
       record_states_(spec.record_states),
-      initial_states_(spec.initial_states),
       rack_body_(rack_body), sub_(forces), station_(station), rack_(rack), setup_(std::move(setup)) {
   reader_params_.name = "aris_pose";
   reader_params_.preload = PreloadMode::None;
@@ -91,7 +83,7 @@ ArisForceImpl::ArisForceImpl(const OrbitalModel* model, const ArisSpec& spec, in
   Twtom_ = setup_.geometry.Twtom;
   Txtow_ = setup_.geometry.Txtow;
   acc_ = spec.accelerometers;
-  heads_ = acc_.location == "heads";
+  heads_ = acc_.location == AccelerometerLocation::Heads;
   if (setup_.controller.spec.sample_rate > 0.0) {
     sample_period_ = 1.0 / setup_.controller.spec.sample_rate;
     const aris::Lti d = aris::zoh(ss, sample_period_);
@@ -374,11 +366,12 @@ void OrbitalModel::capture_aris_bias() {
   for (size_t k = 0; k < aris_.size(); ++k) {
     ArisForceImpl& a = *aris_[k];
     a.set_bias(sum[k] / phases);
-    const std::vector<double>& x0 = a.initial_states();
-    if (x0.empty()) continue;
+    const auto it = start_.aris_states.find(a.rack());  // ModelStart::aris_states
+    if (it == start_.aris_states.end() || it->second.empty()) continue;
+    const std::vector<double>& x0 = it->second;
     if (static_cast<int>(x0.size()) != a.controller_states())
-      throw InputError(sc_.source_file, 0, "aris.initial_states",
-                       "rack '" + a.rack() + "': expected " + std::to_string(a.controller_states()) +
+      throw InputError(sc_.source_file, 0, "aris",
+                       "rack '" + a.rack() + "': initial controller states: expected " + std::to_string(a.controller_states()) +
                            " values, got " + std::to_string(x0.size()));
     a.set_states(state0_, Eigen::Map<const Eigen::VectorXd>(x0.data(), static_cast<Eigen::Index>(x0.size())));
   }

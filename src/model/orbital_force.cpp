@@ -25,7 +25,7 @@ TermWrench orbital_wrench(const TermBody& b, const SimTK::State& s, const FrameS
 }
 
 TermSwitches specific_force_terms(const Scenario& sc) {
-  if (sc.output.specific_force == "kinematic") return TermSwitches{};
+  if (sc.output.specific_force == SpecificForceMode::Kinematic) return TermSwitches{};
   return sc.terms;
 }
 

@@ -86,7 +86,7 @@ struct OrbitalModel::Control : SimTK::Force::Custom::Implementation {
       mb.applyForceToBodyPoint(s, to_simtk(f.point), F_G, bf);
     }
     for (const auto& d : sc.disturbers) {
-      if (d.model != "force" || !loads) continue;
+      if (d.model != DisturberModel::Force || !loads) continue;
       const int bi = model->body_index(d.body);
       const auto& mb = model->bodies_[bi].term.mobod;
       const Vec3 F_B = imbalance_force(d, t);
@@ -116,7 +116,7 @@ struct OrbitalModel::Control : SimTK::Force::Custom::Implementation {
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 };
 
-OrbitalModel::OrbitalModel(const Scenario& sc) : sc_(sc) {
+OrbitalModel::OrbitalModel(const Scenario& sc, ModelStart start) : sc_(sc), start_(std::move(start)) {
   build();
   setup_closed_form_kinematics();
   solve_equilibrium();
@@ -169,7 +169,7 @@ void OrbitalModel::build() {
     throw InputError(sc_.source_file, 0, "disturbers.body", "no body named '" + body + "'");
   };
   for (const auto& d : sc_.disturbers) {
-    if (d.model != "body") continue;
+    if (d.model != DisturberModel::Body) continue;
     Vec3 p;
     Mat3 R;
     host_pose(d.body, p, R);
@@ -197,7 +197,7 @@ void OrbitalModel::build() {
     BodyEntry e;
     e.name = "station";
     e.kind = "station";
-    e.prescribed = sc_.station.mode == "prescribed";
+    e.prescribed = sc_.station.mode == StationMode::Prescribed;
     if (e.prescribed) {
       MobilizedBody::Bushing mb(matter_->updGround(), X_GF, body, Transform());
       Motion::Custom(mb, new StationMotionImpl(station_motion_.get(), &quiet_));
@@ -228,7 +228,7 @@ void OrbitalModel::build() {
     term_bodies.push_back(e.term);
   }
   for (const auto& d : sc_.disturbers) {
-    if (d.model != "body") continue;
+    if (d.model != DisturberModel::Body) continue;
     const int hi = body_index(d.body);
     if (hi < 0) throw InputError(sc_.source_file, 0, "disturbers.body", "no body named '" + d.body + "'");
     const double m = d.rotor_mass + d.imbalance_mass;
@@ -270,7 +270,7 @@ void OrbitalModel::build() {
     auto params = std::make_unique<UmbilicalParams>();
     params->name = u.name;
     params->K = u.stiffness;
-    params->preload = preload_mode_from_name(u.preload);
+    params->preload = u.preload;
     if (u.amplitude_dependence) params->amplitude = make_amplitude_law(u.stiffness, *u.amplitude_dependence);
     params->C = umbilical_damping_at_point(u, rack_mass_matrix(rs));  // the one rule (model/rack_at_cm.hpp)
     const Mat3 R_SR = to_eigen(rotation_123(rs.attitude).asMat33());
@@ -302,7 +302,7 @@ void OrbitalModel::build() {
   matter_->setUseEulerAngles(state0_, true);
   system_->realizeModel(state0_);
   for (const auto& d : sc_.disturbers) {
-    if (d.model != "body") continue;
+    if (d.model != DisturberModel::Body) continue;
     const int bi = body_index("rotor_" + d.name);
     bodies_[bi].term.mobod.setOneQ(state0_, 0, d.phase);
   }
@@ -312,8 +312,8 @@ void OrbitalModel::build() {
 std::vector<double> OrbitalModel::load_breakpoints(double t_end) const {
   std::vector<double> bp;
   for (const auto& f : sc_.forces) {
-    if (f.shape == "impulse" || f.ramp <= 0.0) bp.push_back(f.start);  // a jump (none at a smooth start)
-    if (f.shape == "impulse") bp.push_back(f.start + f.duration);
+    if (f.shape == ForceShape::Impulse || f.ramp <= 0.0) bp.push_back(f.start);  // a jump (none at a smooth start)
+    if (f.shape == ForceShape::Impulse) bp.push_back(f.start + f.duration);
   }
   for (const auto& d : sc_.disturbers)
     if (d.ramp <= 0.0) bp.push_back(d.start);  // an abrupt spin-up
@@ -429,7 +429,7 @@ void OrbitalModel::set_prescribed_udot(const SimTK::State& s, SimTK::Vector& udo
 // the accelerations are averaged over 8 rotor phases.
 int OrbitalModel::equilibrium_phases() const {
   for (const auto& d : sc_.disturbers)
-    if (d.model == "body") return 8;
+    if (d.model == DisturberModel::Body) return 8;
   return 1;
 }
 
@@ -439,7 +439,7 @@ SimTK::State OrbitalModel::equilibrium_state(int phase) const {
   s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);  // the preloads may have changed under the cache
   const int phases = equilibrium_phases();
   for (const auto& d : sc_.disturbers) {
-    if (d.model != "body") continue;
+    if (d.model != DisturberModel::Body) continue;
     bodies_[body_index("rotor_" + d.name)].term.mobod.setOneQ(s, 0, d.phase + kTwoPi * phase / phases);
   }
   return s;

@@ -73,7 +73,7 @@ std::vector<Excitation> known_excitations(const Scenario& s) {
   for (size_t i = 0; i < m.random.size(); ++i)
     out.push_back({"disturbances.station.random[" + std::to_string(i) + "].f_max", m.random[i].f_max});
   for (size_t i = 0; i < s.forces.size(); ++i)
-    if (s.forces[i].shape == "sine")
+    if (s.forces[i].shape == ForceShape::Sine)
       out.push_back({"disturbances.forces[" + std::to_string(i) + "].frequency", s.forces[i].frequency});
   return out;
 }

@@ -1,6 +1,7 @@
 // scenario_to_json: the resolved Scenario (SI) as pretty JSON, keys as in YAML
 // (the schema table, scenario/schema.hpp, lists them), with a "units" object
 // naming the unit of each quantity key.
+#include "arisim/aris/controller.hpp"
 #include "arisim/json/json.hpp"
 #include "arisim/orbit/terms.hpp"
 #include "arisim/scenario/loader.hpp"
@@ -49,7 +50,7 @@ Json terms(const TermSwitches& t) {
 
 Json integrator(const IntegratorSpec& i) {
   Json j;
-  j["method"] = i.method;
+  j["method"] = to_string(i.method);
   j["accuracy"] = i.accuracy;
   j["length_scale"] = i.length_scale;
   j["angle_scale"] = i.angle_scale;
@@ -62,16 +63,16 @@ Json output(const OutputSpec& o) {
   Json j;
   j["rate"] = o.rate;
   j["chunk"] = o.chunk;
-  j["specific_force"] = o.specific_force;
+  j["specific_force"] = to_string(o.specific_force);
   if (o.checkpoint_interval > 0) j["checkpoint_interval"] = o.checkpoint_interval;  // only when set
-  if (o.accelerations != "evaluated") j["accelerations"] = o.accelerations;        // only when set
+  if (o.accelerations != AccelerationSource::Evaluated) j["accelerations"] = to_string(o.accelerations);        // only when set
   j["allow_aliasing"] = o.allow_aliasing;
   return j;
 }
 
 Json station(const StationSpec& s) {
   Json j;
-  j["mode"] = s.mode;
+  j["mode"] = to_string(s.mode);
   j["mass"] = s.mass;
   j["inertia"] = matrix(s.inertia);
   j["attitude"] = array(s.attitude);
@@ -104,7 +105,7 @@ Json umbilical(const UmbilicalSpec& u) {
   j["stiffness"] = matrix(u.stiffness);
   j["damping"] = matrix(u.damping);
   j["damping_ratio"] = u.damping_ratio ? Json(*u.damping_ratio) : Json(nullptr);
-  j["preload"] = u.preload;
+  j["preload"] = to_string(u.preload);
   if (u.amplitude_dependence) {
     const AmplitudeDependenceSpec& a = *u.amplitude_dependence;
     j["amplitude_dependence"] = {{"small_motion_factor", a.small_motion_factor},
@@ -128,7 +129,7 @@ Json disturber(const DisturberSpec& d) {
   j["axial_inertia"] = d.axial_inertia;
   j["transverse_inertia"] = d.transverse_inertia;
   j["phase"] = d.phase;
-  j["model"] = d.model;
+  j["model"] = to_string(d.model);
   j["start"] = d.start;
   j["ramp"] = d.ramp;
   return j;
@@ -136,7 +137,7 @@ Json disturber(const DisturberSpec& d) {
 
 Json sine(const SineSpec& s) {
   Json j;
-  j["kind"] = s.kind;
+  j["kind"] = to_string(s.kind);
   j["axis"] = array(s.axis);
   j["amplitude"] = s.amplitude;
   j["frequency"] = s.frequency;
@@ -148,7 +149,7 @@ Json sine(const SineSpec& s) {
 
 Json random_motion(const RandomSpec& r) {
   Json j;
-  j["kind"] = r.kind;
+  j["kind"] = to_string(r.kind);
   j["axis"] = array(r.axis);
   j["psd_frequency"] = array(r.psd_frequency);
   j["psd_value"] = array(r.psd_value);
@@ -189,7 +190,7 @@ Json force(const PointForceSpec& f) {
   j["body"] = f.body;
   j["point"] = array(f.point);
   j["direction"] = array(f.direction);
-  j["shape"] = f.shape;
+  j["shape"] = to_string(f.shape);
   j["amplitude"] = f.amplitude;
   j["frequency"] = f.frequency;
   j["phase"] = f.phase;
@@ -211,22 +212,25 @@ Json aris_section(const ArisSpec& a) {
   Json j;
   j["enabled"] = a.enabled;
   j["rack"] = a.rack;
-  j["loop_gain"] = a.loop_gain;
-  j["target_frequency"] = a.target_frequency;
+  j["loop_gain"] = a.controller.loop_gain;
+  j["target_frequency"] = a.controller.pk_omega;
   j["failed_actuators"] = a.failed_actuators;
   j["passive_stiffness"] = a.passive_stiffness;
   const aris::ArisControllerSpec& c = a.controller;
   Json cj;
-  const std::pair<const char*, const aris::TransferFunction*> blocks[] = {
+  const std::pair<const char*, const aris::TfSpec*> blocks[] = {
       {"elliptic", &c.elliptic},   {"accel_filter", &c.accel_filter}, {"accel_comp", &c.accel_comp},
       {"lag", &c.lag},             {"pos_analog", &c.pos_analog},     {"pos_filter", &c.pos_filter},
       {"actuator", &c.actuator}};
   for (const auto& b : blocks)  // resolved polynomial form, highest power first
-    cj[b.first] = {{"num", array(b.second->num())}, {"den", array(b.second->den())}};
+  {
+    const aris::TransferFunction tf = aris::transfer_function(*b.second);
+    cj[b.first] = {{"num", array(tf.num())}, {"den", array(tf.den())}};
+  }
   cj["pid"] = {{"p", c.kp}, {"i", c.ki}, {"d", c.kd}, {"derivative_pole", c.deriv_pole}};
   Json zero = Json::array();
   for (const auto& e : c.pk_zero) zero.push_back({static_cast<double>(e.first), static_cast<double>(e.second)});
-  cj["pk"] = {{"mass", c.pk_mass}, {"zero", std::move(zero)}};
+  cj["pk"] = {{"mass", to_string(c.pk_mass)}, {"zero", std::move(zero)}};
   cj["cg"] = array(c.cg);
   cj["accel_loop"] = c.accel_loop;
   cj["position_loop"] = c.position_loop;
@@ -237,7 +241,7 @@ Json aris_section(const ArisSpec& a) {
   j["record_states"] = a.record_states;
   const ArisSpec::Accelerometers& s = a.accelerometers;
   j["sensors"] = {{"accelerometers",
-                   {{"location", s.location},
+                   {{"location", to_string(s.location)},
                     {"noise_density", s.noise_density},
                     {"bias", s.bias},
                     {"quantization", s.quantization},

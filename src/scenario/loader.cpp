@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "arisim/aris/geometry.hpp"
+#include "arisim/aris/lti.hpp"
 #include "arisim/error.hpp"
 #include "arisim/orbit/terms.hpp"
 #include "arisim/scenario/schema.hpp"
@@ -25,11 +26,15 @@ namespace u = units;
 // A mapping of the scenario: the keys it may hold come from the schema table.
 MapView scenario_map(const Ctx& c) { return MapView(c, schema::yaml_children(schema::pattern_of(c.path()))); }
 
-// An enum value: its choices come from the schema table.
-std::string read_enum(const Ctx& c) {
+// An enum value: its choices come from the schema table (whose Enum keys take
+// them from E's table, scenario/enums.hpp); the text is parsed to E here, once.
+template <class E>
+E read_enum(const Ctx& c) {
   const schema::Key* k = schema::find(schema::pattern_of(c.path()));
   if (!k || k->type != schema::Type::Enum) throw std::logic_error("no enum key '" + c.path() + "' in the schema table");
-  return read_choice(c, k->choices);
+  const std::optional<E> v = enum_from_string<E>(read_choice(c, k->choices));
+  if (!v) throw std::logic_error("key '" + c.path() + "': the schema's choices are not E's table");
+  return *v;
 }
 
 std::string fmt(double v) {
@@ -109,7 +114,7 @@ void read_terms(const Ctx& c, TermSwitches& t) {
 void read_integrator(const Ctx& c, IntegratorSpec& s) {
   const MapView m = scenario_map(c);
   if (auto v = m.get("method"))
-    s.method = read_enum(*v);
+    s.method = read_enum<IntegratorMethod>(*v);
   if (auto v = m.get("accuracy")) {
     s.accuracy = read_positive(*v, u::kDimensionless);
     if (s.accuracy >= 1) v->fail("accuracy is a relative tolerance and must be < 1, got " + fmt(s.accuracy));
@@ -124,9 +129,9 @@ void read_output(const Ctx& c, OutputSpec& s) {
   const MapView m = scenario_map(c);
   if (auto v = m.get("rate")) s.rate = read_positive(*v, u::kFrequency);
   if (auto v = m.get("chunk")) s.chunk = static_cast<int>(read_int(*v, 1, 1 << 24));
-  if (auto v = m.get("specific_force")) s.specific_force = read_enum(*v);
+  if (auto v = m.get("specific_force")) s.specific_force = read_enum<SpecificForceMode>(*v);
   if (auto v = m.get("checkpoint_interval")) s.checkpoint_interval = read_positive(*v, u::kTime);
-  if (auto v = m.get("accelerations")) s.accelerations = read_enum(*v);
+  if (auto v = m.get("accelerations")) s.accelerations = read_enum<AccelerationSource>(*v);
   if (auto v = m.get("allow_aliasing")) s.allow_aliasing = read_bool(*v);
 }
 
@@ -144,7 +149,7 @@ Vec3 read_gains(const Ctx& c, const u::Dimension& d) {
 
 void read_station(const Ctx& c, StationSpec& s) {
   const MapView m = scenario_map(c);
-  if (auto v = m.get("mode")) s.mode = read_enum(*v);
+  if (auto v = m.get("mode")) s.mode = read_enum<StationMode>(*v);
   if (auto v = m.get("mass")) s.mass = read_positive(*v, u::kMass);
   if (auto v = m.get("inertia")) {
     s.inertia = read_mat3(*v, u::kInertia);
@@ -238,7 +243,7 @@ UmbilicalSpec read_umbilical(const Ctx& c, const Bodies& bodies, std::set<std::s
     check_sym_psd(*dm, s.damping, "damping matrix");
   }
   if (dr) s.damping_ratio = read_nonnegative(*dr, u::kDimensionless);
-  if (auto v = m.get("preload")) s.preload = read_enum(*v);
+  if (auto v = m.get("preload")) s.preload = read_enum<PreloadMode>(*v);
   if (auto v = m.get("amplitude_dependence")) s.amplitude_dependence = read_amplitude_dependence(*v);
   return s;
 }
@@ -267,17 +272,17 @@ DisturberSpec read_disturber(const Ctx& c, const Bodies& bodies, std::set<std::s
   if (auto v = m.get("axial_inertia")) d.axial_inertia = read_nonnegative(*v, u::kInertia);
   if (auto v = m.get("transverse_inertia")) d.transverse_inertia = read_nonnegative(*v, u::kInertia);
   if (auto v = m.get("phase")) d.phase = read_scalar(*v, u::kAngle);
-  if (auto v = m.get("model")) d.model = read_enum(*v);
+  if (auto v = m.get("model")) d.model = read_enum<DisturberModel>(*v);
   read_envelope(m, d.start, d.ramp);
-  if (d.start > 0.0 && d.ramp <= 0.0 && d.model == "body")
+  if (d.start > 0.0 && d.ramp <= 0.0 && d.model == DisturberModel::Body)
     m.require("start").fail("a rotor body (model: body) that starts later needs a ramp > 0 (e.g. 'ramp: 10 s'): "
                             "its speed cannot jump (the drive torque would be an impulse); or use model: force");
   return d;
 }
 
-std::string read_kind(const MapView& m) {
+MotionKind read_kind(const MapView& m) {
   const auto v = m.get("kind");
-  return v ? read_enum(*v) : SineSpec().kind;
+  return v ? read_enum<MotionKind>(*v) : SineSpec().kind;
 }
 
 SineSpec read_sine(const Ctx& c) {
@@ -286,7 +291,7 @@ SineSpec read_sine(const Ctx& c) {
   s.kind = read_kind(m);
   if (auto v = m.get("axis")) s.axis = read_axis(*v);
   s.amplitude = read_scalar(m.require("amplitude"),
-                            s.kind == "rotation" ? u::kAngularAcceleration : u::kAcceleration);
+                            s.kind == MotionKind::Rotation ? u::kAngularAcceleration : u::kAcceleration);
   s.frequency = read_positive(m.require("frequency"), u::kFrequency);
   if (auto v = m.get("phase")) s.phase = read_scalar(*v, u::kAngle);
   read_envelope(m, s.start, s.ramp);
@@ -303,7 +308,7 @@ RandomSpec read_random(const Ctx& c) {
   if (auto v = m.get("axis")) r.axis = read_axis(*v);
   const Ctx fc = m.require("psd_frequency"), vc = m.require("psd_value");
   r.psd_frequency = read_list(fc, u::kFrequency);
-  r.psd_value = read_list(vc, r.kind == "rotation" ? u::kPsdAngAccel : u::kPsdAccel);
+  r.psd_value = read_list(vc, r.kind == MotionKind::Rotation ? u::kPsdAngAccel : u::kPsdAccel);
   if (r.psd_frequency.empty()) fc.fail("needs at least one frequency");
   if (r.psd_value.size() != r.psd_frequency.size())
     vc.fail("has " + std::to_string(r.psd_value.size()) + " values for " + std::to_string(r.psd_frequency.size()) +
@@ -366,16 +371,16 @@ PointForceSpec read_force(const Ctx& c, const Bodies& bodies, std::set<std::stri
   f.body = read_body(m, bodies, f.body);
   if (auto v = m.get("point")) f.point = read_vec3(*v, u::kLength);
   if (auto v = m.get("direction")) f.direction = read_axis(*v);
-  if (auto v = m.get("shape")) f.shape = read_enum(*v);
-  f.amplitude = read_scalar(m.require("amplitude"), f.shape == "impulse" ? u::kImpulse : u::kForce);
+  if (auto v = m.get("shape")) f.shape = read_enum<ForceShape>(*v);
+  f.amplitude = read_scalar(m.require("amplitude"), f.shape == ForceShape::Impulse ? u::kImpulse : u::kForce);
   if (auto v = m.get("frequency")) f.frequency = read_nonnegative(*v, u::kFrequency);
-  else if (f.shape == "sine") m.fail_missing("frequency", "a sine force needs one");
+  else if (f.shape == ForceShape::Sine) m.fail_missing("frequency", "a sine force needs one");
   if (auto v = m.get("phase")) f.phase = read_scalar(*v, u::kAngle);
   if (auto v = m.get("start")) f.start = read_nonnegative(*v, u::kTime);
   if (auto v = m.get("duration")) f.duration = read_positive(*v, u::kTime);
   if (auto v = m.get("ramp")) {
     f.ramp = read_nonnegative(*v, u::kTime);
-    if (f.shape == "impulse") v->fail("an impulse has no ramp (it lasts 'duration'); ramps are for sine and step forces");
+    if (f.shape == ForceShape::Impulse) v->fail("an impulse has no ramp (it lasts 'duration'); ramps are for sine and step forces");
   }
   return f;
 }
@@ -429,7 +434,9 @@ std::vector<aris::cplx> read_roots(const Ctx& c) {
 }
 
 // One LTI block: {num, den} | {zeros, poles, gain} | {elliptic: {order, passband, ripple, stopband}}.
-aris::TransferFunction read_tf(const Ctx& c, const std::string& name) {
+// Checked by building its transfer function (improper, zero denominator, ...);
+// kept as the data given (the elliptic design as its zeros, poles and gain).
+aris::TfSpec read_tf(const Ctx& c, const std::string& name) {
   const MapView m = scenario_map(c);
   const bool poly = m.has("num") || m.has("den"), zpk = m.has("zeros") || m.has("poles") || m.has("gain"),
              ell = m.has("elliptic");
@@ -441,7 +448,8 @@ aris::TransferFunction read_tf(const Ctx& c, const std::string& name) {
       const std::vector<double> den = read_list(m.require("den"), u::kDimensionless);
       if (num.empty()) m.require("num").fail("needs at least one coefficient");
       if (den.empty()) m.require("den").fail("needs at least one coefficient");
-      return aris::TransferFunction(num, den, name);
+      static_cast<void>(aris::TransferFunction(num, den, name));
+      return aris::tf_poly(num, den, name);
     }
     if (zpk) {
       std::vector<aris::cplx> z, p;
@@ -449,7 +457,8 @@ aris::TransferFunction read_tf(const Ctx& c, const std::string& name) {
       if (auto v = m.get("poles")) p = read_roots(*v);
       const double k = read_scalar(m.require("gain"), u::kDimensionless);
       if (k == 0.0) m.require("gain").fail("gain must not be zero");
-      return aris::TransferFunction::from_zpk(z, p, k, name);
+      static_cast<void>(aris::TransferFunction::from_zpk(z, p, k, name));
+      return aris::tf_zpk(z, p, k, name);
     }
     const MapView e = scenario_map(m.require("elliptic"));
     const int order = static_cast<int>(read_int(e.require("order"), 1, 16));
@@ -457,8 +466,8 @@ aris::TransferFunction read_tf(const Ctx& c, const std::string& name) {
     const double rp = read_db(e.require("ripple"));
     const double rs = read_db(e.require("stopband"));
     if (!(rs > rp)) e.require("stopband").fail("stopband attenuation must exceed the passband ripple");
-    aris::TransferFunction t = aris::elliptic_lowpass(order, fp, rp, rs);
-    return aris::TransferFunction::from_zpk(t.zeros(), t.poles(), t.gain(), name);
+    const aris::TransferFunction t = aris::elliptic_lowpass(order, fp, rp, rs);
+    return aris::tf_zpk(t.zeros(), t.poles(), t.gain(), name);
   } catch (const std::invalid_argument& e) {
     c.fail(e.what());
   }
@@ -466,7 +475,7 @@ aris::TransferFunction read_tf(const Ctx& c, const std::string& name) {
 
 void read_aris_controller(const Ctx& c, aris::ArisControllerSpec& s) {
   const MapView m = scenario_map(c);
-  const std::pair<const char*, aris::TransferFunction*> blocks[] = {
+  const std::pair<const char*, aris::TfSpec*> blocks[] = {
       {"elliptic", &s.elliptic},     {"accel_filter", &s.accel_filter}, {"accel_comp", &s.accel_comp},
       {"lag", &s.lag},               {"pos_analog", &s.pos_analog},     {"pos_filter", &s.pos_filter},
       {"actuator", &s.actuator}};
@@ -481,7 +490,7 @@ void read_aris_controller(const Ctx& c, aris::ArisControllerSpec& s) {
   }
   if (auto v = m.get("pk")) {
     const MapView p = scenario_map(*v);
-    if (auto x = p.get("mass")) s.pk_mass = read_enum(*x);
+    if (auto x = p.get("mass")) s.pk_mass = read_enum<aris::PkMass>(*x);
     if (auto x = p.get("zero")) {
       s.pk_zero.clear();
       for (const auto& e : read_seq(*x)) {
@@ -502,7 +511,7 @@ void read_aris_sensors(const Ctx& c, ArisSpec::Accelerometers& a) {
   const MapView m = scenario_map(c);
   if (auto v = m.get("accelerometers")) {
     const MapView ac = scenario_map(*v);
-    if (auto x = ac.get("location")) a.location = read_enum(*x);
+    if (auto x = ac.get("location")) a.location = read_enum<AccelerometerLocation>(*x);
     // noise_density: an acceleration per sqrt(Hz), given as an acceleration ("1 ug", "1e-5 m/s^2")
     if (auto x = ac.get("noise_density")) a.noise_density = read_nonnegative(*x, u::kAcceleration);
     if (auto x = ac.get("bias")) a.bias = read_scalar(*x, u::kAcceleration);
@@ -535,10 +544,10 @@ ArisSpec read_aris(const Ctx& c, const Bodies& bodies, const std::string* own_ra
   // loop_gain may be any nonzero number: a negative one is a (deliberately) wrong sign,
   // which the stability check before a run reports
   if (auto v = m.get("loop_gain")) {
-    a.loop_gain = read_scalar(*v, u::kDimensionless);
-    if (a.loop_gain == 0.0) v->fail("must not be zero (switch the loop off with controller.accel_loop: false)");
+    a.controller.loop_gain = read_scalar(*v, u::kDimensionless);
+    if (a.controller.loop_gain == 0.0) v->fail("must not be zero (switch the loop off with controller.accel_loop: false)");
   }
-  if (auto v = m.get("target_frequency")) a.target_frequency = read_positive(*v, u::kAngularRate);
+  if (auto v = m.get("target_frequency")) a.controller.pk_omega = read_positive(*v, u::kAngularRate);
   if (auto v = m.get("failed_actuators")) {
     std::set<long> seen;
     aris::ArisGeometrySpec gs = aris::thesis_geometry_spec();
@@ -556,8 +565,6 @@ ArisSpec read_aris(const Ctx& c, const Bodies& bodies, const std::string* own_ra
   }
   if (auto v = m.get("passive_stiffness")) a.passive_stiffness = read_bool(*v);
   if (auto v = m.get("controller")) read_aris_controller(*v, a.controller);
-  a.controller.loop_gain = a.loop_gain;
-  a.controller.pk_omega = a.target_frequency;
   if (auto v = m.get("force_limit")) {
     if (v->node().IsSequence()) {
       a.force_limit = read_list(*v, u::kForce);

@@ -1,5 +1,8 @@
 // The scenario schema table (scenario/schema.hpp).  Defaults are printed from
 // default-constructed specs, so that the table cannot drift from scenario.hpp.
+// The text of every enumerated key's values (scenario/enums.hpp) is declared
+// here once: the tables below give the Enum keys their choices, the loader its
+// parse and every printer its text (to_string).
 #include "arisim/scenario/schema.hpp"
 
 #include <algorithm>
@@ -11,7 +14,35 @@
 #include "arisim/orbit/terms.hpp"
 #include "arisim/scenario/scenario.hpp"
 
-namespace arisim::schema {
+namespace arisim {
+
+// The one table per enum: value and text, in the order the reference lists them.
+#define ARISIM_ENUM_TABLE(E, ...)                                  \
+  template <>                                                      \
+  const std::vector<EnumName<E>>& enum_names<E>() {                \
+    static const std::vector<EnumName<E>> t = {__VA_ARGS__};       \
+    return t;                                                      \
+  }
+ARISIM_ENUM_TABLE(IntegratorMethod, {IntegratorMethod::Dopri5, "dopri5"}, {IntegratorMethod::Rkm, "rkm"},
+                  {IntegratorMethod::Cpodes, "cpodes"}, {IntegratorMethod::CvodeBdf, "cvode_bdf"},
+                  {IntegratorMethod::CvodeAdams, "cvode_adams"}, {IntegratorMethod::ArkodeErk, "arkode_erk"},
+                  {IntegratorMethod::ArkodeDirk, "arkode_dirk"}, {IntegratorMethod::ArkodeImex, "arkode_imex"})
+ARISIM_ENUM_TABLE(SpecificForceMode, {SpecificForceMode::Consistent, "consistent"},
+                  {SpecificForceMode::Kinematic, "kinematic"})
+ARISIM_ENUM_TABLE(AccelerationSource, {AccelerationSource::Evaluated, "evaluated"},
+                  {AccelerationSource::Interpolated, "interpolated"})
+ARISIM_ENUM_TABLE(StationMode, {StationMode::Prescribed, "prescribed"}, {StationMode::Free, "free"})
+ARISIM_ENUM_TABLE(PreloadMode, {PreloadMode::Spring, "spring"}, {PreloadMode::Station, "station"},
+                  {PreloadMode::Rack, "rack"}, {PreloadMode::None, "none"})
+ARISIM_ENUM_TABLE(DisturberModel, {DisturberModel::Body, "body"}, {DisturberModel::Force, "force"})
+ARISIM_ENUM_TABLE(MotionKind, {MotionKind::Translation, "translation"}, {MotionKind::Rotation, "rotation"})
+ARISIM_ENUM_TABLE(ForceShape, {ForceShape::Sine, "sine"}, {ForceShape::Step, "step"},
+                  {ForceShape::Impulse, "impulse"})
+ARISIM_ENUM_TABLE(AccelerometerLocation, {AccelerometerLocation::Heads, "heads"}, {AccelerometerLocation::Cm, "cm"})
+ARISIM_ENUM_TABLE(aris::PkMass, {aris::PkMass::Diagonal, "diagonal"}, {aris::PkMass::Full, "full"})
+#undef ARISIM_ENUM_TABLE
+
+namespace schema {
 namespace {
 
 namespace u = units;
@@ -68,6 +99,11 @@ class Table {
     Key& k = add(p, Type::Enum, {}, def, desc);
     k.choices = std::move(choices);
     return k;
+  }
+  // An enumerated scenario key: its choices from E's table, its default the text of def.
+  template <class E>
+  Key& choice(const std::string& p, E def, const std::string& desc) {
+    return choice(p, enum_texts<E>(), to_string(def), desc);
   }
   Key& vector3(const std::string& p, const u::Dimension& d, const std::string& def, const std::string& desc) {
     return add(p, Type::Vector3, {d}, def, desc);
@@ -126,9 +162,7 @@ void terms(Table& t) {
 void integrator_output(Table& t) {
   const IntegratorSpec i;
   t.mapping("integrator", "the time integrator and its tolerances");
-  t.choice("integrator.method",
-           {"dopri5", "rkm", "cpodes", "cvode_bdf", "cvode_adams", "arkode_erk", "arkode_dirk", "arkode_imex"},
-           i.method, "integration method (docs/performance.md compares them)");
+  t.choice("integrator.method", i.method, "integration method (docs/performance.md compares them)");
   t.number("integrator.accuracy", u::kDimensionless, num(i.accuracy), "relative tolerance, < 1");
   t.number("integrator.length_scale", u::kLength, num(i.length_scale, u::kLength),
            "absolute position scale [m]: atol_q = accuracy * length_scale");
@@ -141,11 +175,11 @@ void integrator_output(Table& t) {
   t.mapping("output", "what is recorded and how often");
   t.number("output.rate", u::kFrequency, num(o.rate, u::kFrequency), "samples per second [Hz]");
   t.integer("output.chunk", std::to_string(o.chunk), "samples per HDF5 chunk");
-  t.choice("output.specific_force", {"consistent", "kinematic"}, o.specific_force,
+  t.choice("output.specific_force", o.specific_force,
            "consistent: contact force / mass (a term that is off is off in f too); kinematic: a_inertial - g");
   t.number("output.checkpoint_interval", u::kTime, "0 (none)",
            "write OUTPUT.ckpt this often for run --resume [s] (in the JSON only when set)");
-  t.choice("output.accelerations", {"evaluated", "interpolated"}, o.accelerations,
+  t.choice("output.accelerations", o.accelerations,
            "a sample's accelerations: dynamics evaluated at the sample, or the integrator's interpolant "
            "(in the JSON only when not the default)");
   t.boolean("output.allow_aliasing", o.allow_aliasing,
@@ -156,7 +190,7 @@ void integrator_output(Table& t) {
 void station(Table& t) {
   const StationSpec s;
   t.mapping("station", "the station body");
-  t.choice("station.mode", {"prescribed", "free"}, s.mode,
+  t.choice("station.mode", s.mode,
            "prescribed: the station follows the reference orbit; free: it moves under the racks' reactions");
   t.number("station.mass", u::kMass, num(s.mass, u::kMass), "station mass [kg]");
   t.add("station.inertia", Type::Matrix3, {u::kInertia}, "identity kg m^2", "inertia about the CM, station axes [kg m^2]");
@@ -217,7 +251,7 @@ void umbilicals(Table& t) {
   t.number("umbilicals[].damping_ratio", u::kDimensionless, "none",
            "modal damping ratio of the rack modes (Appendix D) instead of a matrix; null in the JSON when absent")
       .excludes = {"damping"};
-  t.choice("umbilicals[].preload", {"spring", "station", "rack", "none"}, s.preload,
+  t.choice("umbilicals[].preload", s.preload,
            "spring: rest offset inside the spring; station / rack: constant wrench in those axes; none");
   t.mapping("umbilicals[].amplitude_dependence", "stiffer for small motions (elements/amplitude_stiffness.hpp)");
   req(t.number("umbilicals[].amplitude_dependence.small_motion_factor", u::kDimensionless, "",
@@ -245,7 +279,7 @@ void disturbers(Table& t) {
   t.number("disturbers[].transverse_inertia", u::kInertia, "uniform disc m r^2 / 4",
            "balanced part about a transverse axis [kg m^2]");
   t.number("disturbers[].phase", u::kAngle, num(d.phase, u::kAngle), "rotor angle at t = 0 [rad]");
-  t.choice("disturbers[].model", {"body", "force"}, d.model,
+  t.choice("disturbers[].model", d.model,
            "body: a rotor body in the multibody model; force: the prescribed m e W^2 force");
   t.number("disturbers[].start", u::kTime, num(d.start, u::kTime), "time the rotor starts to spin [s]");
   t.number("disturbers[].ramp", u::kTime, num(d.ramp, u::kTime),
@@ -257,7 +291,7 @@ void disturbances(Table& t) {
   t.mapping("disturbances.station", "prescribed station accelerations");
   const SineSpec s;
   t.list("disturbances.station.sines", "sinusoidal station accelerations");
-  t.choice("disturbances.station.sines[].kind", {"translation", "rotation"}, s.kind, "translation or rotation");
+  t.choice("disturbances.station.sines[].kind", s.kind, "translation or rotation");
   t.vector3("disturbances.station.sines[].axis", u::kDimensionless, vec(s.axis, u::kDimensionless),
             "direction, station axes (normalised)");
   req(t.add("disturbances.station.sines[].amplitude", Type::Number, {u::kAcceleration, u::kAngularAcceleration}, "",
@@ -271,7 +305,7 @@ void disturbances(Table& t) {
 
   const RandomSpec r;
   t.list("disturbances.station.random", "band-limited random station accelerations from a one-sided PSD");
-  t.choice("disturbances.station.random[].kind", {"translation", "rotation"}, r.kind, "translation or rotation");
+  t.choice("disturbances.station.random[].kind", r.kind, "translation or rotation");
   t.vector3("disturbances.station.random[].axis", u::kDimensionless, vec(r.axis, u::kDimensionless),
             "direction, station axes (normalised)");
   req(t.add("disturbances.station.random[].psd_frequency", Type::NumberList, {u::kFrequency}, "",
@@ -306,7 +340,7 @@ void disturbances(Table& t) {
   t.vector3("disturbances.forces[].point", u::kLength, vec(f.point, u::kLength), "point from the body CM, body axes [m]");
   t.vector3("disturbances.forces[].direction", u::kDimensionless, vec(f.direction, u::kDimensionless),
             "direction, body axes (normalised)");
-  t.choice("disturbances.forces[].shape", {"sine", "step", "impulse"}, f.shape, "time shape");
+  t.choice("disturbances.forces[].shape", f.shape, "time shape");
   req(t.add("disturbances.forces[].amplitude", Type::Number, {u::kForce, u::kImpulse}, "",
             "amplitude [N] (impulse: area [N s])"));
   t.number("disturbances.forces[].frequency", u::kFrequency, "", "frequency [Hz] (required for a sine)");
@@ -359,9 +393,9 @@ void aris(Table& t, const std::string& p) {
                  "racks[].aris (the resolved JSON: one an object, several a list of objects)");
   t.boolean(p + ".enabled", a.enabled, "whether the controller acts");
   if (!own) t.string(p + ".rack", a.rack, "the isolated rack");
-  t.number(p + ".loop_gain", u::kDimensionless, num(a.loop_gain),
+  t.number(p + ".loop_gain", u::kDimensionless, num(c.loop_gain),
            "loop gain (1 production/robust, 2 RME high gain), not zero");
-  t.number(p + ".target_frequency", u::kAngularRate, num(a.target_frequency, u::kAngularRate),
+  t.number(p + ".target_frequency", u::kAngularRate, num(c.pk_omega, u::kAngularRate),
            "stiffness-compensation target frequency [rad/s]");
   t.add(p + ".failed_actuators", Type::IntegerList, {}, "[]", "failed actuators, numbers 1..8");
   t.boolean(p + ".passive_stiffness", a.passive_stiffness, "the actuators' flex-joint stiffness at the CM");
@@ -381,7 +415,7 @@ void aris(Table& t, const std::string& p) {
   t.number(p + ".controller.pid.derivative_pole", u::kAngularRate, num(c.deriv_pole, u::kAngularRate),
            "derivative filter pole [rad/s]");
   t.mapping(p + ".controller.pk", "stiffness compensation matrix");
-  t.choice(p + ".controller.pk.mass", {"diagonal", "full"}, c.pk_mass,
+  t.choice(p + ".controller.pk.mass", c.pk_mass,
            "diagonal: pk_ii = w^2 M_ii - K_ii (thesis code); full: pk = w^2 M - K");
   t.add(p + ".controller.pk.zero", Type::IntegerList, {}, "[]", "entries forced to 0, each [i, j] (0-based, 0..5)");
   t.vector3(p + ".controller.cg", u::kLength, vec(c.cg, u::kLength), "CG decoupling: CM minus rack-centre origin [m]");
@@ -397,7 +431,7 @@ void aris(Table& t, const std::string& p) {
   const ArisSpec::Accelerometers& s = a.accelerometers;
   const std::string ac = p + ".sensors.accelerometers";
   t.mapping(ac, "the 8 sensing axes");
-  t.choice(ac + ".location", {"heads", "cm"}, s.location,
+  t.choice(ac + ".location", s.location,
            "heads: specific force at each head point; cm: the CM's, through Txtow");
   t.number(ac + ".noise_density", u::kAcceleration, num(s.noise_density, u::kAcceleration),
            "white noise density per axis [(m/s^2)/sqrt(Hz)], given as an acceleration");
@@ -706,4 +740,5 @@ std::string schema_reference_text(const std::string& prefix) {
   return o.str();
 }
 
-}  // namespace arisim::schema
+}  // namespace schema
+}  // namespace arisim

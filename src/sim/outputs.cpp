@@ -54,7 +54,7 @@ std::string aris_output_group(size_t controllers, const std::string& rack) {
 OutputWriter::OutputWriter(const OrbitalModel& model, Recorder& rec)
     : m_(model), rec_(rec), f_terms_(specific_force_terms(model.scenario())) {
   time_id_ = rec_.add_series("/time", 1, "s", "", "simulation time since the start of the run");
-  const std::string fmode = model.scenario().output.specific_force;
+  const std::string fmode = to_string(model.scenario().output.specific_force);
   for (size_t i = 0; i < m_.bodies().size(); ++i) {
     const auto& b = m_.bodies()[i];
     if (b.kind == "rotor") continue;

@@ -44,7 +44,7 @@ RunResult run_scenario(const Scenario& sc, const ScenarioRun& how, const RunOpti
       throw InputError(sc.source_file, 0, "aris", st.message + "; refusing to run (pass --allow-unstable to run anyway)");
     if (!st.stable) notice("warning: " + st.message + " (running: --allow-unstable)");
     const bool sampled = std::any_of(on.begin(), on.end(), [](const ArisSpec* s) { return aris_sampled(*s); });
-    if (on.size() > 1 && sc.station.mode == "free" && !sampled) {
+    if (on.size() > 1 && sc.station.mode == StationMode::Free && !sampled) {
       // the racks couple through a free station: the whole linearised system, every loop closed
       linear::FullLinearOptions lo;
       lo.prescribe_free_station = false;
@@ -53,10 +53,10 @@ RunResult run_scenario(const Scenario& sc, const ScenarioRun& how, const RunOpti
         throw InputError(sc.source_file, 0, "aris", fs.message + "; refusing to run (pass --allow-unstable to run anyway)");
       if (!fs.stable) notice("warning: " + fs.message + " (running: --allow-unstable)");
     }
-    const std::string& m = sc.integrator.method;
-    if (how.model == RunModel::Full && sampled && m != "dopri5" && m != "arkode_erk")
+    const IntegratorMethod m = sc.integrator.method;
+    if (how.model == RunModel::Full && sampled && m != IntegratorMethod::Dopri5 && m != IntegratorMethod::ArkodeErk)
       notice("note: a sampled ARIS controller (or held sensor noise) restarts the integrator at every sample "
-             "instant, and each restart of " + m + " recomputes its Jacobian; dopri5 is much faster here "
+             "instant, and each restart of " + to_string(m) + " recomputes its Jacobian; dopri5 is much faster here "
              "(--integrator dopri5; docs/aris.md)");
   }
   RunResult r = how.model == RunModel::Thesis       ? run_thesis_to_file(sc, opt, how.stepping)

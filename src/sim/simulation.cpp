@@ -204,18 +204,19 @@ class Evaluator {
 // The integrator of integrator.method on the model's y' = f(t, y).
 std::unique_ptr<Stepper> make_stepper(const OrbitalModel& m, Evaluator& ev, const std::vector<double>& atol) {
   const auto& spec = m.scenario().integrator;
-  if (spec.method == "rkm" || spec.method == "cpodes")
-    return make_simbody_stepper(spec.method, m.system(), m.initial_state(), spec.accuracy, spec.max_step);
+  const std::string method = to_string(spec.method);  // the steppers take the method's name
+  if (spec.method == IntegratorMethod::Rkm || spec.method == IntegratorMethod::Cpodes)
+    return make_simbody_stepper(method, m.system(), m.initial_state(), spec.accuracy, spec.max_step);
   StepperProblem p;
   p.n = static_cast<int>(atol.size());
   p.rhs = [&ev](double t, const double* y, double* dy) { ev.rhs(t, y, dy); };
   p.atol = atol;
   p.rtol = spec.accuracy;
   p.max_step = spec.max_step;
-  if (spec.method == "dopri5") return make_dopri5_stepper(p);
+  if (spec.method == IntegratorMethod::Dopri5) return make_dopri5_stepper(p);
   p.constant_jacobian_columns = controller_state_indices(m);
   try {
-    return make_sundials_stepper(spec.method, p);  // CVODE / ARKODE, isolated in libarisim_sundials
+    return make_sundials_stepper(method, p);  // CVODE / ARKODE, isolated in libarisim_sundials
   } catch (const std::invalid_argument& e) {
     throw InputError(m.scenario().source_file, 0, "integrator.method", e.what());
   }
@@ -268,8 +269,8 @@ void Simulator::refuse_what_needs_restarts(const Stepper& stepper, bool sampled_
   if (checkpoint_interval_ > 0.0)
     throw InputError(sc.source_file, 0, "output.checkpoint_interval",
                      "checkpoints need integrator.method dopri5 or a SUNDIALS method (cvode_*, arkode_*), not " +
-                         sc.integrator.method);
-  if (resume_) throw RunError("cannot resume a run of integrator.method " + sc.integrator.method);
+                         to_string(sc.integrator.method));
+  if (resume_) throw RunError("cannot resume a run of integrator.method " + to_string(sc.integrator.method));
 }
 
 void Simulator::set_checkpoints(double interval, std::function<void(const RestartPoint&)> on_checkpoint) {
@@ -282,7 +283,7 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
   // a sampled controller restarts the integrator at every sample instant (1 ms
   // apart at 1 kHz): CVODE's interpolant never leaves first order there, so its
   // slope is no u' to record (measured: docs/performance.md); evaluate instead
-  const bool interpolated = m_.scenario().output.accelerations == "interpolated" && !controller_sampled(m_);
+  const bool interpolated = m_.scenario().output.accelerations == AccelerationSource::Interpolated && !controller_sampled(m_);
   Evaluator ev(m_, interpolated);
   std::unique_ptr<Stepper> stepper = make_stepper(m_, ev, atol_);
   ControllerSamples controller(m_, t_end);
@@ -440,7 +441,7 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
                  : std::make_unique<Recorder>(opt.output_path, recorder_info(sc, "full"), sc.output.chunk, opt.memory);
   Recorder& rec = *rec_ptr;
   if (!opt.resume && !opt.memory) std::remove(ckpt_path.c_str());  // a stale checkpoint of an earlier run of this file
-  rec.set_attribute("/", "specific_force_mode", sc.output.specific_force);
+  rec.set_attribute("/", "specific_force_mode", to_string(sc.output.specific_force));
   rec.set_attribute("/", "equilibrium_residual", model.equilibrium().residual);
   OutputWriter out(model, rec);
   Simulator sim(model);

@@ -269,9 +269,6 @@ LinearRun linearized_system(const Scenario& sc, const OrbitalModel& full) {
     ls.x0.segment<3>(nm + j) += rk.initial_velocity;
     ls.x0.segment<3>(nm + j + 3) += rk.initial_angular_velocity;
   }
-  for (const auto& c : lin.controllers)
-    if (const ArisSpec* aris = find_aris(sc, c.rack); aris && !aris->initial_states.empty())
-      for (int i = 0; i < c.states; ++i) ls.x0[c.start + i] = aris->initial_states[i];
   return ls;
 }
 
@@ -325,7 +322,7 @@ RunResult run_linear_to_file(const Scenario& sc, const LinearRun& ls, const RunO
   auto outputs = [&](double t, const Eigen::VectorXd& x) { return Eigen::VectorXd(ls.sys.C * x + ls.sys.D * ls.input(t)); };
 
   Recorder rec(opt.output_path, recorder_info(sc, ls.model), sc.output.chunk, opt.memory);
-  rec.set_attribute("/", "specific_force_mode", sc.output.specific_force);
+  rec.set_attribute("/", "specific_force_mode", to_string(sc.output.specific_force));
   rec.set_attribute("/", "linear_stepping", std::string(linear_stepping_name(stepping)));
   const std::string g = "/" + sc.racks[0].name;
   const int id_t = rec.add_series("/time", 1, "s", "", "simulation time since the start of the run");

@@ -122,7 +122,7 @@ TEST(RmeFixture, PlantStiffnessIsTheMeasuredKmu) {
     std::printf("]\n");
   }
   EXPECT_LT((kt - kmu).cwiseAbs().maxCoeff(), 1e-6 * kmu.cwiseAbs().maxCoeff());
-  EXPECT_EQ(s.aris.front().loop_gain, 2.0);
+  EXPECT_EQ(s.aris.front().controller.loop_gain, 2.0);
   EXPECT_EQ(s.aris.front().failed_actuators, std::vector<int>{8});
 }
 

@@ -15,7 +15,7 @@ using namespace arisim;
 TEST(TermDifference, CoriolisOffChangesSpecificForceByTwoOmegaCrossV) {
   Scenario s = test::baseline();
   s.umbilicals.clear();
-  s.output.specific_force = "kinematic";  // f = a_inertial - g with every term, whatever the model integrates
+  s.output.specific_force = SpecificForceMode::Kinematic;  // f = a_inertial - g with every term, whatever the model integrates
   s.racks[0].initial_velocity = Vec3(2e-3, -1e-3, 3e-3);
   Scenario off = s;
   off.terms.coriolis = false;

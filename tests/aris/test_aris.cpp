@@ -163,24 +163,24 @@ TEST(ArisLti, ImproperRejectedWithClearError) {
 }
 
 TEST(ArisLti, ZerosPolesGain) {
-  const ArisControllerSpec s;
-  const auto z = s.accel_comp.zeros();
-  const auto p = s.accel_comp.poles();
+  const TransferFunction comp = transfer_function(ArisControllerSpec().accel_comp);
+  const auto z = comp.zeros();
+  const auto p = comp.poles();
   ASSERT_EQ(z.size(), 2u);
   ASSERT_EQ(p.size(), 3u);
   double zs = z[0].real() + z[1].real(), ps = 0;
   for (auto c : p) ps += c.real();
   EXPECT_NEAR(zs, -0.5, 1e-9);
   EXPECT_NEAR(ps, -0.708, 1e-6);
-  EXPECT_NEAR(s.accel_comp.gain(), 20.0, 1e-12);
-  EXPECT_NEAR(s.accel_comp.dc_gain(), 20 * 0.1 * 0.4 / (0.04 * 0.04 * 0.628), 1e-9);
-  const Lti cs = s.accel_comp.realize(), cc = s.accel_comp.realize_canonical();
+  EXPECT_NEAR(comp.gain(), 20.0, 1e-12);
+  EXPECT_NEAR(comp.dc_gain(), 20 * 0.1 * 0.4 / (0.04 * 0.04 * 0.628), 1e-9);
+  const Lti cs = comp.realize(), cc = comp.realize_canonical();
   for (double fr : {0.0, 0.001, 0.01, 0.1, 10.0}) {
-    EXPECT_LT(std::abs(cs.freq_hz(fr)(0, 0) - s.accel_comp.freq_hz(fr)), 1e-9 * std::abs(s.accel_comp.freq_hz(fr)));
-    EXPECT_LT(std::abs(cc.freq_hz(fr)(0, 0) - s.accel_comp.freq_hz(fr)), 1e-9 * std::abs(s.accel_comp.freq_hz(fr)));
+    EXPECT_LT(std::abs(cs.freq_hz(fr)(0, 0) - comp.freq_hz(fr)), 1e-9 * std::abs(comp.freq_hz(fr)));
+    EXPECT_LT(std::abs(cc.freq_hz(fr)(0, 0) - comp.freq_hz(fr)), 1e-9 * std::abs(comp.freq_hz(fr)));
   }
   std::printf("accel compensator DC gain %.2f (%.2f dB), |C(j 2pi 0.01 Hz)| = %.2f dB\n",
-              s.accel_comp.dc_gain(), 20 * std::log10(s.accel_comp.dc_gain()), db(s.accel_comp.freq_hz(0.01)));
+              comp.dc_gain(), 20 * std::log10(comp.dc_gain()), db(comp.freq_hz(0.01)));
   // minreal cancels a common root.
   const TransferFunction t = TransferFunction::from_zpk({{-2.0, 0}}, {{-2.0, 0}, {-5.0, 0}}, 3.0).minreal();
   EXPECT_EQ(t.order(), 1);
@@ -269,7 +269,7 @@ TEST(ArisController, StiffnessCompensationModes) {
   const Mat6 K = baseline_Kumb() + g.K_act;
   for (const char* mode : {"diagonal", "full"}) {
     ArisControllerSpec s;
-    s.pk_mass = mode;
+    s.pk_mass = std::string(mode) == "full" ? PkMass::Full : PkMass::Diagonal;
     const ArisController c = build_controller(g, s, M, K);
     const Mat6 kc = K + c.pk;
     Eigen::GeneralizedSelfAdjointEigenSolver<Mat6> es(0.5 * (kc + kc.transpose()), M);
@@ -360,17 +360,18 @@ TEST(ArisController, ReadingSensitivity) {
   cases.push_back({"baseline (thesis readings)", {}});
   {
     ArisControllerSpec s;
-    s.elliptic = TransferFunction({3.84e5}, {1.0, 1131.0, 3.84e5});
+    s.elliptic = tf_poly({3.84e5}, {1.0, 1131.0, 3.84e5});
     cases.push_back({"elliptic approx 3.84e5/(s^2+1131s+3.84e5)", s});
   }
   {
     ArisControllerSpec s;
-    s.elliptic = elliptic_lowpass(8, 25.0, 0.5, 60.0);
+    const TransferFunction e = elliptic_lowpass(8, 25.0, 0.5, 60.0);
+    s.elliptic = tf_zpk(e.zeros(), e.poles(), e.gain());
     cases.push_back({"8th-order elliptic 25 Hz (0.5 dB/60 dB)", s});
   }
   {
     ArisControllerSpec s;
-    s.pk_mass = "full";
+    s.pk_mass = PkMass::Full;
     cases.push_back({"pk = w^2 M - K (full M)", s});
   }
   {

@@ -53,7 +53,7 @@ inline Scenario baseline_scenario(double zeta = 0.015) {
   u.stiffness.block<3, 3>(0, 0) = baseline_ktr_si().asDiagonal();
   u.stiffness.block<3, 3>(3, 3) = baseline_ktor_si().asDiagonal();
   u.damping_ratio = zeta;
-  u.preload = "spring";
+  u.preload = PreloadMode::Spring;
   s.umbilicals.push_back(u);
   return s;
 }
@@ -66,7 +66,7 @@ inline Scenario baseline() {
   Scenario s = baseline_scenario(0.015);
   s.name = "test_baseline";
   s.duration = 100.0;
-  s.station.mode = "prescribed";
+  s.station.mode = StationMode::Prescribed;
   s.station.mass = 4.0e5;
   s.station.inertia = Vec3(1.02e8, 0.91e8, 1.64e8).asDiagonal();
   s.station.attitude = Vec3(-2.0, -3.0, 1.0) * M_PI / 180.0;

@@ -111,7 +111,7 @@ TEST(Envelope, ConstantSpeedDisturberIsTheClassicRotatingForce) {
 
 TEST(Envelope, PointForceSineAndStepRampUp) {
   PointForceSpec f;
-  f.shape = "sine";
+  f.shape = ForceShape::Sine;
   f.amplitude = 2.0;
   f.frequency = 3.0;
   f.phase = 0.2;
@@ -121,7 +121,7 @@ TEST(Envelope, PointForceSineAndStepRampUp) {
   const double t = 7.3;
   EXPECT_DOUBLE_EQ(point_force_magnitude(f, t), 2.0 * std::sin(2 * M_PI * 3.0 * t + 0.2));
   EXPECT_DOUBLE_EQ(point_force_magnitude(f, 3.0), 0.5 * 2.0 * std::sin(2 * M_PI * 3.0 * 3.0 + 0.2));
-  f.shape = "step";
+  f.shape = ForceShape::Step;
   EXPECT_EQ(point_force_magnitude(f, 0.5), 0.0);
   EXPECT_DOUBLE_EQ(point_force_magnitude(f, 3.0), 1.0);
   EXPECT_EQ(point_force_magnitude(f, 5.0), 2.0);
@@ -141,7 +141,7 @@ TEST(Envelope, StationSineWithEnvelopeHasExactDerivatives) {
   s.ramp = 6.0;
   spec.sines.push_back(s);
   SineSpec r = s;
-  r.kind = "rotation";
+  r.kind = MotionKind::Rotation;
   r.amplitude = 1e-6;
   spec.sines.push_back(r);
   const StationMotion m(spec);

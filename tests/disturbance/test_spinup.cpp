@@ -34,7 +34,7 @@ Scenario free_rack_with_fan(const std::string& model) {
   d.imbalance_mass = 0.01;
   d.eccentricity = 5e-4;
   d.phase = 0.3;
-  d.model = model;
+  d.model = *enum_from_string<DisturberModel>(model);
   d.start = 0.5;
   d.ramp = 2.0;
   s.disturbers.push_back(d);
@@ -52,7 +52,7 @@ TEST(SpinUp, RotorAngleIsTheIntegralOfTheSpeedProfileAndTheForceFollows) {
     Simulator sim(m);
     const int rack = m.body_index("rack"), rotor = m.body_index("rotor_fan");
     // the force model adds no mass: the rack alone; the body model carries the imbalance mass
-    const double M = s.racks[0].mass + (d.model == "body" ? d.imbalance_mass : 0.0);
+    const double M = s.racks[0].mass + (d.model == DisturberModel::Body ? d.imbalance_mass : 0.0);
     const double me = d.imbalance_mass * d.eccentricity;
     double worst_angle = 0, worst_force = 0, before = 0;
     long during = 0;
@@ -94,7 +94,7 @@ TEST(SpinUp, RotorAngleIsTheIntegralOfTheSpeedProfileAndTheForceFollows) {
 double low_frequency_peak_ug(const std::string& model, double start, double ramp) {
   Scenario s = load_scenario(std::string(ARISIM_SOURCE_DIR) + "/scenarios/rotating_disturber.yaml");
   s.duration = 60.0;
-  s.disturbers[0].model = model;
+  s.disturbers[0].model = *enum_from_string<DisturberModel>(model);
   s.disturbers[0].start = start;
   s.disturbers[0].ramp = ramp;
   OrbitalModel m(s);

@@ -88,7 +88,7 @@ TEST(FullOutputs, MatchSampleBody) {
   sc.racks[0].initial_velocity = Vec3(1e-4, 2e-4, -1e-4);
   sc.racks[0].initial_angular_velocity = Vec3(-1e-4, 3e-4, 2e-4);
   for (const char* mode : {"consistent", "kinematic"}) {
-    sc.output.specific_force = mode;
+    sc.output.specific_force = *enum_from_string<SpecificForceMode>(mode);
     OrbitalModel m(sc);
     const SimTK::State& s = m.initial_state();
     const RealizedSample smp(m, s);
@@ -317,7 +317,7 @@ TEST(Linearize, TermsOnReport) {
 // can keep it free (its 6 DOFs join the state).
 TEST(Linearize, FreeStation) {
   Scenario sc = test::baseline();
-  sc.station.mode = "free";
+  sc.station.mode = StationMode::Free;
   sc.station.attitude_kp = Vec3(1e5, 1e5, 1e5);
   sc.station.attitude_kd = Vec3(1e7, 1e7, 1e7);
   const FullLinearModel p = linearize_full(sc);

@@ -172,7 +172,7 @@ TEST(OrbitalTerms, MatricesOneByOne) {
 TEST(OrbitalTerms, SpecificForceConventions) {
   const Scenario s = baseline_scenario();
   ThesisOptions a = all_terms(), b = all_terms();
-  b.specific_force = "kinematic";
+  b.specific_force = SpecificForceMode::Kinematic;
   const ThesisModel ma = build_thesis_model(s, 0, a), mb = build_thesis_model(s, 0, b);
   EXPECT_LT((ma.ss.C - mb.ss.C).norm(), 1e-14 * ma.ss.C.norm());
   EXPECT_LT((ma.ss.D - mb.ss.D).norm(), 1e-14 * ma.ss.D.norm());

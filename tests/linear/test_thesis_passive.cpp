@@ -329,8 +329,6 @@ TEST(ThesisPassive, NamesAndErrors) {
   EXPECT_THROW(parse_output_name("rack.accel"), InputError);
   EXPECT_THROW(build_thesis_model(baseline_scenario(), 1), InputError);
   ThesisOptions o;
-  o.specific_force = "bogus";
-  EXPECT_THROW(build_thesis_model(baseline_scenario(), 0, o), InputError);
   Scenario s = baseline_scenario();
   s.orbit.semi_major_axis = 0;
   o = {};

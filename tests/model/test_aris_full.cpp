@@ -143,14 +143,15 @@ TEST(ArisFull, SineDwellMatchesLinearClosedLoop) {
     s.racks[0].initial_rotation = x0.segment<3>(3);
     s.racks[0].initial_velocity = x0.segment<3>(6) + y0.v;
     s.racks[0].initial_angular_velocity = x0.segment<3>(9);
-    s.aris.front().initial_states.assign(x0.data() + 12, x0.data() + nx);
+    ModelStart start;
+    start.aris_states[s.aris.front().rack].assign(x0.data() + 12, x0.data() + nx);
     const int spp = 64;
     const int settle = static_cast<int>(std::ceil(std::max(20.0, T) / T - 1e-9));
     const int periods = std::max(2, static_cast<int>(std::ceil(40.0 / T - 1e-9)));
     const double dt = T / spp;
     const long k0 = static_cast<long>(settle) * spp, k1 = k0 + static_cast<long>(periods) * spp;
     s.duration = (k1 - 1) * dt + 1.0;
-    OrbitalModel m(s);
+    OrbitalModel m(s, start);
     Simulator sim(m);
     const int rack = m.body_index("rack");
     const TermSwitches on = specific_force_terms(s);
@@ -185,7 +186,7 @@ TEST(ArisFull, LoaderChecksTheArisSection) {
   const Scenario ok = load_with({"aris.failed_actuators=[8]", "aris.loop_gain=2"});
   ASSERT_FALSE(ok.aris.empty());
   EXPECT_EQ(ok.aris.front().failed_actuators, std::vector<int>{8});
-  EXPECT_EQ(ok.aris.front().loop_gain, 2.0);
+  EXPECT_EQ(ok.aris.front().controller.loop_gain, 2.0);
   try {
     load_with({"aris.enbled=true"});
     FAIL() << "unknown key accepted";
@@ -198,7 +199,7 @@ TEST(ArisFull, LoaderChecksTheArisSection) {
   // a failed actuator (#8, as on the RME) still builds and runs
   Scenario f = ok;
   f.duration = 5.0;
-  f.aris.front().loop_gain = 1.0;
+  f.aris.front().controller.loop_gain = 1.0;
   OrbitalModel m(f);
   Simulator sim(m);
   bool finite = true;

@@ -73,7 +73,7 @@ TEST(ArisKeys, TransferFunctionReachesTheController) {
     return 32500.0 / ((sj + 100.0 - std::complex<double>(0, 150)) * (sj + 100.0 + std::complex<double>(0, 150)));
   };
   for (double f : {0.01, 0.3, 5.0, 40.0}) {
-    const std::complex<double> h_def = s0.aris.front().controller.accel_filter.freq_hz(f);
+    const std::complex<double> h_def = aris::transfer_function(s0.aris.front().controller.accel_filter).freq_hz(f);
     const Eigen::VectorXcd u0 = accel_to_u(s0, f), u1 = accel_to_u(s1, f);
     Eigen::Index j;
     u0.cwiseAbs().maxCoeff(&j);
@@ -84,7 +84,7 @@ TEST(ArisKeys, TransferFunctionReachesTheController) {
   const Scenario s2 = load("baseline_aris.yaml", {"aris.controller.lag={num: [1, 2], den: [1, 4]}",
                                                  "aris.controller.pid={p: 0.05, i: 0.01, d: 5, derivative_pole: 100 rad/s}",
                                                  "aris.controller.position_loop=false"});
-  EXPECT_NEAR(std::abs(s2.aris.front().controller.lag.freq_hz(0.0)), 0.5, 1e-15);
+  EXPECT_NEAR(std::abs(aris::transfer_function(s2.aris.front().controller.lag).freq_hz(0.0)), 0.5, 1e-15);
   EXPECT_EQ(s2.aris.front().controller.kp, 0.05);
   EXPECT_EQ(s2.aris.front().controller.deriv_pole, 100.0);
   EXPECT_FALSE(s2.aris.front().controller.position_loop);

@@ -18,7 +18,7 @@ using namespace arisim;
 TEST(ClosedFormKinematics, MatchesSimbodyForFreeRackAndPrescribedBushingStation) {
   Scenario sc = load_scenario(std::string(ARISIM_SOURCE_DIR) + "/scenarios/baseline_aris.yaml");
   SineSpec rot;  // a station rotation too, so the Bushing's Euler-angle rates matter
-  rot.kind = "rotation";
+  rot.kind = MotionKind::Rotation;
   rot.axis = Vec3(0.3, -0.5, 0.8).normalized();
   rot.amplitude = 2e-3;
   rot.frequency = 0.7;

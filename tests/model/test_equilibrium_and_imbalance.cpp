@@ -15,7 +15,7 @@ using namespace arisim;
 TEST(Equilibrium, BaselineRestsForAThousandSeconds) {
   for (const char* mode : {"spring", "station", "rack"}) {
     Scenario s = test::baseline();
-    s.umbilicals[0].preload = mode;
+    s.umbilicals[0].preload = *enum_from_string<PreloadMode>(mode);
     s.duration = 1000.0;
     s.output.rate = 0.1;
     OrbitalModel m(s);
@@ -84,7 +84,7 @@ TEST(Equilibrium, PreloadIgnoresTheDisturbancesActingAtTimeZero) {
   sine.phase = M_PI / 2;  // the station starts displaced
   driven.station_motion.sines.push_back(sine);
   PointForceSpec f;
-  f.shape = "step";
+  f.shape = ForceShape::Step;
   f.amplitude = 0.02;
   driven.forces.push_back(f);
   const Vec6 a = OrbitalModel(quiet).equilibrium().preload[0];
@@ -99,11 +99,11 @@ TEST(Loads, ImpulseGivesItsMomentumExactly) {
     Scenario s = test::baseline();
     s.umbilicals.clear();
     s.terms = TermSwitches{false, false, false, false, false, false, false, false};
-    s.integrator.method = method;
+    s.integrator.method = *enum_from_string<IntegratorMethod>(method);
     s.integrator.max_step = 2.0;
     PointForceSpec f;
     f.body = "rack";
-    f.shape = "impulse";
+    f.shape = ForceShape::Impulse;
     f.amplitude = 0.5;  // N s
     f.start = 3.3;
     f.duration = 1e-3;
@@ -127,7 +127,7 @@ TEST(Faults, NaNInTheDynamicsNamesTheBodyAndTime) {
   Scenario s = test::baseline();
   PointForceSpec f;
   f.body = "rack";
-  f.shape = "step";
+  f.shape = ForceShape::Step;
   f.start = 2.0;
   f.amplitude = std::nan("");  // the loader rejects this; built in code to reach the run
   s.forces.push_back(f);

@@ -47,7 +47,7 @@ Scenario only_rack(Scenario s, const std::string& keep) {
 // A prescribed station shaken by a 1 ug sine along x at 0.3 Hz, no fans: a
 // rigid translation of the station, which both racks see alike.
 Scenario shaken_prescribed(Scenario s) {
-  s.station.mode = "prescribed";
+  s.station.mode = StationMode::Prescribed;
   s.disturbers.clear();
   SineSpec sn;
   sn.axis = Vec3::UnitX();
@@ -127,9 +127,9 @@ TEST(MultiArisLoader, TopLevelFormAndPerRackFormAreTheSameSpec) {
   const ArisSpec &a = top.aris[0], &b = per.aris[0];
   EXPECT_EQ(b.rack, "rack");
   EXPECT_EQ(a.enabled, b.enabled);
-  EXPECT_EQ(b.loop_gain, 2.0);
-  EXPECT_EQ(a.loop_gain, b.loop_gain);
-  EXPECT_EQ(a.target_frequency, b.target_frequency);
+  EXPECT_EQ(b.controller.loop_gain, 2.0);
+  EXPECT_EQ(a.controller.loop_gain, b.controller.loop_gain);
+  EXPECT_EQ(a.controller.pk_omega, b.controller.pk_omega);
   EXPECT_EQ(a.failed_actuators, b.failed_actuators);
   EXPECT_EQ(a.passive_stiffness, b.passive_stiffness);
   // one ARIS: the resolved JSON keeps today's object, whichever form gave it
@@ -163,8 +163,8 @@ TEST(MultiArisLoader, BothFormsForOneRackAreRefusedWithTheLine) {
 TEST(MultiArisLoader, SetPathsOfBothForms) {
   // per-rack form: racks[i].aris.KEY
   const Scenario s = two_racks({"racks[1].aris.loop_gain=1.5"});
-  EXPECT_EQ(s.aris[0].loop_gain, 1.0);
-  EXPECT_EQ(s.aris[1].loop_gain, 1.5);
+  EXPECT_EQ(s.aris[0].controller.loop_gain, 1.0);
+  EXPECT_EQ(s.aris[1].controller.loop_gain, 1.5);
   // aris.KEY is ambiguous with two per-rack blocks: refused, naming them
   try {
     two_racks({"aris.loop_gain=2"});
@@ -175,7 +175,7 @@ TEST(MultiArisLoader, SetPathsOfBothForms) {
   // top-level form: racks[0].aris.KEY reaches the top-level block that isolates racks[0]
   const Scenario t = load_scenario(kDir + "baseline_aris.yaml", {"racks[0].aris.loop_gain=2"});
   ASSERT_EQ(t.aris.size(), 1u);
-  EXPECT_EQ(t.aris[0].loop_gain, 2.0);
+  EXPECT_EQ(t.aris[0].controller.loop_gain, 2.0);
   // with one per-rack block, aris.KEY reaches it
   std::string text = two_racks().source_text;
   const size_t b0 = text.find("    aris:", text.find("  - name: rack_b")), b1 = text.find("\numbilicals:");
@@ -184,7 +184,7 @@ TEST(MultiArisLoader, SetPathsOfBothForms) {
   const Scenario u = load_scenario_text(text, "one_rack_aris.yaml", {"aris.loop_gain=3"});
   ASSERT_EQ(u.aris.size(), 1u);
   EXPECT_EQ(u.aris[0].rack, "rack_a");
-  EXPECT_EQ(u.aris[0].loop_gain, 3.0);
+  EXPECT_EQ(u.aris[0].controller.loop_gain, 3.0);
 }
 
 TEST(MultiArisLoader, JsonListsEveryRacksAris) {

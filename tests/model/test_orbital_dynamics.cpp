@@ -59,12 +59,12 @@ TEST(Jacobi, ConservedOverOneOrbitWithUmbilical) {
   Scenario s = test::baseline();
   s.umbilicals[0].damping_ratio.reset();
   s.umbilicals[0].damping.setZero();
-  s.umbilicals[0].preload = "spring";  // conservative preload
+  s.umbilicals[0].preload = PreloadMode::Spring;  // conservative preload
   s.racks[0].initial_offset = Vec3(2e-3, -1e-3, 1.5e-3);
   s.racks[0].initial_rotation = Vec3(1e-3, 2e-3, -1e-3);
   // CVODE Adams (high order, smooth problem) reaches the tolerance this needs
   // at a cost DOPRI5 cannot: 2.4e-11 in ~20 s against ~5e-9 in 80 s at 1e-12.
-  s.integrator.method = "cvode_adams";
+  s.integrator.method = IntegratorMethod::CvodeAdams;
   s.integrator.accuracy = 1e-14;
   s.integrator.max_step = 0.2;
   OrbitalModel m(s);

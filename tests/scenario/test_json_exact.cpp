@@ -51,11 +51,12 @@ TEST(JsonExact, BaselineArisNumbersReadBackBitEqual) {
   }
   ASSERT_EQ(s.aris.size(), 1u);
   const aris::ArisControllerSpec& c = s.aris[0].controller;
-  expect_list(j["aris"]["controller"]["accel_comp"]["num"], c.accel_comp.num(), "accel_comp.num");
-  expect_list(j["aris"]["controller"]["accel_comp"]["den"], c.accel_comp.den(), "accel_comp.den");
-  expect_list(j["aris"]["controller"]["elliptic"]["den"], c.elliptic.den(), "elliptic.den");
+  const aris::TransferFunction comp = aris::transfer_function(c.accel_comp), ell = aris::transfer_function(c.elliptic);
+  expect_list(j["aris"]["controller"]["accel_comp"]["num"], comp.num(), "accel_comp.num");
+  expect_list(j["aris"]["controller"]["accel_comp"]["den"], comp.den(), "accel_comp.den");
+  expect_list(j["aris"]["controller"]["elliptic"]["den"], ell.den(), "elliptic.den");
   EXPECT_TRUE(same_bits(j["aris"]["controller"]["pid"]["derivative_pole"], c.deriv_pole));
-  EXPECT_TRUE(same_bits(j["aris"]["target_frequency"], s.aris[0].target_frequency));
+  EXPECT_TRUE(same_bits(j["aris"]["target_frequency"], s.aris[0].controller.pk_omega));
 }
 
 TEST(JsonExact, AbsentValuesAreNull) {

@@ -48,7 +48,7 @@ void expect_baseline_umbilical(const Scenario& s) {
   EXPECT_NEAR(u.point.z(), -2.42 * kFt, 1e-15);
   ASSERT_TRUE(u.damping_ratio.has_value());
   EXPECT_DOUBLE_EQ(*u.damping_ratio, 0.015);
-  EXPECT_EQ(u.preload, "spring");
+  EXPECT_EQ(u.preload, PreloadMode::Spring);
 }
 
 }  // namespace
@@ -58,7 +58,7 @@ TEST(Shipped, BaselinePassive) {
   EXPECT_EQ(s.name, "baseline_passive");
   expect_baseline_rack(s);
   expect_baseline_umbilical(s);
-  EXPECT_EQ(s.station.mode, "prescribed");
+  EXPECT_EQ(s.station.mode, StationMode::Prescribed);
   EXPECT_DOUBLE_EQ(s.duration, 100.0);
   EXPECT_DOUBLE_EQ(s.output.rate, 100.0);
   ASSERT_EQ(s.station_motion.sines.size(), 1u);
@@ -85,7 +85,7 @@ TEST(Shipped, RotatingDisturber) {
 TEST(Shipped, StationDisturber) {
   const Scenario s = shipped("station_disturber.yaml");
   expect_baseline_rack(s);
-  EXPECT_EQ(s.station.mode, "free");
+  EXPECT_EQ(s.station.mode, StationMode::Free);
   EXPECT_DOUBLE_EQ(s.station.attitude_kp(2), 1e4);
   EXPECT_DOUBLE_EQ(s.station.attitude_kd(0), 1.4e6);
   ASSERT_EQ(s.disturbers.size(), 1u);

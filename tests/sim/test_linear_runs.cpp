@@ -98,7 +98,7 @@ TEST(ThesisRun, StepInsideAnIntervalIsExact) {
   s.station_motion = StationMotionSpec{};
   PointForceSpec f;
   f.name = "step";
-  f.shape = "step";
+  f.shape = ForceShape::Step;
   f.start = 1.2345;
   f.amplitude = 2.0;
   f.direction = Vec3::UnitY();
@@ -143,7 +143,7 @@ TEST(LinearizedRun, MatchesFullModelWithTermsOff) {
   f.frequency = 0.3;
   s.forces.push_back(f);
   s.integrator.accuracy = 1e-11;
-  s.output.accelerations = "evaluated";  // the reference: the interpolant's u' would add ~1e-4 ug here
+  s.output.accelerations = AccelerationSource::Evaluated;  // the reference: the interpolant's u' would add ~1e-4 ug here
   Scenario s50 = s;
   s50.output.rate = 50.0;
   const Eigen::MatrixXd full = run_full_f(s, "arisim_lin_full.h5");

@@ -79,11 +79,11 @@ TEST(OutputAccelerations, InterpolatedStaysWithinTheTargetOnBaselineAris) {
   Scenario s = load_scenario(std::string(ARISIM_SOURCE_DIR) + "/scenarios/baseline_aris.yaml");
   const double duration = 20.0, dt = 1.0 / s.output.rate;
   Scenario ref = s;
-  ref.output.accelerations = "evaluated";
+  ref.output.accelerations = AccelerationSource::Evaluated;
   ref.integrator.accuracy = 1e-11;
   Scenario ev = s, ip = s;
-  ev.output.accelerations = "evaluated";
-  ip.output.accelerations = "interpolated";
+  ev.output.accelerations = AccelerationSource::Evaluated;
+  ip.output.accelerations = AccelerationSource::Interpolated;
   const auto r = rack_specific_force(ref, duration, dt);
   const auto a = rack_specific_force(ev, duration, dt);
   const auto b = rack_specific_force(ip, duration, dt);
@@ -108,8 +108,8 @@ TEST(OutputAccelerations, SampledControllerEvaluates) {
   Scenario s = load_scenario(std::string(ARISIM_SOURCE_DIR) + "/scenarios/baseline_aris.yaml",
                              {"aris.controller.sample_rate=1000 Hz", "integrator.method=dopri5"});
   Scenario ev = s, ip = s;
-  ev.output.accelerations = "evaluated";
-  ip.output.accelerations = "interpolated";
+  ev.output.accelerations = AccelerationSource::Evaluated;
+  ip.output.accelerations = AccelerationSource::Interpolated;
   const auto a = rack_specific_force(ev, 0.3, 0.01), b = rack_specific_force(ip, 0.3, 0.01);
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) ASSERT_TRUE(a[i] == b[i]) << "sample " << i;

@@ -26,6 +26,8 @@
 namespace arisim::aris {
 
 TransferFunction pid_tf(double kp, double ki, double kd, double deriv_pole);
+// A block of the spec as a transfer function (the zero-pole-gain form kept as roots).
+TransferFunction transfer_function(const TfSpec& t);
 
 struct ArisController {
   ArisControllerSpec spec;

@@ -33,8 +33,7 @@
 
 namespace arisim {
 
-enum class PreloadMode { Spring, Station, Rack, None };
-PreloadMode preload_mode_from_name(const std::string& name);
+// PreloadMode (umbilicals[].preload) is a scenario enum (scenario/enums.hpp).
 
 // Rotation vector of a rotation matrix (angle-axis, angle in [0, pi]).
 Vec3 rotation_vector(const Mat3& R);

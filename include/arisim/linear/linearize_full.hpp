@@ -36,7 +36,7 @@
 //      a step of ~1 N of actuator force (exact: the model is linear in xc); the
 //      xc' rows of B are B_c,a D_a (the controller sees its rack's CM specific
 //      force and angular acceleration, for the rack of the rack.* signals
-//      outputs 0-5, whose direct input dependence is D_a).  Any aris.initial_states are ignored (linearised at rest).
+//      outputs 0-5, whose direct input dependence is D_a).  The controllers are linearised at rest.
 //   A column of A and C is a central difference of [qdot; udot] and of the
 //   outputs in one state (perturbing the State directly and realizing without
 //   re-prescribing the station), with steps length_step [m], angle_step [rad],
@@ -221,11 +221,12 @@ struct SineOptions {
   int fit_periods = 0;         // 0: max(2, enough periods to cover min_fit_time)
   double min_fit_time = 20.0;  // [s]
   int samples_per_period = 64;
-  // With steady_start: sets the start state of the run's scenario (racks[i].
-  // initial_*, aris.initial_states) for the sine of f_hz and amplitude, in
-  // place of the linearised full model's steady state (rme starts on the
-  // thesis closed loop's).  The sine is already in run.station_motion.
-  std::function<void(Scenario& run, double f_hz, double amplitude)> start;
+  // With steady_start: sets the start state of the run (its scenario's racks[i].
+  // initial_*, and the controllers' states in start.aris_states) for the sine
+  // of f_hz and amplitude, in place of the linearised full model's steady state
+  // (rme starts on the thesis closed loop's).  The sine is already in
+  // run.station_motion.
+  std::function<void(Scenario& run, ModelStart& start, double f_hz, double amplitude)> start;
   std::function<void(const SineDwellPoint&)> on_point;  // after each frequency's fit (progress)
 };
 struct SineDwellResult {

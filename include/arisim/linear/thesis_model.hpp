@@ -82,11 +82,11 @@
 //           rack.rot.x|y|z       z_rot: rotation relative to the station [rad]
 //   a6 = x'' + Gout x' + Kout x with
 //     x'' = M^-1 (-(K + Kx) z - (C + G) z' - Kx y - G y' + F_w)
-//   specific_force "consistent" (default): rack.accel = contact force / m
+//   specific_force consistent (default): rack.accel = contact force / m
 //     (Gout_tr = G_tr/m, Kout_tr = Kx_tr/m: a term that is off is off in f too;
 //     thesis: f = x'', Eq. 80), rack.angaccel = x_rot'' (+ Omega x dth' when
 //     rotational_coupling is on: the inertial body angular acceleration).
-//   specific_force "kinematic": f = x'' + 2 Omega x dr' + [Omega x]^2 dr
+//   specific_force kinematic: f = x'' + 2 Omega x dr' + [Omega x]^2 dr
 //     + n^2 R^T diag(1,1,-2) R dr and angaccel = dth'' + Omega x dth' whatever the
 //     switches.
 //   Quasi-steady constants (Eqs. 74-79) are not in a linear perturbation model.
@@ -135,7 +135,7 @@ struct ThesisOptions {
   // Centre of the station.angaccel input, rack axes from the CM [m].  Unset:
   // mean of this rack's umbilical points (the thesis's centroid d).
   std::optional<Vec3> angaccel_center;
-  std::string specific_force = "consistent";  // consistent | kinematic
+  SpecificForceMode specific_force = SpecificForceMode::Consistent;  // as output.specific_force
 };
 
 struct ThesisModel {
@@ -167,8 +167,8 @@ struct ThesisModel {
 // BodyRotationSequence X, Y, Z): v_P = R_PC v_C.
 Mat3 body123(const Vec3& angles);
 
-// Build the model of racks[rack_index].  Throws InputError on a bad index, an
-// unknown specific_force, or terms that need an orbit rate the scenario lacks.
+// Build the model of racks[rack_index].  Throws InputError on a bad index
+// or terms that need an orbit rate the scenario lacks.
 ThesisModel build_thesis_model(const Scenario& s, int rack_index = 0,
                                const ThesisOptions& options = {});
 

@@ -50,10 +50,6 @@ struct ArisSetup {
   std::vector<double> force_limit;  // per actuator [N], empty = none
 };
 
-// The controller spec of a scenario's aris: section (its loop_gain and
-// target_frequency, the rest from aris.controller).
-aris::ArisControllerSpec aris_controller_spec(const ArisSpec& a);
-
 // Geometry and controller of one of a scenario's ARIS sections, `a` (M, K from
 // its rack a.rack and that rack's umbilicals in sc).
 ArisSetup build_aris_setup(const Scenario& sc, const ArisSpec& a);
@@ -121,8 +117,6 @@ class ArisForceImpl : public SimTK::Force::Custom::Implementation {
   const std::string& rack() const { return rack_name_; }  // the isolated rack's name
   int rack_body() const { return rack_body_; }            // its index in OrbitalModel::bodies()
   bool record_states() const { return record_states_; }   // aris.record_states
-  // aris.initial_states (empty: zeros), applied after the equilibrium solve
-  const std::vector<double>& initial_states() const { return initial_states_; }
 
  private:
   Vec8 noise(long k) const;
@@ -130,7 +124,6 @@ class ArisForceImpl : public SimTK::Force::Custom::Implementation {
   const OrbitalModel* model_;
   std::string rack_name_;
   bool record_states_ = false;
-  std::vector<double> initial_states_;
   int rack_body_;
   SimTK::SubsystemIndex sub_;
   SimTK::MobilizedBody station_, rack_;

@@ -14,6 +14,7 @@
 
 #include "arisim/model/sample.hpp"
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,9 +52,17 @@ struct EquilibriumReport {
   Vec3 station_torque = Vec3::Zero();  // feed-forward attitude torque [N m], station axes
 };
 
+// How a model starts beyond its scenario: set by programs, not a scenario key.
+struct ModelStart {
+  // rack name -> its ARIS controller's states at t = 0 (a steady-state start of
+  // a sine dwell), applied after the equilibrium solve (which always sees zero
+  // controller states); a rack not listed starts at zeros.
+  std::map<std::string, std::vector<double>> aris_states;
+};
+
 class OrbitalModel {
  public:
-  explicit OrbitalModel(const Scenario& sc);
+  explicit OrbitalModel(const Scenario& sc, ModelStart start = {});
   ~OrbitalModel();
   OrbitalModel(const OrbitalModel&) = delete;
   OrbitalModel& operator=(const OrbitalModel&) = delete;
@@ -143,6 +152,7 @@ class OrbitalModel {
   };
   std::vector<KinBody> kin_;  // empty: no closed form (e.g. a rotor on a rack)
   void setup_closed_form_kinematics();
+  ModelStart start_;
 };
 
 }  // namespace arisim

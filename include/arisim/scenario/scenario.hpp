@@ -19,7 +19,7 @@
 
 #include <Eigen/Dense>
 
-#include "arisim/aris/controller_spec.hpp"
+#include "arisim/scenario/enums.hpp"  // the enumerated keys (and aris/controller_spec.hpp)
 
 #include <optional>
 #include <string>
@@ -61,7 +61,7 @@ struct TermSwitches {
 
 // YAML: integrator:
 struct IntegratorSpec {
-  std::string method = "dopri5";  // integrator.method: dopri5 | rkm | cpodes | cvode_bdf | cvode_adams | arkode_erk
+  IntegratorMethod method = IntegratorMethod::Dopri5;  // integrator.method: dopri5 | rkm | cpodes | cvode_* | arkode_*
   double accuracy = 1e-9;         // integrator.accuracy   relative tolerance [-]
   double length_scale = 1e-3;     // integrator.length_scale   absolute position scale [m]; atol_q = accuracy*length_scale
   double angle_scale = 1e-3;      // integrator.angle_scale    [rad]
@@ -73,19 +73,19 @@ struct IntegratorSpec {
 struct OutputSpec {
   double rate = 100.0;        // output.rate    samples per second [Hz]
   int chunk = 1024;           // output.chunk   samples per HDF5 chunk
-  // output.specific_force: "consistent" (f = contact force / mass; a term that is
-  // off is off in f too) or "kinematic" (f = a_inertial - g with every term).
-  std::string specific_force = "consistent";
+  // output.specific_force: consistent (f = contact force / mass; a term that is
+  // off is off in f too) or kinematic (f = a_inertial - g with every term).
+  SpecificForceMode specific_force = SpecificForceMode::Consistent;
   // output.checkpoint_interval [s]: write OUTPUT.ckpt this often so that
   // `arisim run --resume OUTPUT` can continue an interrupted run (0: none).
   double checkpoint_interval = 0.0;
   // output.accelerations: where an output sample's accelerations (udot) come from.
-  // "evaluated": the dynamics evaluated at the interpolated state (one force
-  // and forward-dynamics evaluation per sample); "interpolated": the
+  // evaluated: the dynamics evaluated at the interpolated state (one force
+  // and forward-dynamics evaluation per sample); interpolated: the
   // integrator's own interpolant of u' (dopri5, SUNDIALS; Simbody's
   // integrators always evaluate), about 3x cheaper per sample, its accuracy
   // that of the interpolant (docs/performance.md).
-  std::string accelerations = "evaluated";
+  AccelerationSource accelerations = AccelerationSource::Evaluated;
   // output.allow_aliasing: record a scenario whose known excitations lie at or
   // above the Nyquist frequency rate/2 (their samples alias); refused otherwise.
   bool allow_aliasing = false;
@@ -93,7 +93,7 @@ struct OutputSpec {
 
 // YAML: station:
 struct StationSpec {
-  std::string mode = "prescribed";  // station.mode: prescribed | free
+  StationMode mode = StationMode::Prescribed;  // station.mode: prescribed | free
   double mass = 4.0e5;              // station.mass [kg]
   Mat3 inertia = Mat3::Identity();  // station.inertia [kg m^2], about CM, station axes
   Vec3 attitude = Vec3::Zero();     // station.attitude: TEA as body-fixed 1-2-3 angles L->S [rad]
@@ -139,7 +139,7 @@ struct UmbilicalSpec {
   Mat6 stiffness = Mat6::Zero();    // umbilicals[i].stiffness (6x6, or from k_translation/k_rotation diagonals) [N/m, N, N m/rad]
   Mat6 damping = Mat6::Zero();      // umbilicals[i].damping (6x6) [N s/m, N s, N m s/rad]
   std::optional<double> damping_ratio;  // umbilicals[i].damping_ratio: modal zeta (Appendix D) instead of a matrix
-  std::string preload = "spring";   // umbilicals[i].preload: spring | station | rack | none
+  PreloadMode preload = PreloadMode::Spring;  // umbilicals[i].preload: spring | station | rack | none
                                     //   spring: the preload lives inside the spring (rest offset; default)
                                     //   station: constant wrench held in station axes
                                     //   rack: constant wrench held in rack axes
@@ -163,7 +163,7 @@ struct DisturberSpec {
   double axial_inertia = 0.0;       // disturbers[i].axial_inertia [kg m^2] (balanced part, about its axis)
   double transverse_inertia = 0.0;  // disturbers[i].transverse_inertia [kg m^2]
   double phase = 0.0;               // disturbers[i].phase: initial rotor angle [rad]
-  std::string model = "body";       // disturbers[i].model: body (rotor body in Simbody) | force (prescribed m e W^2 force)
+  DisturberModel model = DisturberModel::Body;  // disturbers[i].model: body (rotor body in Simbody) | force (prescribed m e W^2 force)
   // Spin-up (disturbance/envelope.hpp): at rest before `start`, the speed rises
   // from 0 to `speed` over `ramp` seconds along a C2 profile (0: at once).
   double start = 0.0;               // disturbers[i].start [s]
@@ -172,7 +172,7 @@ struct DisturberSpec {
 
 // One sinusoidal component.  YAML: disturbances.station.sines[i]
 struct SineSpec {
-  std::string kind = "translation";  // translation (m/s^2) | rotation (rad/s^2)
+  MotionKind kind = MotionKind::Translation;  // translation (m/s^2) | rotation (rad/s^2)
   Vec3 axis = Vec3::UnitX();         // unit vector, station axes
   double amplitude = 0.0;            // [m/s^2] or [rad/s^2]
   double frequency = 0.0;            // [Hz]
@@ -184,7 +184,7 @@ struct SineSpec {
 
 // Band-limited random acceleration from a one-sided PSD.
 struct RandomSpec {
-  std::string kind = "translation";
+  MotionKind kind = MotionKind::Translation;
   Vec3 axis = Vec3::UnitX();
   std::vector<double> psd_frequency;  // [Hz], increasing
   std::vector<double> psd_value;      // [(m/s^2)^2/Hz] or [(rad/s^2)^2/Hz], >= 0
@@ -216,7 +216,7 @@ struct PointForceSpec {
   std::string body = "rack";
   Vec3 point = Vec3::Zero();      // body axes from body CM [m]
   Vec3 direction = Vec3::UnitX(); // unit, body axes
-  std::string shape = "sine";     // sine | step | impulse
+  ForceShape shape = ForceShape::Sine;  // sine | step | impulse
   double amplitude = 0.0;         // [N] (impulse: [N s])
   double frequency = 0.0;         // [Hz] (sine)
   double phase = 0.0;             // [rad] (sine)
@@ -240,13 +240,11 @@ struct PointSpec {
 struct ArisSpec {
   bool enabled = false;                  // aris.enabled
   std::string rack = "rack";             // aris.rack: the isolated rack (racks[i].aris: that rack's name)
-  double loop_gain = 1.0;                // aris.loop_gain [-] (1 production/robust)
-  double target_frequency = 1.4;         // aris.target_frequency [rad/s]: stiffness-compensation target (pk_omega)
   std::vector<int> failed_actuators;     // aris.failed_actuators: 1-based actuator numbers (1..8)
   bool passive_stiffness = true;         // aris.passive_stiffness: the actuators' flex-joint stiffness K_act at the CM
   // aris.controller.*: every block (TFs, PID, pk, cg, loop switches, sample_rate);
-  // defaults = the thesis readings.  loop_gain and pk_omega are taken from
-  // aris.loop_gain / aris.target_frequency above (the copies here are ignored).
+  // defaults = the thesis readings.  Also aris.loop_gain (controller.loop_gain)
+  // and aris.target_frequency (controller.pk_omega), the stiffness-compensation target.
   aris::ArisControllerSpec controller;
   // aris.force_limit [N]: symmetric per-actuator limit on the commanded force
   // (a scalar for all 8, or a list of 8); empty = no limit.
@@ -254,7 +252,7 @@ struct ArisSpec {
   bool record_states = false;            // aris.record_states: write /aris/controller_states
   // aris.sensors.accelerometers: where the 8 sensing axes read and their errors.
   struct Accelerometers {
-    std::string location = "heads";  // heads: specific force at each head point; cm: the CM's, via Txtow
+    AccelerometerLocation location = AccelerometerLocation::Heads;  // heads: specific force at each head point; cm: the CM's, via Txtow
     double noise_density = 0.0;      // noise_density [(m/s^2)/sqrt(Hz)], white, per axis
     double bias = 0.0;               // bias [m/s^2], added to every axis
     double quantization = 0.0;       // quantization [m/s^2 per count]; 0 = none
@@ -262,10 +260,6 @@ struct ArisSpec {
     double noise_rate = 0.0;         // noise_rate [Hz]: rate of the piecewise-constant noise (0: the
                                      // controller's sample_rate, else 1 kHz)
   } accelerometers;
-  // Not a YAML key: the controller's states at t = 0, set by programs (a
-  // steady-state start of a sine dwell); empty = zeros.  Applied after the
-  // equilibrium solve (which always sees zero controller states).
-  std::vector<double> initial_states;
 };
 
 struct Scenario {
