@@ -4,7 +4,7 @@
 
 #include <cstring>
 
-#include "arisim/aris/controller_spec.hpp"
+#include "arisim/aris/controller.hpp"
 #include "test_support.hpp"
 
 using namespace arisim;
