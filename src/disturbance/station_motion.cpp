@@ -27,9 +27,9 @@ void add_sine(Kinematics3& k, const Vec3& axis, double amp, double omega, double
 
 StationMotion::StationMotion(const StationMotionSpec& spec) {
   for (const auto& s : spec.sines)
-    sines_.push_back({s.kind == "rotation", s.axis.normalized(), s.amplitude, kTwoPi * s.frequency, s.phase,
+    sines_.push_back({s.kind == MotionKind::Rotation, s.axis.normalized(), s.amplitude, kTwoPi * s.frequency, s.phase,
                       Envelope{s.start, s.ramp}});
-  for (const auto& r : spec.random) records_.push_back({r.kind == "rotation", r.axis.normalized(), PsdRecord(r)});
+  for (const auto& r : spec.random) records_.push_back({r.kind == MotionKind::Rotation, r.axis.normalized(), PsdRecord(r)});
   if (spec.csv) add_csv(*spec.csv);
 }
 

@@ -14,13 +14,6 @@
 
 namespace arisim {
 
-aris::ArisControllerSpec aris_controller_spec(const ArisSpec& a) {
-  aris::ArisControllerSpec cs = a.controller;
-  cs.loop_gain = a.loop_gain;
-  cs.pk_omega = a.target_frequency;
-  return cs;
-}
-
 ArisSetup build_aris_setup(const Scenario& sc, const ArisSpec& a) {
   bool known = false;
   for (const auto& r : sc.racks) known = known || r.name == a.rack;
@@ -40,7 +33,7 @@ ArisSetup build_aris_setup(const Scenario& sc, const ArisSpec& a) {
   out.K = out.K_umb;
   if (a.passive_stiffness) out.K += out.geometry.K_act;
   try {
-    out.controller = aris::build_controller(out.geometry, aris_controller_spec(a), out.M, out.K);
+    out.controller = aris::build_controller(out.geometry, a.controller, out.M, out.K);
   } catch (const std::invalid_argument& e) {
     throw InputError(sc.source_file, 0, "aris.controller", e.what());
   }
@@ -68,7 +61,6 @@ ArisForceImpl::ArisForceImpl(const ArisSpec& spec, ArisPlacement placement, SimT
     : at_(std::move(placement)),
       rack_name_(spec.rack),
       record_states_(spec.record_states),
-      initial_states_(spec.initial_states),
       sub_(forces), station_(at_.station), rack_(at_.rack.mobod), setup_(std::move(setup)) {
   reader_params_.name = "aris_pose";
   reader_params_.preload = PreloadMode::None;
@@ -89,7 +81,7 @@ ArisForceImpl::ArisForceImpl(const ArisSpec& spec, ArisPlacement placement, SimT
   Twtom_ = setup_.geometry.Twtom;
   Txtow_ = setup_.geometry.Txtow;
   acc_ = spec.accelerometers;
-  heads_ = acc_.location == "heads";
+  heads_ = acc_.location == AccelerometerLocation::Heads;
   if (setup_.controller.spec.sample_rate > 0.0) {
     sample_period_ = 1.0 / setup_.controller.spec.sample_rate;
     const aris::Lti d = aris::zoh(ss, sample_period_);

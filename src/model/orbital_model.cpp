@@ -69,7 +69,7 @@ class RotorSpinImpl : public SimTK::Motion::Custom::Implementation {
 
 }  // namespace
 
-OrbitalModel::OrbitalModel(const Scenario& sc) : sc_(sc) {
+OrbitalModel::OrbitalModel(const Scenario& sc, ModelStart start) : sc_(sc), start_(std::move(start)) {
   build();
   setup_closed_form_kinematics();
   solve_equilibrium();
@@ -122,7 +122,7 @@ void OrbitalModel::build() {
     throw InputError(sc_.source_file, 0, "disturbers.body", "no body named '" + body + "'");
   };
   for (const auto& d : sc_.disturbers) {
-    if (d.model != "body") continue;
+    if (d.model != DisturberModel::Body) continue;
     Vec3 p;
     Mat3 R;
     host_pose(d.body, p, R);
@@ -150,7 +150,7 @@ void OrbitalModel::build() {
     BodyEntry e;
     e.name = "station";
     e.kind = "station";
-    e.prescribed = sc_.station.mode == "prescribed";
+    e.prescribed = sc_.station.mode == StationMode::Prescribed;
     if (e.prescribed) {
       MobilizedBody::Bushing mb(matter_->updGround(), X_GF, body, Transform());
       Motion::Custom(mb, new StationMotionImpl(station_motion_.get(), clock_.get()));
@@ -181,7 +181,7 @@ void OrbitalModel::build() {
     term_bodies.push_back(e.term);
   }
   for (const auto& d : sc_.disturbers) {
-    if (d.model != "body") continue;
+    if (d.model != DisturberModel::Body) continue;
     const int hi = body_index(d.body);
     if (hi < 0) throw InputError(sc_.source_file, 0, "disturbers.body", "no body named '" + d.body + "'");
     const double m = d.rotor_mass + d.imbalance_mass;
@@ -223,7 +223,7 @@ void OrbitalModel::build() {
     auto params = std::make_unique<UmbilicalParams>();
     params->name = u.name;
     params->K = u.stiffness;
-    params->preload = preload_mode_from_name(u.preload);
+    params->preload = u.preload;
     if (u.amplitude_dependence) params->amplitude = make_amplitude_law(u.stiffness, *u.amplitude_dependence);
     params->C = umbilical_damping_at_point(u, rack_mass_matrix(rs));  // the one rule (model/rack_at_cm.hpp)
     const Mat3 R_SR = to_eigen(rotation_123(rs.attitude).asMat33());
@@ -252,7 +252,7 @@ void OrbitalModel::build() {
   matter_->setUseEulerAngles(state0_, true);
   system_->realizeModel(state0_);
   for (const auto& d : sc_.disturbers) {
-    if (d.model != "body") continue;
+    if (d.model != DisturberModel::Body) continue;
     const int bi = body_index("rotor_" + d.name);
     bodies_[bi].term.mobod.setOneQ(state0_, 0, d.phase);
   }
@@ -262,8 +262,8 @@ void OrbitalModel::build() {
 std::vector<double> OrbitalModel::load_breakpoints(double t_end) const {
   std::vector<double> bp;
   for (const auto& f : sc_.forces) {
-    if (f.shape == "impulse" || f.ramp <= 0.0) bp.push_back(f.start);  // a jump (none at a smooth start)
-    if (f.shape == "impulse") bp.push_back(f.start + f.duration);
+    if (f.shape == ForceShape::Impulse || f.ramp <= 0.0) bp.push_back(f.start);  // a jump (none at a smooth start)
+    if (f.shape == ForceShape::Impulse) bp.push_back(f.start + f.duration);
   }
   for (const auto& d : sc_.disturbers)
     if (d.ramp <= 0.0) bp.push_back(d.start);  // an abrupt spin-up
@@ -286,7 +286,7 @@ void OrbitalModel::add_loads_and_station_control() {
   if (!loads.empty()) SimTK::Force::Custom(*forces_, new PointLoadForce(std::move(loads), clock_.get()));
   std::vector<Imbalance> imbalances;
   for (const auto& d : sc_.disturbers)
-    if (d.model == "force") imbalances.push_back({d, mobod_of(d.body, "disturbers.body")});
+    if (d.model == DisturberModel::Force) imbalances.push_back({d, mobod_of(d.body, "disturbers.body")});
   if (!imbalances.empty()) SimTK::Force::Custom(*forces_, new ImbalanceForce(std::move(imbalances), clock_.get()));
   const BodyEntry& st = bodies_[0];
   if (st.prescribed) return;
@@ -398,7 +398,7 @@ void OrbitalModel::set_prescribed_udot(const SimTK::State& s, SimTK::Vector& udo
 // the accelerations are averaged over 8 rotor phases.
 int OrbitalModel::equilibrium_phases() const {
   for (const auto& d : sc_.disturbers)
-    if (d.model == "body") return 8;
+    if (d.model == DisturberModel::Body) return 8;
   return 1;
 }
 
@@ -408,7 +408,7 @@ SimTK::State OrbitalModel::equilibrium_state(int phase) const {
   s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);  // the preloads may have changed under the cache
   const int phases = equilibrium_phases();
   for (const auto& d : sc_.disturbers) {
-    if (d.model != "body") continue;
+    if (d.model != DisturberModel::Body) continue;
     bodies_[body_index("rotor_" + d.name)].term.mobod.setOneQ(s, 0, d.phase + kTwoPi * phase / phases);
   }
   return s;
@@ -581,12 +581,13 @@ void OrbitalModel::capture_aris_bias() {
   for (size_t k = 0; k < aris_.size(); ++k) {
     ArisForceImpl& a = *aris_[k];
     a.set_bias(sum[k] / phases);
-    const std::vector<double>& x0 = a.initial_states();
-    if (x0.empty()) continue;
+    const auto it = start_.aris_states.find(a.rack());  // ModelStart::aris_states
+    if (it == start_.aris_states.end() || it->second.empty()) continue;
+    const std::vector<double>& x0 = it->second;
     if (static_cast<int>(x0.size()) != a.controller_states())
-      throw InputError(sc_.source_file, 0, "aris.initial_states",
-                       "rack '" + a.rack() + "': expected " + std::to_string(a.controller_states()) +
-                           " values, got " + std::to_string(x0.size()));
+      throw InputError(sc_.source_file, 0, "aris",
+                       "rack '" + a.rack() + "': initial controller states: expected " +
+                           std::to_string(a.controller_states()) + " values, got " + std::to_string(x0.size()));
     a.set_states(state0_, Eigen::Map<const Eigen::VectorXd>(x0.data(), static_cast<Eigen::Index>(x0.size())));
   }
 }
