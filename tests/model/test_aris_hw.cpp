@@ -66,7 +66,7 @@ TEST(ArisKeys, TransferFunctionReachesTheController) {
   const std::vector<std::string> set = {
       "aris.controller.accel_filter={zeros: [], poles: [[-100 rad/s, 150 rad/s]], gain: 32500}"};
   const Scenario s0 = load("baseline_aris.yaml"), s1 = load("baseline_aris.yaml", set);
-  const aris::TransferFunction& h = s1.aris.front().controller.accel_filter;
+  const aris::TransferFunction h = aris::transfer_function(s1.aris.front().controller.accel_filter);
   ASSERT_EQ(h.poles().size(), 2u);  // the conjugate is added
   const auto H = [](double f) {
     const std::complex<double> sj(0.0, kTwoPi * f);
@@ -97,7 +97,7 @@ TEST(ArisKeys, TransferFunctionReachesTheController) {
 
 TEST(ArisKeys, EllipticDesignMeetsItsSpecification) {
   const Scenario s = load("rme_high_gain.yaml");
-  const aris::TransferFunction& e = s.aris.front().controller.elliptic;
+  const aris::TransferFunction e = aris::transfer_function(s.aris.front().controller.elliptic);
   ASSERT_EQ(e.order(), 8);
   // passband 0..25 Hz within 0.5 dB (DC = -0.5 dB for even order), edge at -0.5 dB
   double pmin = 1e9, pmax = -1e9;
