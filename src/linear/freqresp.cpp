@@ -28,8 +28,9 @@ FreqRespSolver::FreqRespSolver(const aris::Lti& ss) : ss_(ss) {
     throw RunError("freqresp: inconsistent state-space dimensions");
   if (n == 0) {
     H_.resize(0, 0);
+    Q_.resize(0, 0);
     QtB_.resize(0, ss.B.cols());
-    CQ_.resize(ss.C.rows(), 0);
+    A_ld_.resize(0, 0);
     return;
   }
   Eigen::HessenbergDecomposition<Eigen::MatrixXd> hd(ss.A);
@@ -38,8 +39,9 @@ FreqRespSolver::FreqRespSolver(const aris::Lti& ss) : ss_(ss) {
   for (Eigen::Index j = 0; j < n; ++j)
     for (Eigen::Index i = j + 2; i < n; ++i) H(i, j) = 0.0;  // exact Hessenberg
   H_ = H.cast<std::complex<double>>();
+  Q_ = Q;
   QtB_ = (Q.transpose() * ss.B).cast<std::complex<double>>();
-  CQ_ = (ss.C * Q).cast<std::complex<double>>();
+  A_ld_ = ss.A.cast<long double>();
 }
 
 Eigen::MatrixXcd FreqRespSolver::solve(std::complex<double> s, const Eigen::MatrixXcd& rhs) const {
@@ -65,14 +67,41 @@ Eigen::MatrixXcd FreqRespSolver::solve(std::complex<double> s, const Eigen::Matr
   return x;
 }
 
+Eigen::MatrixXcd FreqRespSolver::state_response(double w, const Eigen::MatrixXd& B,
+                                                const Eigen::MatrixXcd& QtB) const {
+  using LdMatrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+  const std::complex<double> s(0.0, w);
+  auto times = [](const Eigen::MatrixXd& M, const Eigen::MatrixXcd& Z) {  // real M times complex Z
+    Eigen::MatrixXcd P(M.rows(), Z.cols());
+    P.real() = M * Z.real();
+    P.imag() = M * Z.imag();
+    return P;
+  };
+  Eigen::MatrixXcd X = times(Q_, solve(s, QtB));
+  // Iterative refinement (see the header): r = B - (jw I - A) X with the
+  // original A, accumulated in long double, then X += Q (jw I - H)^-1 Q^T r.
+  const LdMatrix Bl = B.cast<long double>();
+  const long double wl = w;
+  for (int step = 0; step < kRefinementSteps; ++step) {
+    const LdMatrix Xr = X.real().cast<long double>(), Xi = X.imag().cast<long double>();
+    const LdMatrix Rr = Bl + wl * Xi + A_ld_ * Xr;  // Re(B - jw X + A X)
+    const LdMatrix Ri = A_ld_ * Xi - wl * Xr;       // Im(...)
+    Eigen::MatrixXcd R(B.rows(), B.cols());
+    R.real() = Rr.cast<double>();
+    R.imag() = Ri.cast<double>();
+    X += times(Q_, solve(s, times(Q_.transpose(), R)));
+  }
+  return X;
+}
+
 Eigen::MatrixXcd FreqRespSolver::evaluate(double f_hz) const {
-  const std::complex<double> s(0.0, kTwoPi * f_hz);
-  return CQ_ * solve(s, QtB_) + ss_.D.cast<std::complex<double>>();
+  const Eigen::MatrixXcd X = state_response(kTwoPi * f_hz, ss_.B, QtB_);
+  return ss_.C.cast<std::complex<double>>() * X + ss_.D.cast<std::complex<double>>();
 }
 
 Eigen::VectorXcd FreqRespSolver::evaluate_input(double f_hz, int input) const {
-  const std::complex<double> s(0.0, kTwoPi * f_hz);
-  return CQ_ * solve(s, QtB_.col(input)) + ss_.D.col(input).cast<std::complex<double>>();
+  const Eigen::MatrixXcd X = state_response(kTwoPi * f_hz, ss_.B.col(input), QtB_.col(input));
+  return ss_.C.cast<std::complex<double>>() * X + ss_.D.col(input).cast<std::complex<double>>();
 }
 
 FreqResp FreqRespSolver::response(int input, int output, const std::vector<double>& f) const {

@@ -197,12 +197,18 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
         xd[out.controllers[k].start - c0 + 2 * n + i] = yd[zy0[k] + i];
     y = full_outputs(model, out.rack_body, RealizedSample(model, s));
   };
-  // the difference of two evaluations into column `col` of A and C
-  auto store = [&](int col, const Eigen::VectorXd& xp, const Eigen::VectorXd& yp, const Eigen::VectorXd& xm,
-                   const Eigen::VectorXd& ym, double h) {
-    out.ss.A.block(0, col, 2 * n, 1) = (xp.head(2 * n) - xm.head(2 * n)) / (2.0 * h);
-    if (nc) out.ss.A.block(c0, col, nc, 1) = (xp.tail(nc) - xm.tail(nc)) / (2.0 * h);
-    out.ss.C.col(col) = (yp - ym) / (2.0 * h);
+  // a derivative [d xd; d y] (as eval's xd and y) into column `col` of A and C
+  auto store = [&](int col, const Eigen::VectorXd& d) {
+    out.ss.A.block(0, col, 2 * n, 1) = d.head(2 * n);
+    if (nc) out.ss.A.block(c0, col, nc, 1) = d.segment(2 * n, nc);
+    out.ss.C.col(col) = d.tail(ny);
+  };
+  // the central difference of two evaluations at +h and -h
+  auto difference = [](const Eigen::VectorXd& xp, const Eigen::VectorXd& yp, const Eigen::VectorXd& xm,
+                       const Eigen::VectorXd& ym, double h) {
+    Eigen::VectorXd d(xp.size() + yp.size());
+    d << (xp - xm) / (2.0 * h), (yp - ym) / (2.0 * h);
+    return d;
   };
   {
     Eigen::VectorXd xd, y;
@@ -277,12 +283,14 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
       vars.push_back(vu);
     }
   }
-  for (const Var& v : vars) {
+  // One central difference of the state derivative and the outputs in v with
+  // step h: (f(+h) - f(-h)) / (2 h), as [xd; y].
+  auto central = [&](const Var& v, double h) {
     Eigen::VectorXd xp, yp, xm, ym;
     for (int sgn : {+1, -1}) {
       SimTK::State s = s0;
       for (const Part& p : v.parts) {
-        const double d = sgn * p.weight * v.h;
+        const double d = sgn * p.weight * h;
         if (p.is_u) p.mb->setOneU(s, p.index, p.mb->getOneU(s0, SimTK::MobilizerUIndex(p.index)) + d);
         else p.mb->setOneQ(s, p.index, p.mb->getOneQ(s0, SimTK::MobilizerQIndex(p.index)) + d);
       }
@@ -298,8 +306,13 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
       }
       eval(s, sgn > 0 ? xp : xm, sgn > 0 ? yp : ym);
     }
-    store(v.column, xp, yp, xm, ym, v.h);
-  }
+    return difference(xp, yp, xm, ym, h);
+  };
+  // Richardson extrapolation of the central differences at h and h/2: the
+  // h^2 truncation error (the umbilicals' and the 1-2-3 angles' third
+  // derivatives: ~1e-11 of A at these steps, which the stiff closed loop
+  // amplifies at 0.01 Hz to 7e-5 dB on weak pairs) cancels, leaving O(h^4).
+  for (const Var& v : vars) store(v.column, (4.0 * central(v, 0.5 * v.h) - central(v, v.h)) / 3.0);
   // controller columns: the system is linear in xc (forces C_u xc, xc' = A xc +
   // B a6(force)), so the difference is exact up to roundoff at any step; the
   // step moves the actuator forces by ~1 N (state_atol(1): 1 N / largest gain)
@@ -317,7 +330,7 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
         aris->set_states(s, xc);
         eval(s, sgn > 0 ? xp : xm, sgn > 0 ? yp : ym);
       }
-      store(out.controllers[k].start + i, xp, yp, xm, ym, h);
+      store(out.controllers[k].start + i, difference(xp, yp, xm, ym, h));
     }
   }
   out.rigid_map = T;

@@ -242,94 +242,123 @@ TEST(Views, RunThesisGainEqualsThesisFreqresp) {
 }
 
 // Must show: every orbital term off, the linearised full model and the thesis
-// model agree within 1e-4 dB for every input/output pair, loop open and closed.
-// A pair is compared at the frequencies where it is at least 1e-3 of the
-// largest response of its output group (accel, angaccel, pos, rot) to its input
-// group (station.accel, station.angaccel, rack.force): below that a pair is a
-// cross-coupling that the closed loop's stiff low-frequency solve resolves only
-// to ~1e-7 of the group (measured: it moves with the linearisation step; see
-// TermsOffClosedLoopsAgree).  The open loop meets 1e-4 dB
-// on every pair without the floor (measured 5.5e-5 dB, baseline_aris).
+// model agree within 1e-4 dB for every input/output pair, loop open and closed,
+// 0.01-5 Hz.  Every pair is compared, however weak (no floor): a pair that is
+// exactly zero in one model must be exactly zero in the other.  Two numerical
+// pieces make this hold in the stiff closed loop (controller entries up to
+// ~1e6 beside the rack's ~1e-2), both measured against a long-double dense
+// solve of (jwI - A) X = B:
+//  - FreqRespSolver refines the Hessenberg solve with the original A's
+//    residual (linear/freqresp.hpp).  Without it the closed loops' weak pairs
+//    at 0.01 Hz were off by up to 0.22 dB in EACH model (baseline_aris,
+//    station.accel.z -> rack.angaccel.z: thesis -105.797, full -105.999,
+//    long double -106.0141 dB for both), which looked like a gap between them;
+//  - linearize_full extrapolates its central differences (Richardson, h and
+//    h/2): the remaining 6.7e-5 dB gap scaled as the step squared
+//    (step_scale 10: 100 times larger), the h^2 truncation error.
 struct PairGaps {
   Gap worst;
   std::string pair;
-  int skipped = 0, compared = 0;
+  int compared = 0, zero = 0, skipped = 0;  // zero: exactly zero in both models
 };
+// floor > 0: pairs below floor x the largest response of their output group
+// (accel, angaccel, pos, rot) to their input group (station.accel,
+// station.angaccel, rack.force) are skipped.
 PairGaps every_pair_gap(const linear::FreqRespSolver& t, const linear::FreqRespSolver& u, const std::vector<double>& f,
-                        const std::string& label) {
+                        const std::string& label, double floor = 0.0) {
   PairGaps r;
   for (double fk : f) {
     const Eigen::MatrixXcd ht = t.evaluate(fk), hu = u.evaluate(fk);
     for (int in = 0; in < 9; ++in)
       for (int out = 0; out < 12; ++out) {
         const double group = ht.block((out / 3) * 3, (in / 3) * 3, 3, 3).cwiseAbs().maxCoeff();
-        if (std::abs(ht(out, in)) < 1e-3 * group) {
+        if (std::abs(ht(out, in)) < floor * group) {
           ++r.skipped;
           continue;
         }
+        if (ht(out, in) == 0.0 && hu(out, in) == 0.0) {
+          ++r.zero;
+          continue;
+        }
         ++r.compared;
-        const double d = std::abs(db(ht(out, in)) - db(hu(out, in)));
-        if (d > r.worst.db) r.worst = {d, fk}, r.pair = linear::input_names()[in] + " -> " + linear::output_names()[out];
+        const double d = std::abs(db(ht(out, in)) - db(hu(out, in)));  // inf if only one is zero
+        if (!(d <= r.worst.db))
+          r.worst = {d, fk}, r.pair = linear::input_names()[in] + " -> " + linear::output_names()[out];
       }
   }
-  std::printf("%s: worst %.3e dB (%s at %.4g Hz) over %d pair-frequencies (%d below the 1e-3 floor)\n",
-              label.c_str(), r.worst.db, r.pair.c_str(), r.worst.f, r.compared, r.skipped);
+  std::printf("%s: worst %.3e dB (%s at %.4g Hz) over %d pair-frequencies (%d zero in both, %d below the floor %.0e)\n",
+              label.c_str(), r.worst.db, r.pair.c_str(), r.worst.f, r.compared, r.zero, r.skipped, floor);
   return r;
 }
 
-void expect_terms_off_agree(const std::string& name, ViewLoop loop, double fmin = 0.01) {
-  const std::vector<double> f = linear::logspace_hz(fmin, 5.0, 60);
+void expect_terms_off_agree(const std::string& name, ViewLoop loop) {
+  const std::vector<double> f = linear::logspace_hz(0.01, 5.0, 60);
   const Scenario sc = terms_off(shipped(name));
   const linear::FreqRespSolver t(view(sc, ViewModel::Thesis, loop).ss), u(view(sc, ViewModel::Full, loop).ss);
-  char band[64];
-  std::snprintf(band, sizeof band, ", %.3g-5 Hz", fmin);
-  const std::string label = name + " terms off, " + (loop == ViewLoop::Open ? "open" : "closed") + " loop" + band;
+  const std::string label = name + " terms off, " + (loop == ViewLoop::Open ? "open" : "closed") + " loop, 0.01-5 Hz";
   const PairGaps g = every_pair_gap(t, u, f, label);
   EXPECT_LT(g.worst.db, 1e-4) << label << ": " << g.pair << " at " << g.worst.f << " Hz";
 }
 
+// Measured (every pair, 0.01-5 Hz): open 4.5e-6 / 1.3e-7 / 1.3e-7 dB, closed
+// 2.1e-5 / 7.7e-7 / 3.9e-7 dB (baseline_aris / rme_high_gain / rme_baseline_robust).
 TEST(Views, TermsOffLinearizedEqualsThesis_BaselineAris_Open) { expect_terms_off_agree("baseline_aris", ViewLoop::Open); }
-// DISABLED: with one damping rule for both models (model/rack_at_cm.hpp) the
-// closed loops agree over 0.1-5 Hz to 2.5e-4 dB (TermsOffClosedLoopsAgree
-// below), but not to 1e-4 dB, and at 0.01 Hz a weak rotation pair differs by
-// 0.205 dB (station.accel.z -> rack.angaccel.z; measured 2026-12-18): the
-// low-frequency floor of the full model's finite-difference linearisation
-// described below (the gap moves with its step).
-TEST(Views, DISABLED_TermsOffLinearizedEqualsThesis_BaselineAris_Closed) {
+TEST(Views, TermsOffLinearizedEqualsThesis_BaselineAris_Closed) {
   expect_terms_off_agree("baseline_aris", ViewLoop::Closed);
 }
 TEST(Views, TermsOffLinearizedEqualsThesis_RmeHighGain_Open) { expect_terms_off_agree("rme_high_gain", ViewLoop::Open); }
-// DISABLED: below 0.1 Hz the closed loops differ on weak pairs by more than
-// 1e-4 dB (measured: rme_high_gain 1.1e-3 dB, rme_baseline_robust 1.5e-2 dB,
-// station.accel.z -> rack.angaccel.z at 0.01 Hz), and the gap moves with the
-// linearisation step (FullLinearOptions::step_scale 0.1 / 1 / 10 changed it
-// by a factor ~2-10 in a probe): the finite-difference floor of the full
-// linearisation in the stiff closed loop (controller gains up to ~1e9), not an
-// assembly difference.  Over 0.1-5 Hz the same pairs give 1.9e-5 dB
-// (rme_high_gain) and 1.2e-4 dB (rme_baseline_robust, station.angaccel.x ->
-// rack.pos.x at 5 Hz).
-TEST(Views, DISABLED_TermsOffLinearizedEqualsThesis_RmeHighGain_Closed) {
+TEST(Views, TermsOffLinearizedEqualsThesis_RmeHighGain_Closed) {
   expect_terms_off_agree("rme_high_gain", ViewLoop::Closed);
-}
-TEST(Views, DISABLED_TermsOffLinearizedEqualsThesis_RmeBaselineRobust_Closed) {
-  expect_terms_off_agree("rme_baseline_robust", ViewLoop::Closed);
 }
 TEST(Views, TermsOffLinearizedEqualsThesis_RmeBaselineRobust_Open) {
   expect_terms_off_agree("rme_baseline_robust", ViewLoop::Open);
 }
+TEST(Views, TermsOffLinearizedEqualsThesis_RmeBaselineRobust_Closed) {
+  expect_terms_off_agree("rme_baseline_robust", ViewLoop::Closed);
+}
 
-// The closed loops of the two models, every orbital term off, over 0.1-5 Hz
-// (above the low-frequency floor): the thesis loop as built, and an
-// independent assembly of it (aris::rack_plant closed by the controller with
-// aris::close_loop, damped by the full model's rule: umbilicals only,
-// modal_damping(M, K_umb, zeta), the actuators' flex joints stiffness only),
-// against the linearised full model, on every pair above the 1e-3 floor.
-// Measured 2026-12-18: 2.5e-4 dB baseline_aris, 1.9e-5 dB rme_high_gain,
-// 1.2e-4 dB rme_baseline_robust, the same for both assemblies (before one
-// damping rule was used, the thesis loop damped K_umb + K_act and baseline_aris
-// differed by 9.7 dB).
+// The frequency response of a stiff closed loop against an independent
+// computation: a dense LU of (jwI - A) in long double with iterative
+// refinement (no Hessenberg reduction), every pair of the thesis closed loop,
+// terms off, 0.01-5 Hz.  The reference for the solver's accuracy above.
+TEST(Views, ClosedLoopResponseEqualsLongDoubleSolve) {
+  using LdC = std::complex<long double>;
+  using LdMatrix = Eigen::Matrix<LdC, Eigen::Dynamic, Eigen::Dynamic>;
+  for (const auto& name : kArisScenarios) {
+    const aris::Lti ss = view(terms_off(shipped(name)), ViewModel::Thesis).ss;
+    const linear::FreqRespSolver solver(ss);
+    const Eigen::Index n = ss.A.rows();
+    const LdMatrix A = ss.A.cast<long double>().cast<LdC>(), B = ss.B.cast<long double>().cast<LdC>(),
+                   C = ss.C.cast<long double>().cast<LdC>(), D = ss.D.cast<long double>().cast<LdC>();
+    double worst = 0.0;
+    for (double f : linear::logspace_hz(0.01, 5.0, 20)) {
+      LdMatrix M = -A;
+      M.diagonal().array() += LdC(0.0L, 2.0L * 3.14159265358979323846264338327950288L * f);
+      const Eigen::FullPivLU<LdMatrix> lu(M);
+      LdMatrix X = lu.solve(B);
+      for (int k = 0; k < 2; ++k) X += lu.solve(LdMatrix(B - M * X));
+      const LdMatrix H = C * X + D;
+      const Eigen::MatrixXcd h = solver.evaluate(f);
+      for (Eigen::Index o = 0; o < H.rows(); ++o)
+        for (Eigen::Index i = 0; i < H.cols(); ++i)
+          worst = std::max(worst, std::abs(db(h(o, i)) - db(std::complex<double>(static_cast<double>(H(o, i).real()),
+                                                                                 static_cast<double>(H(o, i).imag())))));
+    }
+    std::printf("%s: thesis closed loop (%ld states), terms off: FreqRespSolver vs long-double dense solve, worst %.3e dB\n",
+                name.c_str(), static_cast<long>(n), worst);
+    EXPECT_LT(worst, 1e-6) << name;
+  }
+}
+
+// The closed loops of the two models, every orbital term off, 0.01-5 Hz: the
+// thesis loop as built, and an independent assembly of it (aris::rack_plant
+// closed by the controller with aris::close_loop, damped by the full model's
+// rule: umbilicals only, modal_damping(M, K_umb, zeta), the actuators' flex
+// joints stiffness only), against the linearised full model, on every pair.
+// Before one damping rule was used, the thesis loop damped K_umb + K_act and
+// baseline_aris differed by 9.7 dB.
 TEST(Views, TermsOffClosedLoopsAgree) {
-  const std::vector<double> f = linear::logspace_hz(0.1, 5.0, 60);  // above the low-frequency floor (above)
+  const std::vector<double> f = linear::logspace_hz(0.01, 5.0, 60);
   for (const auto& name : kArisScenarios) {
     const Scenario sc = terms_off(shipped(name));
     const LinearView tv = view(sc, ViewModel::Thesis), fv = view(sc, ViewModel::Full);
@@ -357,9 +386,9 @@ TEST(Views, TermsOffClosedLoopsAgree) {
     const PairGaps as_built = every_pair_gap(t, u, f, name + " terms off, closed, as built");
     const PairGaps same_rule = every_pair_gap(s, u, f, name + " terms off, closed, full model's damping rule");
     std::printf("%s: |K_act| / |K_umb| = %.3f\n", name.c_str(), (setup.K - setup.K_umb).norm() / setup.K_umb.norm());
-    EXPECT_LT(same_rule.worst.db, 1e-3) << name << ": " << same_rule.pair << " at " << same_rule.worst.f << " Hz";
+    EXPECT_LT(same_rule.worst.db, 1e-4) << name << ": " << same_rule.pair << " at " << same_rule.worst.f << " Hz";
     // one damping rule (model/rack_at_cm.hpp): the thesis loop as built is that assembly
-    EXPECT_LT(as_built.worst.db, 1e-3) << name << ": " << as_built.pair << " at " << as_built.worst.f << " Hz";
+    EXPECT_LT(as_built.worst.db, 1e-4) << name << ": " << as_built.pair << " at " << as_built.worst.f << " Hz";
   }
 }
 

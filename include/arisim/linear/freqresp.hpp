@@ -1,8 +1,17 @@
 // Frequency response of an aris::Lti: H(jw) = C (jw I - A)^-1 B + D.
 // A is reduced once to Hessenberg form A = Q H Q^T (Eigen::HessenbergDecomposition);
-// each frequency then costs one O(n^2) elimination of the Hessenberg matrix
-// (jw I - H) (adjacent-row partial pivoting) for all inputs at once:
-//   H(jw) = (C Q) (jw I - H)^-1 (Q^T B) + D.
+// each frequency then costs O(n^2) per input: the elimination of the
+// Hessenberg matrix (jw I - H) (adjacent-row partial pivoting) gives
+//   X0 = Q (jw I - H)^-1 Q^T B,
+// and kRefinementSteps steps of iterative refinement with the residual of the
+// ORIGINAL system, accumulated in long double,
+//   R = B - (jw I - A) X,   X += Q (jw I - H)^-1 Q^T R,
+// give H(jw) = C X + D.  The refinement matters for an ARIS closed loop: its
+// A spans ~1e-2 (the rack) to ~1e6 (the controller's filters), and the
+// orthogonal reduction alone has an error of ~eps |A| in every entry, which
+// at 0.01 Hz moved weak pairs by up to 0.22 dB (baseline_aris, every term off,
+// station.accel.z -> rack.angaccel.z) against a long-double dense solve; with
+// two steps the worst pair is within 4e-9 dB of it (docs/linear-model.md §4).
 #pragma once
 
 #include "arisim/json/fwd.hpp"
@@ -40,12 +49,16 @@ class FreqRespSolver {
   const aris::Lti& state_space() const { return ss_; }
 
  private:
+  static constexpr int kRefinementSteps = 2;
   aris::Lti ss_;
   Eigen::MatrixXcd H_;   // Hessenberg form of A (complex copy)
+  Eigen::MatrixXd Q_;    // A = Q H Q^T
   Eigen::MatrixXcd QtB_; // Q^T B
-  Eigen::MatrixXcd CQ_;  // C Q
+  Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic> A_ld_;  // A, for the residual
   // (s I - H)^-1 rhs for an upper Hessenberg H.
   Eigen::MatrixXcd solve(std::complex<double> s, const Eigen::MatrixXcd& rhs) const;
+  // X = (jw I - A)^-1 B, refined (above); QtB = Q^T B.
+  Eigen::MatrixXcd state_response(double w, const Eigen::MatrixXd& B, const Eigen::MatrixXcd& QtB) const;
 };
 
 // One pair; reduces A for this call (use FreqRespSolver for many pairs).

@@ -40,7 +40,9 @@
 //   A column of A and C is a central difference of [qdot; udot] and of the
 //   outputs in one state (perturbing the State directly and realizing without
 //   re-prescribing the station), with steps length_step [m], angle_step [rad],
-//   velocity_step [m/s], rate_step [rad/s], each times step_scale.  A y or y'
+//   velocity_step [m/s], rate_step [rad/s], each times step_scale, extrapolated
+//   (Richardson) from the steps h and h/2: (4 D(h/2) - D(h)) / 3, so that the
+//   h^2 truncation error cancels.  A y or y'
 //   column moves the station and every rack together rigidly (y: the racks
 //   placed exactly with setQToFitTransform, step rigid_step; y': by T), so the
 //   large low-frequency y never meets a numerically cancelling pair of columns.
@@ -94,8 +96,10 @@ struct FullLinearOptions {
   bool rack_aris = true;                 // false: the ARIS of the rack of rack_index is left out (its loop
                                          // open: no controller, no actuator force or flex-joint stiffness)
   // Steps: roundoff in the umbilical's relative pose (absolute positions of a
-  // few metres, 1e-16 relative) over the step vs the cubic truncation error
-  // (rotations); these give ~1e-11 relative error in A (docs/linear-model.md).
+  // few metres, 1e-16 relative) over the step vs the truncation error
+  // (rotations), which the Richardson extrapolation makes O(h^4); with these
+  // the mechanical blocks of A agree with the thesis model's to 2e-12..1.2e-10
+  // relative, every term off (docs/linear-model.md).
   double length_step = 1e-4;             // [m]
   double angle_step = 1e-5;              // [rad]
   double velocity_step = 1e-4;           // [m/s]
