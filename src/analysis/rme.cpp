@@ -1,6 +1,7 @@
 // RME flight comparison; see include/arisim/analysis/rme.hpp and docs/aris.md
 // "RME comparison".
 #include "arisim/analysis/rme.hpp"
+#include "arisim/analysis/sine_dwell.hpp"
 
 #include <cmath>
 #include <limits>
@@ -11,8 +12,6 @@
 #include "arisim/error.hpp"
 #include "arisim/linear/freqresp.hpp"
 #include "arisim/linear/linearize_full.hpp"
-#include "arisim/model/orbital_model.hpp"
-#include "arisim/sim/simulation.hpp"
 
 namespace arisim::analysis {
 
@@ -195,11 +194,7 @@ std::vector<linear::SineDwellPoint> aris_sine_dwell(const Scenario& sc, int axis
                     p.frequency_hz, db(std::abs(p.h)), p.residual_rel);
       o.progress(buf);
     };
-  const auto run = [](const OrbitalModel& m, double t_end, double dt, const std::function<void(const Sample&)>& cb) {
-    Simulator sim(m);
-    sim.run(t_end, dt, cb);
-  };
-  return linear::sine_dwell(base, axis, axis, f_hz, lo, so, run).points;
+  return sine_dwell(base, axis, axis, f_hz, lo, so).points;
 }
 
 RmeResult rme_compare(const Scenario& sc_in, const RmeOptions& o) {

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 
+#include "arisim/analysis/sine_dwell.hpp"
 #include "arisim/analysis/views.hpp"
 #include "arisim/error.hpp"
 #include "arisim/io/recorder.hpp"
@@ -245,12 +246,7 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
         so.settle_time = a->settle;
         so.fit_periods = a->periods;
         install_stop_signal_handlers();
-        const auto runner = [](const OrbitalModel& m, double t_end, double dt,
-                               const std::function<void(const Sample&)>& cb) {
-          Simulator sim(m);
-          sim.run(t_end, dt, cb);
-        };
-        const linear::SineDwellResult sr = linear::sine_dwell(sc, in, out, f, lo, so, runner);
+        const linear::SineDwellResult sr = analysis::sine_dwell(sc, in, out, f, lo, so);
         for (const auto& n : sr.notes) header.push_back("note: " + n);
         header.push_back(std::string("model: full nonlinear Simbody model, ") + loop +
                          " loop, method: sine dwell; initial state: " +

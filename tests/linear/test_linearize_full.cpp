@@ -1,6 +1,7 @@
 // Linearisation of the full Simbody model (linear/linearize_full.hpp) against
 // the thesis model, the sine dwell on the nonlinear model, and the effect of
 // the orbital terms.
+#include "arisim/analysis/sine_dwell.hpp"
 #include "arisim/linear/freqresp.hpp"
 #include "arisim/linear/linearize_full.hpp"
 #include "arisim/linear/modes.hpp"
@@ -68,13 +69,6 @@ PairDiff compare(const FreqResp& a, const FreqResp& b, const std::vector<bool>* 
     d.deg = std::max(d.deg, std::abs(wrap180(a.phase_deg[k] - b.phase_deg[k])));
   }
   return d;
-}
-
-SimRunner simulator_runner() {
-  return [](const OrbitalModel& m, double t_end, double dt, const std::function<void(const Sample&)>& cb) {
-    Simulator sim(m);
-    sim.run(t_end, dt, cb);
-  };
 }
 
 }  // namespace
@@ -229,7 +223,7 @@ TEST(SineDwell, AgreesWithLinearisation) {
   const auto t0 = std::chrono::steady_clock::now();
   SineOptions so;
   so.min_fit_time = 15.0;
-  const SineDwellResult r = sine_dwell(sc, in, out, f, {}, so, simulator_runner());
+  const SineDwellResult r = analysis::sine_dwell(sc, in, out, f, {}, so);
   const FreqResp l = solver.response(in, out, f);
   for (size_t k = 0; k < f.size(); ++k) {
     const auto& p = r.points[k];
@@ -245,7 +239,7 @@ TEST(SineDwell, AgreesWithLinearisation) {
   rest.steady_start = false;
   rest.settle_time = 1000.0;
   rest.fit_periods = 4;
-  const SineDwellResult r2 = sine_dwell(sc, in, out, {0.2}, {}, rest, simulator_runner());
+  const SineDwellResult r2 = analysis::sine_dwell(sc, in, out, {0.2}, {}, rest);
   const FreqResp l2 = solver.response(in, out, {0.2});
   std::printf("  from rest, %.0f s discarded: sine %.4f dB %.3f deg  linear %.4f dB %.3f deg\n",
               r2.points[0].settle_s, r2.resp.magnitude_db[0], r2.resp.phase_deg[0], l2.magnitude_db[0],

@@ -8,6 +8,7 @@
 #include <complex>
 #include <cstdio>
 
+#include "arisim/analysis/sine_dwell.hpp"
 #include "arisim/aris/controller.hpp"
 #include "arisim/disturbance/station_motion.hpp"
 #include "arisim/elements/stiffness.hpp"
@@ -123,18 +124,16 @@ TEST(ArisFull, SineDwellMatchesLinearClosedLoop) {
   const aris::Lti& L = cl.loop;
   const int nx = L.states();
   ASSERT_EQ(nx, 12 + 74);
-  double worst = 0.0;
-  for (double f : {0.01, 0.1, 1.0}) {
-    const double w = kTwoPi * f, T = 1.0 / f, amp = w * w * 1e-4;
-    Scenario s = base;
-    SineSpec sn;
-    sn.axis = Vec3::UnitX();
-    sn.amplitude = amp;
-    sn.frequency = f;
-    s.station_motion.sines.push_back(sn);
-    // steady-state start from the linear closed loop: state = Im(X amp e^{jwt})
+  // the one sine dwell (analysis/sine_dwell.hpp): station x sine of w^2 1e-4 m,
+  // 20 s (at least one period) discarded, 40 s (at least 2 periods) fitted,
+  // started on the linear closed loop's steady state: Im(X amp e^{jwt}) at t = 0
+  linear::SineOptions so;
+  so.settle_time = 20.0;
+  so.min_settle_periods = 1;
+  so.min_fit_time = 40.0;
+  so.start = [&](Scenario& s, double f, double amp) {
     Eigen::MatrixXcd Mj = -L.A.cast<std::complex<double>>();
-    Mj.diagonal().array() += std::complex<double>(0.0, w);
+    Mj.diagonal().array() += std::complex<double>(0.0, kTwoPi * f);
     const Eigen::VectorXcd X = Mj.partialPivLu().solve(L.B.col(0).cast<std::complex<double>>());
     const Eigen::VectorXd x0 = amp * X.imag();
     const StationMotion sm(s.station_motion);
@@ -144,34 +143,17 @@ TEST(ArisFull, SineDwellMatchesLinearClosedLoop) {
     s.racks[0].initial_velocity = x0.segment<3>(6) + y0.v;
     s.racks[0].initial_angular_velocity = x0.segment<3>(9);
     s.aris.front().initial_states.assign(x0.data() + 12, x0.data() + nx);
-    const int spp = 64;
-    const int settle = static_cast<int>(std::ceil(std::max(20.0, T) / T - 1e-9));
-    const int periods = std::max(2, static_cast<int>(std::ceil(40.0 / T - 1e-9)));
-    const double dt = T / spp;
-    const long k0 = static_cast<long>(settle) * spp, k1 = k0 + static_cast<long>(periods) * spp;
-    s.duration = (k1 - 1) * dt + 1.0;
-    OrbitalModel m(s);
-    Simulator sim(m);
-    const int rack = m.body_index("rack");
-    const TermSwitches on = specific_force_terms(s);
-    std::vector<double> ts, ys;
-    long k = 0;
-    sim.run((k1 - 1) * dt, dt, [&](const Sample& smp) {
-    const SimTK::State& st = smp.state();
-      if (k >= k0 && k < k1) {
-        ts.push_back(st.getTime());
-        ys.push_back(sample_body(m, rack, smp, m.orbit().at(st.getTime()), on).specific_force_cm.x());
-      }
-      ++k;
-    });
-    ASSERT_EQ(static_cast<long>(ts.size()), k1 - k0);
-    const linear::SineFit fit = linear::fit_sine(ts, ys, w);
-    const std::complex<double> h(fit.a / amp, fit.b / amp);
+  };
+  const std::vector<double> freqs = {0.01, 0.1, 1.0};
+  const linear::SineDwellResult r = analysis::sine_dwell(base, 0, 0, freqs, {}, so);
+  double worst = 0.0;
+  for (const linear::SineDwellPoint& p : r.points) {
+    const double f = p.frequency_hz;
     const std::complex<double> hl = L.freq_hz(f)(0, 0);
-    const double db = 20 * std::log10(std::abs(h)), dbl = 20 * std::log10(std::abs(hl));
-    const double ph = std::arg(h / hl) * 180 / M_PI;
+    const double db = 20 * std::log10(std::abs(p.h)), dbl = 20 * std::log10(std::abs(hl));
+    const double ph = std::arg(p.h / hl) * 180 / M_PI;
     std::printf("f %6.3f Hz: full %8.3f dB, linear %8.3f dB, diff %+.4f dB, phase diff %+.3f deg, fit residual %.2e\n",
-                f, db, dbl, db - dbl, ph, fit.rms / std::max(1e-300, std::hypot(fit.a, fit.b)));
+                f, db, dbl, db - dbl, ph, p.residual_rel);
     worst = std::max(worst, std::abs(db - dbl));
     EXPECT_LT(std::abs(db - dbl), 0.5) << f << " Hz";
   }
