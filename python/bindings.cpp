@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <thread>
 
 namespace py = pybind11;
 namespace api = arisim::api;
@@ -35,12 +36,11 @@ void raise_error(const api::Error& e) {
 }
 
 // A matrix as a C-ordered numpy array shaped as the HDF5 dataset (rank 1: (n,)).
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 py::array to_numpy(const Eigen::MatrixXd& m, int rank = 2) {
   const py::ssize_t r = m.rows(), c = m.cols();
   py::array_t<double> a = rank == 2 ? py::array_t<double>({r, c}) : py::array_t<double>({r * c});
-  double* p = a.mutable_data();
-  for (py::ssize_t i = 0; i < r; ++i)
-    for (py::ssize_t j = 0; j < c; ++j) p[i * c + j] = m(i, j);
+  Eigen::Map<RowMajor>(a.mutable_data(), r, c) = m;
   if (rank == 0 && r * c == 1) return a.attr("reshape")(py::tuple());
   return a;
 }
@@ -50,7 +50,7 @@ py::array cvec(const Eigen::VectorXcd& v) {
   for (Eigen::Index i = 0; i < v.size(); ++i) a.mutable_data()[i] = v[i];
   return a;
 }
-py::array ivec(const std::vector<int>& v) {
+[[maybe_unused]] py::array ivec(const std::vector<int>& v) {
   py::array_t<long> a(static_cast<py::ssize_t>(v.size()));
   for (size_t i = 0; i < v.size(); ++i) a.mutable_data()[i] = v[i];
   return a;
@@ -90,6 +90,46 @@ struct PyStop {
   std::atomic<bool> flag{false};
   std::optional<py::error_already_set> error;  // touched only with the GIL held
 };
+
+// Runs f() (a study whose runs check a stop flag) on a thread of its own while
+// this thread, with the GIL released, waits in 50 ms slices and between them
+// lets Python handle its pending signals: Ctrl-C (KeyboardInterrupt) sets the
+// flag, the study stops at its next step, and the KeyboardInterrupt is kept in
+// `stop.error` for the caller.  Exceptions of f() are rethrown here.
+template <class F>
+auto interruptible(PyStop& stop, F&& f) -> decltype(f()) {
+  using R = decltype(f());
+  std::optional<R> out;
+  std::exception_ptr failure;
+  std::atomic<bool> done{false};
+  std::thread worker([&] {
+    try {
+      out.emplace(f());
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    done = true;
+  });
+  while (!done.load()) {
+    {
+      py::gil_scoped_release nogil;
+      for (int i = 0; i < 50 && !done.load(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    if (!done.load() && !stop.flag.load() && PyErr_CheckSignals() != 0) {
+      stop.error.emplace();  // fetches the KeyboardInterrupt
+      stop.flag = true;
+    }
+  }
+  worker.join();
+  if (failure) {
+    if (stop.error) {  // stopped by Ctrl-C: the KeyboardInterrupt, not the study's "interrupted" error
+      stop.error->restore();
+      throw py::error_already_set();
+    }
+    std::rethrow_exception(failure);
+  }
+  return std::move(*out);
+}
 
 api::LinearOptions linear_options(const std::string& model, const std::string& rack, bool scenario_terms, bool open_loop,
                                   bool closed_loop, std::optional<Eigen::Vector3d> at) {
@@ -221,6 +261,9 @@ PYBIND11_MODULE(_arisim, m) {
 
   m.def("open", [](const std::string& path) { return result_dict(api::open(path)); });
 
+  // The studies return {"json": the text the command's --json prints (the same
+  // library builder), ...}: only what that JSON lacks is added here by name
+  // (python/arisim/__init__.py turns the JSON into Python objects and arrays).
   m.def(
       "modes",
       [](const api::Scenario& sc, const std::string& model, const std::string& rack, bool scenario_terms, bool open_loop,
@@ -231,15 +274,7 @@ PYBIND11_MODULE(_arisim, m) {
           r = api::modes(sc, linear_options(model, rack, scenario_terms, open_loop, false, at));
         }
         py::dict d;
-        d["model"] = r.model;
-        d["loop"] = r.loop;
-        d["rack"] = r.rack;
-        d["undamped_hz"] = vec(r.undamped_hz);
-        d["damped_hz"] = vec(r.damped_hz);
-        d["damping_ratio"] = vec(r.damping_ratio);
-        d["shapes"] = to_numpy(r.shapes.transpose());  // one row per mode, as the JSON's list of shapes
-        d["dofs"] = r.dofs;
-        if (r.participation.size() > 0) d["participation"] = vec(r.participation);
+        d["json"] = r.json;
         d["notes"] = r.notes;
         return d;
       });
@@ -247,32 +282,29 @@ PYBIND11_MODULE(_arisim, m) {
   m.def("freqresp", [](const api::Scenario& sc, const std::string& input, const std::string& output, double fmin,
                        double fmax, int points, std::vector<double> freqs, bool thesis_units, const std::string& model,
                        const std::string& rack, bool scenario_terms, bool open_loop, bool closed_loop,
-                       std::optional<Eigen::Vector3d> at) {
+                       std::optional<Eigen::Vector3d> at, const std::string& method, const std::string& amplitude,
+                       double settle, int periods, bool from_rest) {
     api::FrequencyOptions fo;
     fo.fmin_hz = fmin;
     fo.fmax_hz = fmax;
     fo.points = points;
     fo.frequencies_hz = std::move(freqs);
     fo.thesis_units = thesis_units;
-    api::FrequencyResponse r;
-    {
-      py::gil_scoped_release nogil;
-      r = api::freqresp(sc, input, output, fo, linear_options(model, rack, scenario_terms, open_loop, closed_loop, at));
-    }
+    fo.method = method;
+    fo.amplitude = amplitude;
+    fo.settle_s = settle;
+    fo.periods = periods;
+    fo.from_rest = from_rest;
+    PyStop stop;
+    fo.stop = &stop.flag;
+    const api::LinearOptions lo = linear_options(model, rack, scenario_terms, open_loop, closed_loop, at);
+    const api::FrequencyResponse r = interruptible(stop, [&] { return api::freqresp(sc, input, output, fo, lo); });
     py::dict d;
-    d["frequency_hz"] = vec(r.frequency_hz);
-    d["magnitude"] = vec(r.magnitude);
-    d["magnitude_db"] = vec(r.magnitude_db);
-    d["phase_deg"] = vec(r.phase_deg);
+    d["json"] = r.json;
     d["response"] = cvec(r.response);
-    d["units"] = r.units;
-    d["input"] = r.input;
-    d["output"] = r.output;
-    d["model"] = r.model;
-    d["loop"] = r.loop;
-    d["rack"] = r.rack;
     d["description"] = r.description;
     d["notes"] = r.notes;
+    d["method"] = r.method;
     return d;
   });
 
@@ -283,72 +315,34 @@ PYBIND11_MODULE(_arisim, m) {
     o.discard_s = discard;
     o.requirement = requirement;
     o.jobs = jobs;
-    api::TermTable t;
-    {
-      py::gil_scoped_release nogil;
-      t = api::terms(sc, o);
-    }
-    py::list rows;
-    for (const auto& r : t.rows) {
-      py::dict j;
-      j["name"] = r.name;
-      j["signal"] = r.signal;
-      j["peak_ug"] = r.peak_ug;
-      j["rms_ug"] = r.rms_ug;
-      j["quasi_steady_ug"] = r.quasi_steady_ug;
-      j["vibratory_peak_ug"] = r.vibratory_peak_ug;
-      j["vibratory_rms_ug"] = r.vibratory_rms_ug;
-      j["worst_band_hz"] = r.worst_band_hz;
-      j["worst_band_ratio"] = r.worst_band_ratio;
-      j["thesis_estimate"] = r.thesis_estimate;
-      j["thesis_estimate_ug"] = r.thesis_estimate_ug >= 0 ? py::object(py::float_(r.thesis_estimate_ug)) : py::none();
-      j["verdict"] = r.verdict;
-      j["band_center_hz"] = vec(r.band_center_hz);
-      j["band_ratio"] = vec(r.band_ratio);
-      rows.append(j);
-    }
+    PyStop stop;
+    o.stop = &stop.flag;
+    const api::TermTable t = interruptible(stop, [&] { return api::terms(sc, o); });
     py::dict d;
-    d["discard_s"] = t.discard_s;
-    d["requirement"] = t.requirement;
+    d["json"] = t.json;
     d["cases"] = t.cases;
-    d["terms"] = rows;
     return d;
   });
 
+  // analyze: the command's JSON, and the Welch PSD of each signal (in the
+  // file's /analysis group, not in the JSON) and the warnings (the command's stderr)
   auto analysis_dict = [](const api::Analysis& a) {
-    py::list sigs;
+    py::list psd;
     for (const auto& s : a.signals) {
       py::dict j;
-      j["name"] = s.name;
-      j["frame"] = s.frame;
-      j["sample_rate_hz"] = s.sample_rate_hz;
-      j["duration_s"] = s.duration_s;
-      j["segment_s"] = s.segment_s;
-      j["overlap"] = s.overlap;
-      j["segments"] = s.segments;
-      j["df_hz"] = s.df_hz;
-      j["band_center_hz"] = vec(s.band_center_hz);
-      j["band_rms_ug"] = vec(s.band_rms_ug);
-      j["requirement_ug"] = vec(s.requirement_ug);
-      j["ratio"] = vec(s.ratio);
-      j["mean_ug"] = vec(s.mean_ug);
-      j["band_rms_axes_ug"] = to_numpy(s.band_rms_axes_ug.transpose());  // one row per axis, as the JSON
-      j["worst_band_hz"] = s.worst >= 0 ? py::object(py::float_(s.band_center_hz[s.worst])) : py::none();
-      j["worst_ratio"] = s.worst >= 0 ? py::object(py::float_(s.ratio[s.worst])) : py::none();
       j["psd_frequency_hz"] = vec(s.psd_frequency_hz);
       j["psd_m2s4_per_hz"] = to_numpy(s.psd_m2s4_per_hz);
-      sigs.append(j);
+      psd.append(j);
     }
     py::dict d;
-    d["file"] = a.file;
-    d["requirement"] = a.requirement;
-    d["complete"] = a.complete;
-    d["signals"] = sigs;
+    d["json"] = a.json;
     d["warnings"] = a.warnings;
+    d["signals"] = psd;
     return d;
   };
   auto analyze_options = [](std::vector<std::string> signals, const std::string& requirement, double segment,
-                            double overlap, double min_bins, bool write) {
+                            double overlap, double min_bins, bool write, std::optional<double> from_s,
+                            std::optional<double> to_s) {
     api::AnalyzeOptions o;
     o.signals = std::move(signals);
     o.requirement = requirement;
@@ -356,11 +350,15 @@ PYBIND11_MODULE(_arisim, m) {
     o.overlap = overlap;
     o.min_bins = min_bins;
     o.write = write;
+    o.from_s = from_s;
+    o.to_s = to_s;
     return o;
   };
   m.def("analyze_file", [=](const std::string& path, std::vector<std::string> signals, const std::string& requirement,
-                            double segment, double overlap, double min_bins, bool write) {
-    const api::AnalyzeOptions o = analyze_options(std::move(signals), requirement, segment, overlap, min_bins, write);
+                            double segment, double overlap, double min_bins, bool write, std::optional<double> from_s,
+                            std::optional<double> to_s) {
+    const api::AnalyzeOptions o =
+        analyze_options(std::move(signals), requirement, segment, overlap, min_bins, write, from_s, to_s);
     api::Analysis a;
     {
       py::gil_scoped_release nogil;
@@ -372,7 +370,8 @@ PYBIND11_MODULE(_arisim, m) {
   // (time, the datasets with their units and frames, complete, status).
   m.def("analyze_arrays", [=](py::dict datasets, bool complete, const std::string& status, const std::string& file,
                               std::vector<std::string> signals, const std::string& requirement, double segment,
-                              double overlap, double min_bins) {
+                              double overlap, double min_bins, std::optional<double> from_s,
+                              std::optional<double> to_s) {
     api::Result r;
     r.file = file;
     r.complete = complete;
@@ -382,15 +381,14 @@ PYBIND11_MODULE(_arisim, m) {
       py::array_t<double, py::array::c_style | py::array::forcecast> a = t[0].cast<py::array>();
       api::Dataset d;
       const py::ssize_t rows = a.ndim() >= 1 ? a.shape(0) : 1, cols = a.ndim() == 2 ? a.shape(1) : 1;
-      d.data.resize(rows, cols);
-      for (py::ssize_t i = 0; i < rows; ++i)
-        for (py::ssize_t j = 0; j < cols; ++j) d.data(i, j) = a.data()[i * cols + j];
+      d.data = Eigen::Map<const RowMajor>(a.data(), rows, cols);
       d.units = t[1].cast<std::string>();
       d.frame = t[2].cast<std::string>();
       d.rank = static_cast<int>(a.ndim());
       r.datasets[kv.first.cast<std::string>()] = std::move(d);
     }
-    const api::AnalyzeOptions o = analyze_options(std::move(signals), requirement, segment, overlap, min_bins, false);
+    const api::AnalyzeOptions o =
+        analyze_options(std::move(signals), requirement, segment, overlap, min_bins, false, from_s, to_s);
     api::Analysis a;
     {
       py::gil_scoped_release nogil;
@@ -415,39 +413,12 @@ PYBIND11_MODULE(_arisim, m) {
     o.fit_s = fit;
     o.full = full;
     o.amplitude_full = amplitude_full;
-    api::Rme r;
-    {
-      py::gil_scoped_release nogil;
-      r = api::rme(sc, o);
-    }
+    PyStop stop;
+    o.stop = &stop.flag;
+    const api::Rme r = interruptible(stop, [&] { return api::rme(sc, o); });
     py::dict d;
-    d["units"] = r.units;
-    d["center_hz"] = vec(r.center_hz);
-    d["band"] = ivec(r.bands);
+    d["json"] = r.json;
     d["has_amplitude"] = r.has_amplitude;
-    d["notes"] = r.notes;
-    py::dict ax;
-    for (const auto& a : r.axes) {
-      py::dict j;
-      j["flight_db"] = vec(a.flight_db);
-      j["thesis_db"] = vec(a.thesis_db);
-      j["full_db"] = vec(a.full_db);
-      if (r.has_amplitude) {
-        j["amplitude_thesis_db"] = vec(a.amplitude_thesis_db);
-        j["amplitude_small_db"] = vec(a.amplitude_small_db);
-        j["amplitude_full_db"] = vec(a.amplitude_full_db);
-      }
-      py::dict rms;
-      rms["thesis"] = a.rms_thesis;
-      rms["full"] = a.rms_full;
-      if (r.has_amplitude) {
-        rms["amplitude_thesis"] = a.rms_amplitude_thesis;
-        rms["amplitude_full"] = a.rms_amplitude_full;
-      }
-      j["rms"] = rms;
-      ax[py::str(a.axis)] = j;
-    }
-    d["axes"] = ax;
     return d;
   });
 
@@ -457,11 +428,10 @@ PYBIND11_MODULE(_arisim, m) {
     o.jobs = jobs;
     o.max_cases = max_cases;
     o.quiet = quiet;
-    api::SweepTable t;
-    {
-      py::gil_scoped_release nogil;
-      t = api::sweep(file, o);
-    }
+    PyStop stop;
+    o.stop = &stop.flag;
+    // Ctrl-C stops the cases in flight; the table keeps the finished ones and is returned (interrupted)
+    const api::SweepTable t = interruptible(stop, [&] { return api::sweep(file, o); });
     py::dict cols, units;
     for (const auto& [name, s] : t.columns) {
       // one row per case: an N x 1 column becomes a 1-D array
@@ -481,7 +451,9 @@ PYBIND11_MODULE(_arisim, m) {
     d["ran"] = t.ran;
     d["failed"] = t.failed;
     d["complete"] = t.complete;
-    d["interrupted"] = t.interrupted;
+    d["interrupted"] = t.interrupted || stop.error.has_value();
+    d["keyboard_interrupt"] = stop.error.has_value();
+    stop.error.reset();
     d["wall_seconds"] = t.wall_seconds;
     return d;
   });

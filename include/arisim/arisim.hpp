@@ -14,11 +14,15 @@
 //   run                                arisim run (the same HDF5 file, or held in memory)
 //   open                               reads a file written by arisim run
 //   modes                              arisim modes --json
-//   freqresp                           arisim freqresp --json
+//   freqresp                           arisim freqresp --json (--method linear | sine)
 //   terms                              arisim terms --json
 //   analyze                            arisim analyze --json
 //   rme                                arisim rme --json
 //   sweep                              arisim sweep (the table it writes)
+//
+// The results of the studies carry, beside their fields, `json`: the text the
+// command's --json prints, built by the same library function, so that a
+// binding can hand on every field the command prints without naming each.
 //
 // Units: SI everywhere (m, s, kg, N, rad), micro-g (ug = 9.80665e-6 m/s^2)
 // where a field's name says so.  docs/embedding.md has an example.
@@ -210,14 +214,26 @@ struct Modes {
   Eigen::MatrixXd shapes;          // dofs x modes; column j belongs to undamped_hz[j] (m, rad; unit max)
   Eigen::VectorXd participation;   // closed loop: each pole's share in the rack's motion; else empty
   std::vector<std::string> notes;  // what the analysis changed (the command's "note:" lines)
+  std::string json;                // what `arisim modes --json` prints
 };
 Modes modes(const Scenario& scenario, const LinearOptions& options = {});
 
 struct FrequencyOptions {
   double fmin_hz = 1e-3, fmax_hz = 10.0;  // as --fmin / --fmax
-  int points = 200;                       // log-spaced, as --points
+  int points = 200;                       // log-spaced, as --points (<= 0: the command's default, 200; 8 for sine)
   std::vector<double> frequencies_hz;     // if not empty: these instead of fmin/fmax/points
   bool thesis_units = false;              // as --units thesis (ft, lbf)
+  // as --method: "linear" (the linear system of LinearOptions) or "sine" (a
+  // sine dwell on the nonlinear full model, ARIS as in the scenario; needs
+  // LinearOptions::model Full, no open_loop, no scenario_terms; slow)
+  std::string method = "linear";
+  std::string amplitude;                  // sine: as --amplitude, with a unit ("1 ug"; "": automatic)
+  double settle_s = 0.0;                  // sine: as --settle [s]
+  int periods = 0;                        // sine: as --periods (0: enough for 20 s, at least 2)
+  bool from_rest = false;                 // sine: as --from-rest
+  // sine: when it becomes true (e.g. from another thread) the dwell stops at
+  // its next step with Error (Kind::Run, "interrupted ...")
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct FrequencyResponse {
@@ -230,6 +246,8 @@ struct FrequencyResponse {
   std::vector<std::string> notes;
   Eigen::VectorXd frequency_hz, magnitude, magnitude_db, phase_deg;  // phase unwrapped
   Eigen::VectorXcd response;  // H(j 2 pi f), in `units`
+  std::string method;         // "linear" | "sine"
+  std::string json;           // what `arisim freqresp --json` prints
 };
 // Inputs: station.accel.x|y|z, station.angaccel.x|y|z, rack.force.x|y|z;
 // outputs: rack.accel.x|y|z (specific force at the CM), rack.angaccel.x|y|z,
@@ -244,6 +262,8 @@ struct TermsOptions {
   double discard_s = 0.0;           // as --discard
   std::string requirement = "iss";  // iss | thesis
   int jobs = 0;                     // parallel runs (0: the machine's cores)
+  // When it becomes true the runs stop at their next step with Error (Kind::Run, "interrupted ...").
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct TermRow {
@@ -268,6 +288,7 @@ struct TermTable {
   std::string requirement;
   double to_s = 0.0;               // the statistics cover discard_s .. to_s
   std::string rule;                // the verdict rule in words
+  std::string json;                // what `arisim terms --json` prints
 };
 TermTable terms(const Scenario& scenario, const TermsOptions& options = {});
 
@@ -310,6 +331,7 @@ struct Analysis {
   std::vector<std::string> warnings;
   std::string requirement_description, requirement_path;  // provenance ("" path: a built-in curve)
   int exceedances = 0;                                    // over all signals
+  std::string json;  // what `arisim analyze --json` prints (warnings aside: the command prints them on stderr)
 };
 Analysis analyze(const std::string& result_file, const AnalyzeOptions& options = {});
 Analysis analyze(const Result& result, const AnalyzeOptions& options = {});
@@ -329,6 +351,8 @@ struct RmeOptions {
   bool full = true;                       // false: as --no-full (thesis model only)
   bool amplitude_full = true;             // false: as --no-amplitude-full
   std::function<void(const std::string&)> progress;  // the progress lines the command prints on stderr
+  // When it becomes true the sine dwells stop at their next step with Error (Kind::Run, "interrupted ...").
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct RmeAxis {
@@ -346,6 +370,7 @@ struct Rme {
   std::vector<RmeAxis> axes;
   bool has_amplitude = false;
   std::vector<std::string> notes;
+  std::string json;  // what `arisim rme --json` prints ("scenario": the scenario's file as loaded)
 };
 Rme rme(const Scenario& scenario, const RmeOptions& options = {});
 
@@ -356,6 +381,10 @@ struct SweepOptions {
   int jobs = 0;         // as --jobs (0: the machine's cores)
   long max_cases = -1;  // as --max-cases (< 0: all)
   bool quiet = true;    // false: a line per case on stderr, as without --quiet
+  // When it becomes true (e.g. from another thread) the sweep stops as on
+  // Ctrl-C: the cases in flight stop, the table keeps every case finished
+  // (SweepTable::interrupted true; running the sweep again resumes it).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // The table `arisim sweep` writes (docs/studies.md), read back whole.

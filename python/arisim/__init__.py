@@ -279,6 +279,52 @@ def open(path):
     return Result(_arisim.open(_os.fspath(path)))
 
 
+def _numbers(items):
+    """Whether a JSON list is numbers (null: a NaN the command printed as null)."""
+    seen = False
+    for x in items:
+        if x is None:
+            continue
+        if isinstance(x, bool) or not isinstance(x, (int, float)):
+            return False
+        seen = True
+    return seen
+
+
+def _arrays(v):
+    """A value of a command's JSON with its lists of numbers as numpy arrays (null -> NaN; a list
+    of equal-length number lists: a 2-D array); everything else as json.loads gives it."""
+    if isinstance(v, dict):
+        return {k: _arrays(x) for k, x in v.items()}
+    if isinstance(v, list) and v:
+        if _numbers(v):
+            if all(isinstance(x, int) for x in v):
+                return _np().array(v, dtype=_np().int64)
+            return _np().array([_np().nan if x is None else x for x in v], dtype=float)
+        items = [_arrays(x) for x in v]
+        np = _np()
+        if all(isinstance(x, np.ndarray) and x.ndim == 1 and x.dtype.kind == "f" for x in items) and \
+                len({x.shape for x in items}) == 1:
+            return np.array(items)
+        return items
+    return v
+
+
+def _np():
+    import numpy
+    return numpy
+
+
+def _study(d):
+    """A study's result: its command's --json (the "json" text, the same builder) as Python objects with
+    arrays, and the fields that JSON lacks, which the compiled module adds beside it."""
+    out = _arrays(_json.loads(d.pop("json")))
+    for k, v in d.items():
+        if k not in out:
+            out[k] = v
+    return out
+
+
 def _at(at):
     return None if at is None else [float(v) for v in at]
 
@@ -295,69 +341,123 @@ def modes(scenario, model="thesis", rack="", thesis_terms="off", open_loop=False
     model "thesis" | "full" (or "linearized"), rack (default: the first), thesis_terms "off" |
     "scenario", open_loop (leave the rack's ARIS out).  Returns a dict: undamped_hz, damped_hz,
     damping_ratio (arrays), shapes (modes x dofs), dofs, participation (closed loop), model,
-    loop, rack, notes."""
-    return _arisim.modes(_core(scenario), model, rack, _thesis_terms(thesis_terms), bool(open_loop), None)
+    loop, rack: the command's JSON; and notes (what the command prints as "note:" lines)."""
+    return _study(_arisim.modes(_core(scenario), model, rack, _thesis_terms(thesis_terms), bool(open_loop), None))
 
 
-def freqresp(scenario, input, output, fmin=1e-3, fmax=10.0, points=200, frequencies=None, units="si",
-             model="thesis", rack="", thesis_terms="off", open_loop=False, closed_loop=False, at=None):
-    """Frequency response H(j 2 pi f) from input to output, as `arisim freqresp --json` (linear method).
+def freqresp(scenario, input, output, fmin=1e-3, fmax=10.0, points=None, frequencies=None, units="si",
+             model=None, rack="", thesis_terms="off", open_loop=False, closed_loop=False, at=None,
+             method="linear", amplitude=None, settle=0.0, periods=0, from_rest=False):
+    """Frequency response H(j 2 pi f) from input to output, as `arisim freqresp --json`.
 
     input: station.accel.x|y|z, station.angaccel.x|y|z, rack.force.x|y|z; output: rack.accel.x|y|z,
-    rack.angaccel.x|y|z, rack.pos.x|y|z, rack.rot.x|y|z.  fmin/fmax [Hz] and points (log-spaced), or
-    frequencies [Hz]; units "si" | "thesis" (ft, lbf); model, rack, thesis_terms, open_loop,
-    closed_loop as the command; at: the rack.force point [m], rack axes from the CM.
-    Returns a dict: frequency_hz, magnitude, magnitude_db, phase_deg (unwrapped), response (complex),
-    units, input, output, model, loop, rack, description, notes."""
+    rack.angaccel.x|y|z, rack.pos.x|y|z, rack.rot.x|y|z.  fmin/fmax [Hz] and points (log-spaced;
+    default 200, 8 with method "sine"), or frequencies [Hz]; units "si" | "thesis" (ft, lbf); model
+    "thesis" (default for method "linear") | "full" (or "linearized"; the only model of "sine"), rack,
+    thesis_terms, open_loop, closed_loop as the command; at: the rack.force point [m], rack axes from the CM.
+    method "linear" | "sine": a sine dwell on the nonlinear full model (as --method sine; slow), with
+    amplitude (a quantity with its unit, "1 ug"; None: automatic), settle [s], periods (0: enough for
+    20 s, at least 2), from_rest (as --from-rest); Ctrl-C stops it (KeyboardInterrupt).
+    Returns a dict: the command's JSON (frequency_hz, magnitude, magnitude_db, phase_deg (unwrapped),
+    units, input, output, model, loop, rack, scenario) and response (complex), description, notes, method."""
     if units not in ("si", "thesis"):
         raise _input_error("--units", "expected si or thesis, got %r" % (units,))
+    if method not in ("linear", "sine"):
+        raise _input_error("--method", "expected linear or sine, got %r" % (method,))
+    if model is None:
+        model = "full" if method == "sine" else "thesis"
     freqs = [] if frequencies is None else [float(f) for f in frequencies]
-    return _arisim.freqresp(_core(scenario), input, output, float(fmin), float(fmax), int(points), freqs,
-                            units == "thesis", model, rack, _thesis_terms(thesis_terms), bool(open_loop),
-                            bool(closed_loop), _at(at))
+    return _study(_arisim.freqresp(_core(scenario), input, output, float(fmin), float(fmax),
+                                   0 if points is None else int(points), freqs, units == "thesis", model, rack,
+                                   _thesis_terms(thesis_terms), bool(open_loop), bool(closed_loop), _at(at),
+                                   method, amplitude or "", float(settle), int(periods), bool(from_rest)))
 
 
 def terms(scenario, duration=None, discard=0.0, requirement="iss", jobs=0):
     """Term significance, as `arisim terms --json`: one run with every term and one per term off.
 
     duration [s], discard [s] (dropped from the start of every statistic), requirement "iss" |
-    "thesis", jobs (parallel runs; 0: the machine's cores).  Returns a dict: cases, discard_s,
-    requirement, terms (a list of rows: name, signal, peak_ug, rms_ug, quasi_steady_ug,
-    vibratory_peak_ug, vibratory_rms_ug, worst_band_hz, worst_band_ratio, thesis_estimate,
-    thesis_estimate_ug, verdict, band_center_hz, band_ratio)."""
-    return _arisim.terms(_core(scenario), None if duration is None else float(duration), float(discard),
-                         requirement, int(jobs))
+    "thesis", jobs (parallel runs; 0: the machine's cores).  Ctrl-C stops it (KeyboardInterrupt).
+    Returns a dict: the command's JSON (discard_s, requirement, window, axes, quasi_steady_limit_ug,
+    rule, terms: a list of rows with name, signal, peak_ug, rms_ug, quasi_steady_ug, vibratory_peak_ug,
+    vibratory_rms_ug, worst_band_hz, worst_band_ratio, thesis_estimate, thesis_estimate_ug, verdict,
+    band_center_hz, band_ratio, thesis_ratio, quasi_steady_*, the *_axes_ug per axis, ...) and cases
+    (the runs, "all_terms" first)."""
+    return _study(_arisim.terms(_core(scenario), None if duration is None else float(duration), float(discard),
+                                requirement, int(jobs)))
 
 
-def analyze(result, signal=None, requirement="iss", segment=0.0, overlap=0.5, min_bins=1.0, write=False):
+def _analysis(d):
+    """analyze's result: the command's JSON, with each signal's Welch PSD beside it."""
+    psd = d.pop("signals")
+    out = _study(d)
+    for sig, p in zip(out["signals"], psd):
+        sig.update(p)
+    return out
+
+
+def analyze(result, signal=None, requirement="iss", segment=0.0, overlap=0.5, min_bins=1.0, write=False,
+            from_time=None, to_time=None):
     """Welch PSD and 1/3-octave band RMS against the requirement, as `arisim analyze --json`.
 
     result: a Result or an HDF5 file written by `arisim run`; signal: a dataset name or a list
     (default: every specific-force dataset); segment [s] (<= 0: min(100 s, record)); overlap;
-    min_bins; write=True writes /analysis into the file as the command does without --no-write.
-    Returns a dict: file, requirement, complete, warnings, signals (a list: name, frame,
-    sample_rate_hz, duration_s, segment_s, overlap, segments, df_hz, band_center_hz, band_rms_ug,
-    requirement_ug, ratio, mean_ug, band_rms_axes_ug, worst_band_hz, worst_ratio,
-    psd_frequency_hz, psd_m2s4_per_hz)."""
+    min_bins; from_time/to_time [s] (as --from/--to: the window on /time); write=True writes
+    /analysis into the file as the command does without --no-write.
+    Returns a dict: the command's JSON (file, requirement, complete, requirement_source, exceedances,
+    exceeds, signals: a list with name, group, frame, sample_rate_hz, ..., band_center_hz, band_rms_ug,
+    requirement_ug, ratio, mean_ug, band_rms_axes_ug, worst_band_hz, worst_ratio, window, bands,
+    quasi_steady, cumulative_rms_ug, spectrogram, ...), warnings (what the command prints on stderr)
+    and in each signal psd_frequency_hz [Hz] and psd_m2s4_per_hz (bins x axes)."""
     signals = [] if signal is None else ([signal] if isinstance(signal, str) else list(signal))
+    window = (None if from_time is None else float(from_time), None if to_time is None else float(to_time))
     if isinstance(result, Result):
         if write:
             raise _input_error("write", "only for a file: arisim.analyze(path, write=True)")
-        return _arisim.analyze_arrays(result._datasets, result.complete, result.status, result.file, signals,
-                                      requirement, float(segment), float(overlap), float(min_bins))
-    return _arisim.analyze_file(_os.fspath(result), signals, requirement, float(segment), float(overlap),
-                                float(min_bins), bool(write))
+        datasets = result._datasets
+        if signals:  # only what the analysis reads
+            keep = ["time"] + [Result._key(s) for s in signals]
+            datasets = {k: datasets[k] for k in keep if k in datasets}
+        return _analysis(_arisim.analyze_arrays(datasets, result.complete, result.status, result.file, signals,
+                                                requirement, float(segment), float(overlap), float(min_bins),
+                                                *window))
+    return _analysis(_arisim.analyze_file(_os.fspath(result), signals, requirement, float(segment), float(overlap),
+                                          float(min_bins), bool(write), *window))
 
 
 def rme(scenario, rack="", amplitude="1 ug", small_motion_factor=None, transition=None, rotation_transition=None,
         bands=None, axes="xyz", settle=20.0, fit=40.0, full=True, amplitude_full=True):
     """The RME flight comparison, as `arisim rme --json` (the options of the command; full=False is
-    --no-full, amplitude_full=False --no-amplitude-full).  Returns a dict: units, center_hz, band
-    (15..29), has_amplitude, notes, axes {"x": {flight_db, thesis_db, full_db, [amplitude_*_db],
-    rms: {thesis, full, ...}}, ...}."""
-    return _arisim.rme(_core(scenario), rack, amplitude, small_motion_factor or "", transition or "",
-                       rotation_transition or "", [int(b) for b in (bands or [])], axes, float(settle), float(fit),
-                       bool(full), bool(amplitude_full))
+    --no-full, amplitude_full=False --no-amplitude-full).  Ctrl-C stops it (KeyboardInterrupt).
+    Returns a dict: the command's JSON (scenario, units, bands: a list of {center_hz, band, flight_db,
+    thesis_db, full_db, [amplitude_*_db], diff} with per-axis values {"x": ..., ...}, rms, notes) and,
+    arranged by axis, center_hz, band (15..29), has_amplitude, axes {"x": {flight_db, thesis_db,
+    full_db, [amplitude_*_db], rms: {thesis, full, ...}}, ...} (arrays over the bands)."""
+    out = _study(_arisim.rme(_core(scenario), rack, amplitude, small_motion_factor or "", transition or "",
+                             rotation_transition or "", [int(b) for b in (bands or [])], axes, float(settle),
+                             float(fit), bool(full), bool(amplitude_full)))
+    return _rme_by_axis(out)
+
+
+def _rme_by_axis(out):
+    """The per-axis arrays of an rme result, from its bands (the command's JSON)."""
+    np = _np()
+    bands = out["bands"]
+    out["center_hz"] = np.array([b["center_hz"] for b in bands], dtype=float)
+    out["band"] = np.array([b["band"] for b in bands], dtype=np.int64)
+
+    def column(key, axis):
+        return np.array([_np().nan if b[key][axis] is None else b[key][axis] for b in bands], dtype=float)
+    keys = ["flight_db", "thesis_db", "full_db"]
+    if out["has_amplitude"]:
+        keys += ["amplitude_thesis_db", "amplitude_small_db", "amplitude_full_db"]
+    axes = {}
+    for axis in (bands[0]["flight_db"] if bands else out["rms"]["thesis"]):
+        a = {k: column(k, axis) for k in keys}
+        a["rms"] = {k: v[axis] for k, v in out["rms"].items()}
+        axes[axis] = a
+    out["axes"] = axes
+    return out
 
 
 class SweepTable(dict):
@@ -367,6 +467,7 @@ class SweepTable(dict):
 
     def __init__(self, d):
         super().__init__(d["columns"])
+        self.keyboard_interrupt = bool(d.get("keyboard_interrupt", False))
         self.units = d["units"]
         self.file = d["file"]
         self.attributes = d["attributes"]
@@ -378,15 +479,22 @@ def sweep(sweep, output=None, jobs=0, max_cases=None, quiet=True):
     """Runs a sweep (a SWEEP.yaml path, or a dict of its document) as `arisim sweep` does and
     returns its table (SweepTable).  output: the HDF5 table (default: the sweep file's name with
     .h5, here; "sweep.h5" for a dict); an existing table is resumed.  jobs (0: the machine's cores),
-    max_cases (as --max-cases), quiet=False prints a line per case on stderr."""
+    max_cases (as --max-cases), quiet=False prints a line per case on stderr.  Ctrl-C
+    (KeyboardInterrupt) stops the cases in flight and returns the table of the cases finished, with
+    .interrupted True and .complete False (a RuntimeWarning says so); calling sweep again resumes it."""
+    max_cases = -1 if max_cases is None else int(max_cases)
     if isinstance(sweep, dict):
         fd, path = _tempfile.mkstemp(suffix=".yaml", prefix=".arisim_sweep_", dir=".")
         with _os.fdopen(fd, "w") as f:
             f.write(_yaml_text(sweep))
         try:
-            return SweepTable(_arisim.sweep(path, _os.fspath(output or "sweep.h5"), int(jobs),
-                                            -1 if max_cases is None else int(max_cases), bool(quiet)))
+            t = SweepTable(_arisim.sweep(path, _os.fspath(output or "sweep.h5"), int(jobs), max_cases, bool(quiet)))
         finally:
             _os.remove(path)
-    return SweepTable(_arisim.sweep(_os.fspath(sweep), "" if output is None else _os.fspath(output), int(jobs),
-                                    -1 if max_cases is None else int(max_cases), bool(quiet)))
+    else:
+        t = SweepTable(_arisim.sweep(_os.fspath(sweep), "" if output is None else _os.fspath(output), int(jobs),
+                                     max_cases, bool(quiet)))
+    if t.keyboard_interrupt:
+        _warnings.warn("arisim.sweep interrupted: the table %s holds the %d case(s) finished of %d; run the sweep "
+                       "again to resume it" % (t.file, t.skipped + t.ran, t.total), RuntimeWarning, stacklevel=2)
+    return t

@@ -4,7 +4,9 @@
 // in-memory image) into a Result.
 #pragma once
 
+#include <atomic>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -42,6 +44,25 @@ auto guarded(F&& f) -> decltype(f()) {
 inline Eigen::VectorXd vec(const std::vector<double>& v) { return Eigen::Map<const Eigen::VectorXd>(v.data(), v.size()); }
 
 arisim::Scenario with_overrides(const arisim::Scenario& sc, const std::vector<std::string>& extra);
+
+// While it lives, a stop request (*stop becoming true) reaches the library's
+// runs as Ctrl-C does the command's (the process-wide stop flag the runs of
+// terms, rme, sine dwells and sweep cases check at every step); on
+// destruction the flag is cleared again if this raised it.  stop == nullptr:
+// nothing.  The flag is process-wide: a stop reaches every study running.
+class StopBridge {
+ public:
+  explicit StopBridge(const std::atomic<bool>* stop);
+  ~StopBridge();
+  StopBridge(const StopBridge&) = delete;
+  StopBridge& operator=(const StopBridge&) = delete;
+  bool raised() const { return raised_.load(); }
+
+ private:
+  const std::atomic<bool>* stop_;
+  std::atomic<bool> done_{false}, raised_{false};
+  std::thread watcher_;
+};
 
 // Every dataset and attribute of an HDF5 file, or of a file image in memory
 // (`name` then only names it in messages).  Throws InputError when the file

@@ -2,13 +2,17 @@
 // the one `arisim modes` and `arisim freqresp` use (the rack's ARIS loop closed
 // by default in every model), and its modes analysis::view_modes's.
 #include <cmath>
+#include <sstream>
 
 #include "arisim/analysis/rme.hpp"
 #include "arisim/linear/freqresp.hpp"
 #include "arisim/linear/linearize_full.hpp"
 #include "arisim/linear/modes.hpp"
+#include "arisim/linear/scenario_options.hpp"
 #include "arisim/analysis/views.hpp"
 #include "arisim/linear/thesis_model.hpp"
+#include "arisim/sim/simulation.hpp"
+#include "arisim/units/units.hpp"
 #include "internal.hpp"
 
 namespace arisim::api {
@@ -51,49 +55,115 @@ Modes modes(const Scenario& scenario, const LinearOptions& options) {
     m.participation = vec(r.participation);
     m.shapes.resize(static_cast<Eigen::Index>(m.dofs.size()), static_cast<Eigen::Index>(r.shapes.size()));
     for (size_t j = 0; j < r.shapes.size(); ++j) m.shapes.col(static_cast<Eigen::Index>(j)) = r.shapes[j];
+    std::ostringstream js;
+    linear::write_mode_table_json(js, r);
+    m.json = js.str();
+    while (!m.json.empty() && m.json.back() == '\n') m.json.pop_back();
     return m;
   });
 }
+
+namespace {
+
+// `arisim freqresp --method sine`: linear::sine_dwell on the nonlinear full
+// model, with the command's checks and options.
+linear::SineDwellResult sine_response(const arisim::Scenario& sc, int in, int out, const std::vector<double>& f,
+                                      const FrequencyOptions& fo, const LinearOptions& o, int rack_index) {
+  if (o.model != LinearModel::Full)
+    throw InputError("", 0, "--model", "--method sine runs the full nonlinear model; give --model full (or none)");
+  if (o.open_loop)
+    throw InputError("", 0, "--open-loop", "the sine dwell runs the nonlinear model as the scenario has it; for "
+                                           "an open loop, --set aris.enabled=false");
+  if (o.scenario_terms)
+    throw InputError("", 0, "--thesis-terms", "applies to --model thesis only (--method sine runs the full model)");
+  linear::FullLinearOptions lo;
+  lo.rack_index = rack_index;
+  if (o.force_point) lo.force_point = Vec3(*o.force_point);
+  linear::SineOptions so;
+  if (!fo.amplitude.empty()) {
+    try {
+      so.amplitude = units::to_si(fo.amplitude, linear::input_dimension(in));
+    } catch (const std::invalid_argument& e) {
+      throw InputError("", 0, "--amplitude", e.what());
+    }
+  }
+  so.steady_start = !fo.from_rest;
+  so.settle_time = fo.settle_s;
+  so.fit_periods = fo.periods;
+  const auto runner = [](const OrbitalModel& m, double t_end, double dt, const std::function<void(const Sample&)>& cb) {
+    Simulator sim(m);
+    sim.run(t_end, dt, cb);
+  };
+  const StopBridge bridge(fo.stop);
+  return linear::sine_dwell(sc, in, out, f, lo, so, runner);
+}
+
+}  // namespace
 
 FrequencyResponse freqresp(const Scenario& scenario, const std::string& input, const std::string& output,
                            const FrequencyOptions& fo, const LinearOptions& options) {
   return guarded([&] {
     const int in = linear::parse_input_name(input, "--input");
     const int out = linear::parse_output_name(output, "--output");
+    if (fo.method != "linear" && fo.method != "sine")
+      throw InputError("", 0, "--method", "expected linear or sine, got '" + fo.method + "'");
+    const bool sine = fo.method == "sine";
+    if (options.open_loop && options.closed_loop)
+      throw InputError("", 0, "--open-loop", "--open-loop and --closed-loop contradict each other");
     std::vector<double> f = fo.frequencies_hz;
     if (f.empty()) {
       if (!(fo.fmin_hz > 0.0) || !(fo.fmax_hz >= fo.fmin_hz))
         throw InputError("", 0, "--fmin/--fmax", "need 0 < fmin <= fmax");
-      f = linear::logspace_hz(fo.fmin_hz, fo.fmax_hz, fo.points > 0 ? fo.points : 200);
+      f = linear::logspace_hz(fo.fmin_hz, fo.fmax_hz, fo.points > 0 ? fo.points : (sine ? 8 : 200));
     }
     const arisim::Scenario& sc = scenario.impl().sc;
-    const analysis::LinearView v = choose_linear_view(sc, options, View::FreqResp);
-    const linear::FreqRespSolver solver(v.ss);
-    // as FreqRespSolver::response, keeping the complex samples
+    const int ri = linear::rack_index_named(sc, options.rack);
+    FrequencyResponse fr;
+    fr.method = fo.method;
+    linear::FreqResp r;
     std::vector<std::complex<double>> h;
-    h.reserve(f.size());
-    for (double fi : f) h.push_back(solver.evaluate_input(fi, in)(out));
-    linear::FreqResp r = linear::make_freqresp(v.ss.input_names.at(in), v.ss.output_names.at(out), f, h);
+    if (!sine) {
+      LinearOptions lo = options;
+      lo.rack = sc.racks[ri].name;
+      const analysis::LinearView v = choose_linear_view(sc, lo, View::FreqResp);
+      const linear::FreqRespSolver solver(v.ss);
+      // as FreqRespSolver::response, keeping the complex samples
+      h.reserve(f.size());
+      for (double fi : f) h.push_back(solver.evaluate_input(fi, in)(out));
+      r = linear::make_freqresp(v.ss.input_names.at(in), v.ss.output_names.at(out), f, h);
+      fr.model = options.model == LinearModel::Thesis ? "thesis" : "linearized";  // as the command's JSON
+      fr.loop = v.loop;
+      fr.description = v.description;
+      fr.notes = v.notes;
+    } else {
+      const linear::SineDwellResult sr = sine_response(sc, in, out, f, fo, options, ri);
+      r = sr.resp;
+      for (const auto& p : sr.points) h.push_back(p.h);
+      const ArisSpec* ar = find_aris(sc, sc.racks[ri].name);
+      fr.model = "full";
+      fr.loop = ar && ar->enabled ? "closed" : "open";
+      fr.description = "full nonlinear Simbody model, sine dwell";
+      fr.notes = sr.notes;
+    }
     double scale = 1.0;
     if (fo.thesis_units) {
       scale = linear::thesis_scale(r.input, r.output);
       r = linear::to_thesis_units(r);
     }
-    FrequencyResponse fr;
     fr.input = r.input;
     fr.output = r.output;
     fr.units = r.units;
-    fr.model = v.model;
-    fr.loop = v.loop;
-    fr.rack = v.rack;
-    fr.description = v.description;
-    fr.notes = v.notes;
+    fr.rack = sc.racks[ri].name;
     fr.frequency_hz = vec(r.frequency_hz);
     fr.magnitude = vec(r.magnitude);
     fr.magnitude_db = vec(r.magnitude_db);
     fr.phase_deg = vec(r.phase_deg);
     fr.response.resize(static_cast<Eigen::Index>(h.size()));
     for (size_t k = 0; k < h.size(); ++k) fr.response[static_cast<Eigen::Index>(k)] = scale * h[k];
+    std::ostringstream js;
+    linear::write_freqresp_json(js, r, {{"model", fr.model}, {"loop", fr.loop}, {"rack", fr.rack}, {"scenario", sc.name}});
+    fr.json = js.str();
+    while (!fr.json.empty() && fr.json.back() == '\n') fr.json.pop_back();
     return fr;
   });
 }

@@ -61,12 +61,14 @@ Rme rme(const Scenario& scenario, const RmeOptions& a) {
         if (u.rack == sc.racks[o.rack_index].name) u.amplitude_dependence = ad;
     }
     o.progress = a.progress;
+    const StopBridge bridge(a.stop);
     const analysis::RmeResult r = analysis::rme_compare(sc, o);
     Rme out;
     out.center_hz = vec(r.center_hz);
     for (int b : r.bands) out.bands.push_back(b + 15);
     out.has_amplitude = r.has_amplitude;
     out.notes = r.notes;
+    out.json = analysis::rme_json(r, sc.source_file);
     for (const auto& x : r.axes) {
       RmeAxis ax;
       ax.axis = x.axis;
@@ -94,7 +96,11 @@ SweepTable sweep(const std::string& sweep_file, const SweepOptions& a) {
     opt.quiet = a.quiet;
     opt.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const study::SweepSpec sp = study::load_sweep(sweep_file);
-    const study::SweepReport rep = study::run_sweep_threads(sp, opt);
+    study::SweepReport rep;
+    {
+      const StopBridge bridge(a.stop);
+      rep = study::run_sweep_threads(sp, opt);
+    }
     const Result file = read_result_file(opt.output);
     SweepTable t;
     t.file = opt.output;

@@ -64,6 +64,7 @@ Analysis convert(const analysis::FileReport& f) {
   a.requirement_description = f.curve.description;
   a.requirement_path = f.curve.path;
   a.exceedances = f.exceedances();
+  a.json = analysis::report_json(f);
   return a;
 }
 
@@ -98,6 +99,7 @@ TermTable terms(const Scenario& scenario, const TermsOptions& o) {
     to.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     to.discard = o.discard_s;
     to.requirement = o.requirement;
+    const StopBridge bridge(o.stop);
     const analysis::TermStudy st = analysis::run_term_study(sc, to);
     TermTable t;
     t.cases = st.cases;
@@ -105,6 +107,7 @@ TermTable terms(const Scenario& scenario, const TermsOptions& o) {
     t.requirement = st.requirement;
     t.to_s = st.to_s;
     t.rule = analysis::term_study_rule();
+    t.json = analysis::term_study_json(st);
     for (const auto& r : st.rows) {
       TermRow row;
       row.name = r.name;
@@ -144,12 +147,10 @@ Analysis analyze(const Result& result, const AnalyzeOptions& o) {
   return guarded([&] {
     const std::string name = result.file.empty() ? std::string("<in memory>") : result.file;
     const analysis::AnalysisOptions ao = analysis_options(o);
-    const analysis::Requirement curve = analysis::load_requirement(ao.requirement);
-    Analysis a;
+    analysis::FileReport a;
+    a.curve = analysis::load_requirement(ao.requirement);
     a.file = result.file;
     a.requirement = ao.requirement;
-    a.requirement_description = curve.description;
-    a.requirement_path = curve.path;
     a.complete = result.complete;
     if (!a.complete)
       a.warnings.push_back(name + ": result is marked incomplete" +
@@ -169,12 +170,11 @@ Analysis analyze(const Result& result, const AnalyzeOptions& o) {
       const Dataset& d = result.dataset(n);
       if (d.units.empty()) a.warnings.push_back(name + ": " + n + ": no units attribute; assuming m/s^2");
       else if (!analysis::units_are_mps2(d.units)) throw InputError(name, 0, n, "units are '" + d.units + "', expected m/s^2 (a specific force)");
-      analysis::SignalAnalysis s = analysis::analyze_signal(t, d.data, ao, curve, &a.warnings, name, n);
+      analysis::SignalAnalysis s = analysis::analyze_signal(t, d.data, ao, a.curve, &a.warnings, name, n);
       s.frame = d.frame;
-      a.signals.push_back(convert(s));
-      a.exceedances += a.signals.back().exceedances;
+      a.signals.push_back(std::move(s));
     }
-    return a;
+    return convert(a);
   });
 }
 

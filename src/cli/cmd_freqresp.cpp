@@ -88,12 +88,6 @@ Vec3 parse_point(const std::string& text) {
   return v;
 }
 
-units::Dimension input_dimension(int input) {
-  if (input < 3) return units::kAcceleration;
-  if (input < 6) return units::kAngularAcceleration;
-  return units::kForce;
-}
-
 void write_csv(const std::string& path, const linear::FreqResp& r, const std::vector<std::string>& header) {
   std::ofstream os(path);
   if (!os) throw RunError("cannot write '" + path + "'");
@@ -236,7 +230,7 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
         linear::SineOptions so;
         if (!a->amplitude.empty()) {
           try {
-            so.amplitude = units::to_si(a->amplitude, input_dimension(in));
+            so.amplitude = units::to_si(a->amplitude, linear::input_dimension(in));
           } catch (const std::invalid_argument& e) {
             throw InputError("", 0, "--amplitude", e.what());
           }

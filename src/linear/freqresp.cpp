@@ -195,6 +195,12 @@ void write_freqresp_json(std::ostream& os, const FreqResp& r,
   os << json::line(j) << "\n";
 }
 
+units::Dimension input_dimension(int input) {
+  if (input < 3) return units::kAcceleration;
+  if (input < 6) return units::kAngularAcceleration;
+  return units::kForce;
+}
+
 std::vector<double> logspace_hz(double f0, double f1, int n) {
   std::vector<double> f;
   if (n <= 0) return f;

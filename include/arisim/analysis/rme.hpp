@@ -112,6 +112,13 @@ struct RmeResult {
 
 RmeResult rme_compare(const Scenario& sc, const RmeOptions& o = {});
 
+// The units of every RME number.
+inline constexpr const char* kRmeUnits = "dB of (m/s^2)/(m/s^2)";
+// What `arisim rme --json` prints (no trailing newline): {"scenario", "units",
+// "bands": [{center_hz, band, flight_db, thesis_db, full_db, [amplitude_*_db],
+// diff}], "rms", "notes"}, per-axis values as {"x": ..., ...}; NaN as null.
+std::string rme_json(const RmeResult& r, const std::string& scenario);
+
 // Sine dwell on the full nonlinear model with ARIS for station.accel along
 // `axis` -> rack.accel same axis: linear::sine_dwell at each f (settle
 // max(settle_min, 1 period), fit >= fit_min, integrator max_step), started on

@@ -7,6 +7,7 @@
 
 #include "arisim/json/fwd.hpp"
 #include "arisim/linear/thesis_model.hpp"
+#include "arisim/units/units.hpp"
 
 #include <Eigen/Dense>
 
@@ -60,6 +61,9 @@ FreqResp make_freqresp(const std::string& input, const std::string& output,
 // SI unit of a named input / output ("m/s^2", "rad/s^2", "N", "m", "rad") and of
 // the pair ("(m/s^2)/N"; "1" when both are the same).
 std::string si_unit(const std::string& name);
+// The dimension of input `input` (parse_input_name's index): acceleration,
+// angular acceleration or force (a sine amplitude's unit is checked against it).
+units::Dimension input_dimension(int input);
 std::string pair_units(const std::string& input, const std::string& output);
 
 // Thesis (English) units: m/s^2 -> ft/s^2, m -> ft, N -> lbf, rad unchanged.
