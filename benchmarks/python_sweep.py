@@ -10,11 +10,13 @@ scenarios/study_disturber_speed.yaml (3 fan positions x 12 speeds x ARIS on/off,
           ratio against the ISS requirement), on J threads (the runs release the GIL)
   sweep   arisim.sweep(FILE, jobs=J): the command's code called from Python
 
-and prints the median wall times of --repeat rounds (the three ways interleaved)
-and the ratios python/cli and sweep/cli.  Both
-Python ways must report the same number of cases as the command.
+interleaved (--pairs rounds, each running the --ways in turn: A B A B ...), and
+prints every round's times and ratios to cli, their medians, and the load
+average (uptime) before and after.  Every Python way must report the same
+number of cases as the command.
 
-usage: PYTHONPATH=build/python /usr/bin/python3 benchmarks/python_sweep.py [--jobs J] [--bin build/arisim]
+usage: PYTHONPATH=build/python /usr/bin/python3 benchmarks/python_sweep.py [--jobs J] [--pairs N]
+           [--ways cli,python,sweep] [--bin build/arisim]
 """
 import argparse
 import itertools
@@ -36,7 +38,8 @@ ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
 ap.add_argument("--sweep", default=os.path.join(ROOT, "scenarios", "study_disturber_speed.yaml"))
 ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
 ap.add_argument("--bin", default=os.path.join(ROOT, "build", "arisim"))
-ap.add_argument("--repeat", type=int, default=3, help="rounds of the three ways; the medians are compared")
+ap.add_argument("--pairs", "--repeat", type=int, default=5, help="rounds of the ways, interleaved; medians compared")
+ap.add_argument("--ways", default="cli,python,sweep", help="comma-separated: cli, python, sweep (cli first)")
 a = ap.parse_args()
 
 
@@ -79,29 +82,37 @@ def one(case):
     return [s["worst_ratio"] for s in an["signals"]]
 
 
-times = {"cli": [], "python": [], "sweep": []}
-for rep in range(a.repeat):  # the three ways interleaved, so that a change of load hits each alike
+ways = a.ways.split(",")
+assert ways[0] == "cli" and set(ways) <= {"cli", "python", "sweep"}, ways
+times = {w: [] for w in ways}
+counts = {}
+print("uptime before: %s" % subprocess.run(["uptime"], capture_output=True, text=True).stdout.strip())
+for rep in range(a.pairs):  # the ways interleaved, so that a change of load hits each alike
     with tempfile.TemporaryDirectory() as tmp:
-        t0 = time.perf_counter()
-        subprocess.run([a.bin, "sweep", a.sweep, "--jobs", str(a.jobs), "--quiet", "-o", os.path.join(tmp, "cli.h5")],
-                       check=True, capture_output=True)
-        times["cli"].append(time.perf_counter() - t0)
-
-        t0 = time.perf_counter()
-        with ThreadPoolExecutor(max_workers=a.jobs) as pool:
-            rows = list(pool.map(one, cases))
-        times["python"].append(time.perf_counter() - t0)
-
-        t0 = time.perf_counter()
-        table = arisim.sweep(a.sweep, output=os.path.join(tmp, "py.h5"), jobs=a.jobs)
-        times["sweep"].append(time.perf_counter() - t0)
-    print("round %d: cli %.2f s, python %.2f s, sweep %.2f s" % (rep + 1, times["cli"][-1], times["python"][-1],
-                                                                 times["sweep"][-1]))
-t_cli, t_py, t_sweep = (statistics.median(times[k]) for k in ("cli", "python", "sweep"))
-
-assert len(rows) == len(cases) == table.total == table.ran, (len(rows), table.total, table.ran)
-print("medians of %d rounds:" % a.repeat)
-print("cli     arisim sweep            %7.2f s  %6.3f s/case" % (t_cli, t_cli / len(cases)))
-print("python  loop of run + analyze   %7.2f s  %6.3f s/case   ratio python/cli = %.3f" % (t_py, t_py / len(cases), t_py / t_cli))
-print("sweep   arisim.sweep            %7.2f s  %6.3f s/case   ratio sweep/cli  = %.3f" % (t_sweep, t_sweep / len(cases), t_sweep / t_cli))
-print("load average after %s" % open("/proc/loadavg").read().split()[:3])
+        for w in ways:
+            t0 = time.perf_counter()
+            if w == "cli":
+                subprocess.run([a.bin, "sweep", a.sweep, "--jobs", str(a.jobs), "--quiet", "-o",
+                                os.path.join(tmp, "cli.h5")], check=True, capture_output=True)
+                counts[w] = len(cases)
+            elif w == "python":
+                with ThreadPoolExecutor(max_workers=a.jobs) as pool:
+                    counts[w] = len(list(pool.map(one, cases)))
+            else:
+                table = arisim.sweep(a.sweep, output=os.path.join(tmp, "py.h5"), jobs=a.jobs)
+                assert table.total == table.ran == len(cases), (table.total, table.ran)
+                counts[w] = table.ran
+            times[w].append(time.perf_counter() - t0)
+    print("round %d: " % (rep + 1) + ", ".join(
+        "%s %.2f s" % (w, times[w][-1]) + ("" if w == "cli" else " (x%.3f)" % (times[w][-1] / times["cli"][-1]))
+        for w in ways), flush=True)
+assert all(n == len(cases) for n in counts.values()), counts
+med = {w: statistics.median(times[w]) for w in ways}
+print("medians of %d rounds:" % a.pairs)
+label = {"cli": "arisim sweep         ", "python": "loop of run + analyze", "sweep": "arisim.sweep         "}
+for w in ways:
+    ratios = [t / c for t, c in zip(times[w], times["cli"])]
+    print("%-6s  %s %7.2f s  %6.3f s/case" % (w, label[w], med[w], med[w] / len(cases)) +
+          ("" if w == "cli" else "   median ratio %s/cli = %.3f (per round: %s)" %
+           (w, statistics.median(ratios), ", ".join("%.3f" % r for r in ratios))))
+print("uptime after: %s" % subprocess.run(["uptime"], capture_output=True, text=True).stdout.strip())
