@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <optional>
 #include <thread>
 
@@ -99,36 +100,31 @@ struct PyStop {
 template <class F>
 auto interruptible(PyStop& stop, F&& f) -> decltype(f()) {
   using R = decltype(f());
-  std::optional<R> out;
-  std::exception_ptr failure;
-  std::atomic<bool> done{false};
-  std::thread worker([&] {
-    try {
-      out.emplace(f());
-    } catch (...) {
-      failure = std::current_exception();
-    }
-    done = true;
-  });
-  while (!done.load()) {
+  std::packaged_task<R()> task(std::forward<F>(f));
+  std::future<R> result = task.get_future();
+  std::thread worker(std::move(task));
+  for (;;) {
+    bool ready;
     {
       py::gil_scoped_release nogil;
-      for (int i = 0; i < 50 && !done.load(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      ready = result.wait_for(std::chrono::milliseconds(50)) == std::future_status::ready;
     }
-    if (!done.load() && !stop.flag.load() && PyErr_CheckSignals() != 0) {
+    if (ready) break;
+    if (!stop.flag.load() && PyErr_CheckSignals() != 0) {
       stop.error.emplace();  // fetches the KeyboardInterrupt
       stop.flag = true;
     }
   }
   worker.join();
-  if (failure) {
+  try {
+    return result.get();  // rethrows f()'s exception
+  } catch (...) {
     if (stop.error) {  // stopped by Ctrl-C: the KeyboardInterrupt, not the study's "interrupted" error
       stop.error->restore();
       throw py::error_already_set();
     }
-    std::rethrow_exception(failure);
+    throw;
   }
-  return std::move(*out);
 }
 
 api::LinearOptions linear_options(const std::string& model, const std::string& rack, bool scenario_terms, bool open_loop,
