@@ -23,6 +23,8 @@ import sys as _sys
 import tempfile as _tempfile
 import warnings as _warnings
 
+import numpy as _numpy
+
 from . import _arisim
 from ._arisim import InputError, RunError
 
@@ -279,40 +281,29 @@ def open(path):
     return Result(_arisim.open(_os.fspath(path)))
 
 
-def _numbers(items):
-    """Whether a JSON list is numbers (null: a NaN the command printed as null)."""
-    seen = False
-    for x in items:
-        if x is None:
-            continue
-        if isinstance(x, bool) or not isinstance(x, (int, float)):
-            return False
-        seen = True
-    return seen
+_NUMBER_TYPES = {int, float, type(None)}
 
 
 def _arrays(v):
     """A value of a command's JSON with its lists of numbers as numpy arrays (null -> NaN; a list
     of equal-length number lists: a 2-D array); everything else as json.loads gives it."""
-    if isinstance(v, dict):
+    t = type(v)
+    if t is dict:
         return {k: _arrays(x) for k, x in v.items()}
-    if isinstance(v, list) and v:
-        if _numbers(v):
-            if all(isinstance(x, int) for x in v):
-                return _np().array(v, dtype=_np().int64)
-            return _np().array([_np().nan if x is None else x for x in v], dtype=float)
-        items = [_arrays(x) for x in v]
-        np = _np()
-        if all(isinstance(x, np.ndarray) and x.ndim == 1 and x.dtype.kind == "f" for x in items) and \
-                len({x.shape for x in items}) == 1:
-            return np.array(items)
-        return items
-    return v
-
-
-def _np():
-    import numpy
-    return numpy
+    if t is not list or not v:
+        return v
+    kinds = set(map(type, v))
+    if kinds <= _NUMBER_TYPES and kinds != {type(None)}:  # bool is not int here: lists of flags stay lists
+        if kinds == {int}:
+            return _numpy.array(v, dtype=_numpy.int64)
+        return _numpy.array([_numpy.nan if x is None else x for x in v] if type(None) in kinds else v, dtype=float)
+    items = [_arrays(x) for x in v]
+    first = items[0]
+    if type(first) is _numpy.ndarray and first.ndim == 1 and first.dtype.kind == "f" and all(
+            type(x) is _numpy.ndarray and x.ndim == 1 and x.dtype.kind == "f" and x.shape == first.shape
+            for x in items):
+        return _numpy.array(items)
+    return items
 
 
 def _study(d):
@@ -441,13 +432,13 @@ def rme(scenario, rack="", amplitude="1 ug", small_motion_factor=None, transitio
 
 def _rme_by_axis(out):
     """The per-axis arrays of an rme result, from its bands (the command's JSON)."""
-    np = _np()
+    np = _numpy
     bands = out["bands"]
     out["center_hz"] = np.array([b["center_hz"] for b in bands], dtype=float)
     out["band"] = np.array([b["band"] for b in bands], dtype=np.int64)
 
     def column(key, axis):
-        return np.array([_np().nan if b[key][axis] is None else b[key][axis] for b in bands], dtype=float)
+        return np.array([np.nan if b[key][axis] is None else b[key][axis] for b in bands], dtype=float)
     keys = ["flight_db", "thesis_db", "full_db"]
     if out["has_amplitude"]:
         keys += ["amplitude_thesis_db", "amplitude_small_db", "amplitude_full_db"]
