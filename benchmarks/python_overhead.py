@@ -5,8 +5,10 @@ against `arisim sweep --jobs 1 --max-cases N` on the same cases.
 
   interpreter + import   a fresh `python3 -c "import arisim"` (once per script, not per case)
   set                    Scenario.copy() and Scenario.set of the case's overrides
-  run: simulate          arisim.run's own wall time (run_scenario: model build, integration, recording)
-  run: to numpy          the rest of arisim.run (reading the in-memory file back, numpy arrays, Python)
+  integrate              the run's integration and recording (the wall time the run reports itself)
+  run: rest              the rest of arisim.run: the checks before the run (ARIS loop stability,
+                         sampling), the model build, reading the in-memory file back, numpy arrays
+  read back + numpy      of that rest: arisim.open of one case's file (HDF5 read, numpy arrays)
   analyze                arisim.analyze of the two signals (numpy -> Eigen, Welch, bands, JSON -> dict)
 
 usage: PYTHONPATH=build/python /usr/bin/python3 benchmarks/python_overhead.py [--cases 6] [--bin build/arisim]
@@ -68,7 +70,7 @@ with tempfile.TemporaryDirectory() as tmp:
     subprocess.run([a.bin, "--version"], check=True, capture_output=True)
     t_cli_start = time.perf_counter() - t0
 
-    parts = {"set": 0.0, "simulate": 0.0, "to numpy": 0.0, "analyze": 0.0}
+    parts = {"set": 0.0, "integrate": 0.0, "run: rest": 0.0, "analyze": 0.0}
     t_loop0 = time.perf_counter()
     for case in cases:
         t0 = time.perf_counter()
@@ -81,10 +83,17 @@ with tempfile.TemporaryDirectory() as tmp:
         arisim.analyze(r, signal=signals)
         t3 = time.perf_counter()
         parts["set"] += t1 - t0
-        parts["simulate"] += r.wall_seconds
-        parts["to numpy"] += (t2 - t1) - r.wall_seconds
+        parts["integrate"] += r.wall_seconds
+        parts["run: rest"] += (t2 - t1) - r.wall_seconds
         parts["analyze"] += t3 - t2
     t_loop = time.perf_counter() - t_loop0
+
+    one_file = os.path.join(tmp, "one.h5")
+    arisim.run(sc, output=one_file, notice=None)
+    t0 = time.perf_counter()
+    for _ in range(10):
+        arisim.open(one_file)
+    t_open = (time.perf_counter() - t0) / 10
 
     t0 = time.perf_counter()
     arisim.sweep(a.sweep, output=os.path.join(tmp, "py.h5"), jobs=1, max_cases=len(cases))
@@ -96,5 +105,6 @@ print("arisim.sweep(jobs=1)               %8.3f s   %7.4f s/case   ratio to the 
 print("Python loop of run + analyze       %8.3f s   %7.4f s/case   ratio to the command %.3f" % (t_loop, t_loop / n, t_loop / t_cli))
 for k, v in parts.items():
     print("  %-10s %8.3f s   %7.4f s/case   %5.1f %%" % (k, v, v / n, 100 * v / t_loop))
+print("  read back + numpy (arisim.open of one case) %7.4f s/case   %5.1f %%" % (t_open, 100 * t_open * n / t_loop))
 print("interpreter + import arisim (once) %8.3f s   (bare interpreter %.3f s)" % (t_import, t_bare))
 print("load average after %s" % open("/proc/loadavg").read().split()[:3])

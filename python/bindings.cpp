@@ -238,24 +238,34 @@ PYBIND11_MODULE(_arisim, m) {
     }
   });
 
+  // loading and setting re-read and validate the whole scenario: without the
+  // GIL, so that threads preparing cases do not wait on each other
+  using nogil = py::call_guard<py::gil_scoped_release>;
   py::class_<api::Scenario>(m, "Scenario")
-      .def_static("load", &api::Scenario::load, py::arg("path"))
-      .def_static("from_yaml", &api::Scenario::from_yaml, py::arg("text"), py::arg("name_for_messages") = "")
-      .def("set", [](api::Scenario& s, const std::string& k, const std::string& v) { s.set(k, v); })
-      .def("resolved_json", &api::Scenario::resolved_json)
+      .def_static("load", &api::Scenario::load, py::arg("path"), nogil())
+      .def_static("from_yaml", &api::Scenario::from_yaml, py::arg("text"), py::arg("name_for_messages") = "", nogil())
+      .def("set", [](api::Scenario& s, const std::string& k, const std::string& v) { s.set(k, v); }, nogil())
+      .def("resolved_json", &api::Scenario::resolved_json, nogil())
       .def("summary", &api::Scenario::summary)
       .def("name", &api::Scenario::name)
       .def("duration", &api::Scenario::duration)
       .def("source_file", &api::Scenario::source_file)
       .def("overrides", &api::Scenario::overrides)
       .def("rack_names", &api::Scenario::rack_names)
-      .def("copy", [](const api::Scenario& s) { return api::Scenario(s); });
+      .def("copy", [](const api::Scenario& s) { return api::Scenario(s); }, nogil());
 
   m.def("run", &run, py::arg("scenario"), py::arg("model"), py::arg("duration"), py::arg("integrator"),
         py::arg("linear_stepping"), py::arg("allow_unstable"), py::arg("output"), py::arg("progress"),
         py::arg("notice"));
 
-  m.def("open", [](const std::string& path) { return result_dict(api::open(path)); });
+  m.def("open", [](const std::string& path) {
+    api::Result r;
+    {
+      py::gil_scoped_release nogil;
+      r = api::open(path);
+    }
+    return result_dict(r);
+  });
 
   // The studies return {"json": the text the command's --json prints (the same
   // library builder), ...}: only what that JSON lacks is added here by name
