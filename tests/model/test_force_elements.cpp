@@ -58,7 +58,7 @@ TEST(ImbalanceForce, IsMpEOmega2RotatingAtOmega) {
   OneBody b;
   LoadClock clock;
   DisturberSpec d;
-  d.model = "force";
+  d.model = DisturberModel::Force;
   d.position = Vec3(0.2, -0.1, 0.3);
   d.axis = Vec3(0.0, 0.0, 1.0);
   d.speed = 2 * M_PI * 10.0;  // 10 Hz [rad/s]
@@ -98,7 +98,7 @@ TEST(PointLoadForce, StepIsItsAmplitudeAfterStartAndZeroBefore) {
   OneBody b;
   LoadClock clock;
   PointForceSpec f;
-  f.shape = "step";
+  f.shape = ForceShape::Step;
   f.amplitude = 0.7;                   // [N]
   f.direction = Vec3(3.0, 0.0, 4.0);   // normalised by the element: (0.6, 0, 0.8)
   f.point = Vec3(0.5, 0.0, 0.0);       // [m]
