@@ -14,17 +14,15 @@ against `arisim sweep --jobs 1 --max-cases N` on the same cases.
 usage: PYTHONPATH=build/python /usr/bin/python3 benchmarks/python_overhead.py [--cases 6] [--bin build/arisim]
 """
 import argparse
-import itertools
-import json
 import os
 import subprocess
 import sys
 import tempfile
 import time
 
-import yaml
-
 import arisim
+import sweep_cases  # benchmarks/sweep_cases.py
+from sweep_cases import yaml_value
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -34,22 +32,7 @@ ap.add_argument("--bin", default=os.path.join(ROOT, "build", "arisim"))
 a = ap.parse_args()
 
 
-def yaml_value(v):
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, list):
-        return "[" + ", ".join(yaml_value(x) for x in v) + "]"
-    return str(v)
-
-
-spec = yaml.safe_load(open(a.sweep))
-base = arisim.Scenario.load(os.path.join(os.path.dirname(os.path.abspath(a.sweep)), spec["base"]))
-for o in spec.get("overrides", []):
-    for k, v in ([o.split("=", 1)] if isinstance(o, str) else [(k, json.dumps(v)) for k, v in o.items()]):
-        base.set(k, v)
-base.set("duration", str(spec["duration"]))
-grid = spec["study"]["grid"]
-cases = [list(zip(grid, vals)) for vals in itertools.product(*grid.values())][:a.cases]
+base, cases = sweep_cases.load(a.sweep, a.cases)
 signals = ["rack/specific_force_cm", "points/experiment/specific_force"]
 print("%d cases of %s on one thread; load average %s" % (len(cases), os.path.relpath(a.sweep, ROOT),
                                                          open("/proc/loadavg").read().split()[:3]))

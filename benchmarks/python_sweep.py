@@ -21,10 +21,8 @@ usage: PYTHONPATH=build/python /usr/bin/python3 benchmarks/python_sweep.py [--jo
            [--ways cli,python,sweep] [--bin build/arisim]
 """
 import argparse
-import itertools
 import resource
 import statistics
-import json
 import os
 import subprocess
 import sys
@@ -32,9 +30,9 @@ import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
 
-import yaml
-
 import arisim
+import sweep_cases  # benchmarks/sweep_cases.py
+from sweep_cases import yaml_value
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -47,36 +45,11 @@ ap.add_argument("--ways", default="cli,python,sweep", help="comma-separated: cli
 a = ap.parse_args()
 
 
-def yaml_value(v):
-    """A sweep value as --set text: "30 slug", true, [1 ft, 2 ft, 3 ft]."""
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, list):
-        return "[" + ", ".join(yaml_value(x) for x in v) + "]"
-    return str(v)
-
-
-spec = yaml.safe_load(open(a.sweep))
-base_path = os.path.join(os.path.dirname(os.path.abspath(a.sweep)), spec["base"])
-common = []
-for o in spec.get("overrides", []):
-    if isinstance(o, str):
-        common.append(tuple(o.split("=", 1)))
-    else:
-        common += [(k, json.dumps(v)) for k, v in o.items()]
-common.append(("duration", str(spec["duration"])))
-grid = spec["study"]["grid"]
-keys = list(grid)
-cases = [list(zip(keys, vals)) for vals in itertools.product(*(grid[k] for k in keys))]  # first key slowest
+base, cases = sweep_cases.load(a.sweep, a.max_cases)
 limit = [] if a.max_cases is None else ["--max-cases", str(a.max_cases)]
-cases = cases[:a.max_cases]
 signals = ["rack/specific_force_cm", "points/experiment/specific_force"]
 print("%d cases from %s, --jobs %d, %d cores; load average %s" % (len(cases), os.path.relpath(a.sweep, ROOT), a.jobs,
       os.cpu_count(), open("/proc/loadavg").read().split()[:3]))
-
-base = arisim.Scenario.load(base_path)
-for k, v in common:
-    base.set(k, v)
 
 
 def one(case):

@@ -59,6 +59,22 @@ void write_text(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
+// A passive rack under a measured station acceleration from the CSV `csv` (columns ax, ay, az in ug).
+std::string csv_scenario(const std::string& name, const std::string& duration, const std::string& csv) {
+  return "name: " + name + "\n"
+         "duration: " + duration + "\n"
+         "orbit: {altitude: 400 km, eccentricity: 0}\n"
+         "station: {mode: prescribed, mass: 4.0e5 kg, inertia: {diagonal: [1.02e8, 0.91e8, 1.64e8], unit: kg*m^2}}\n"
+         "racks:\n"
+         "  - {name: rack, mass: 800 kg, inertia: {diagonal: [250, 260, 110], unit: kg*m^2}, position: [0 m, 3 m, 1.5 m]}\n"
+         "umbilicals:\n"
+         "  - {name: umbilical, rack: rack, k_translation: [1200 N/m, 1500 N/m, 1500 N/m],\n"
+         "     k_rotation: [70 N*m/rad, 150 N*m/rad, 100 N*m/rad], point: [0 m, 0 m, -0.7 m], damping_ratio: 0.015}\n"
+         "disturbances:\n"
+         "  station:\n"
+         "    csv: {file: " + csv + ", columns: [ax, ay, az], unit: ug}\n";
+}
+
 // Every dataset of a run file (recursive).
 std::vector<std::string> datasets(const std::string& file, const std::string& group = "/") {
   std::vector<std::string> out;
@@ -523,19 +539,7 @@ TEST(BadInput, CsvWithAByteOrderMarkIsAccepted) {
   write_text(plain, body);
   std::vector<std::string> json;
   for (const auto& [f, yaml] : {std::pair<std::string, std::string>{csv, tmp("bom.yaml")}, {plain, tmp("plain.yaml")}}) {
-    write_text(yaml,
-               "name: bom\n"
-               "duration: 1 s\n"
-               "orbit: {altitude: 400 km, eccentricity: 0}\n"
-               "station: {mode: prescribed, mass: 4.0e5 kg, inertia: {diagonal: [1.02e8, 0.91e8, 1.64e8], unit: kg*m^2}}\n"
-               "racks:\n"
-               "  - {name: rack, mass: 800 kg, inertia: {diagonal: [250, 260, 110], unit: kg*m^2}, position: [0 m, 3 m, 1.5 m]}\n"
-               "umbilicals:\n"
-               "  - {name: umbilical, rack: rack, k_translation: [1200 N/m, 1500 N/m, 1500 N/m],\n"
-               "     k_rotation: [70 N*m/rad, 150 N*m/rad, 100 N*m/rad], point: [0 m, 0 m, -0.7 m], damping_ratio: 0.015}\n"
-               "disturbances:\n"
-               "  station:\n"
-               "    csv: {file: " + f + ", columns: [ax, ay, az], unit: ug}\n");
+    write_text(yaml, csv_scenario("bom", "1 s", f));
     const CommandResult r = run_arisim_argv({"validate", yaml});
     EXPECT_EQ(r.status, 0) << f << r.output();
     std::string j = r.out;
@@ -664,19 +668,7 @@ TEST(Recorder, AMillionRowCsvInputIsStoredAsDatasets) {
       f << line;
     }
   }
-  write_text(yaml,
-             "name: million\n"
-             "duration: 2 s\n"
-             "orbit: {altitude: 400 km, eccentricity: 0}\n"
-             "station: {mode: prescribed, mass: 4.0e5 kg, inertia: {diagonal: [1.02e8, 0.91e8, 1.64e8], unit: kg*m^2}}\n"
-             "racks:\n"
-             "  - {name: rack, mass: 800 kg, inertia: {diagonal: [250, 260, 110], unit: kg*m^2}, position: [0 m, 3 m, 1.5 m]}\n"
-             "umbilicals:\n"
-             "  - {name: umbilical, rack: rack, k_translation: [1200 N/m, 1500 N/m, 1500 N/m],\n"
-             "     k_rotation: [70 N*m/rad, 150 N*m/rad, 100 N*m/rad], point: [0 m, 0 m, -0.7 m], damping_ratio: 0.015}\n"
-             "disturbances:\n"
-             "  station:\n"
-             "    csv: {file: " + csv + ", columns: [ax, ay, az], unit: ug}\n");
+  write_text(yaml, csv_scenario("million", "2 s", csv));
   const CommandResult r = run_arisim_argv({"run", yaml, "--no-progress", "-o", out});
   ASSERT_EQ(r.status, 0) << r.output();
   const std::string attr = arisim::h5_read_string_attribute(out, "/", "scenario_json");
