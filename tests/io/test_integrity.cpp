@@ -415,7 +415,11 @@ namespace {
 struct SmallDisk {
   std::string dir;
   explicit SmallDisk(int kib) {
-    dir = (fs::path(ARISIM_BINARY_DIR) / "integrity-test-tmp" / ("disk_" + std::to_string(kib))).string();
+    // one mount per process: ctest runs each test as its own process, two at a
+    // time, and two tests sharing a mount point remounted each other's disk
+    dir = (fs::path(ARISIM_BINARY_DIR) / "integrity-test-tmp" /
+           ("disk_" + std::to_string(kib) + "_" + std::to_string(::getpid())))
+              .string();
     ::umount2(dir.c_str(), MNT_DETACH);  // left by an earlier run that died
     std::error_code ec;
     fs::remove_all(dir, ec);
@@ -424,7 +428,10 @@ struct SmallDisk {
     if (::geteuid() != 0 || ::mount("tmpfs", dir.c_str(), "tmpfs", 0, opts.c_str()) != 0) dir.clear();
   }
   ~SmallDisk() {
-    if (!dir.empty()) ::umount2(dir.c_str(), MNT_DETACH);
+    if (dir.empty()) return;
+    ::umount2(dir.c_str(), MNT_DETACH);
+    std::error_code ec;
+    fs::remove(dir, ec);  // the empty mount point
   }
   // Fills the disk but `leave` bytes.
   void fill(long leave) const {
