@@ -34,6 +34,7 @@ std::vector<Segment> split_path(const std::string& path, const std::string& spec
       const std::string digits = close == std::string::npos ? "" : path.substr(i + 1, close - i - 1);
       if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
         bad_override(spec, path, "bad index in key path '" + path + "'");
+      if (digits.size() > 9) bad_override(spec, path, "index " + digits + " in key path '" + path + "' is out of range");
       segs.push_back({"", std::stol(digits)});
       i = close + 1;
     }

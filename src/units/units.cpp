@@ -190,6 +190,8 @@ class UnitParser {
     const std::string digits = s_.substr(start, i_ - start);
     if (digits.empty() || digits == "-" || digits == "+")
       fail("expected an integer power after '^' in unit '" + s_ + "'");
+    const size_t sign = digits[0] == '-' || digits[0] == '+' ? 1 : 0;
+    if (digits.size() - sign > 3) fail("power '" + digits + "' in unit '" + s_ + "' is out of range (at most 3 digits)");
     return std::stoi(digits);
   }
 

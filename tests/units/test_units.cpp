@@ -130,6 +130,9 @@ TEST(Units, MalformedText) {
   for (const char* bad : {"", "   ", "slug", "1 lbf/", "1 (m/s", "1 m^", "1 m^x", "nan",
                           "inf m", "1e999 m", "1 m)", "1 m $", "0x10 m"})
     EXPECT_THROW(to_si(bad, kLength), std::invalid_argument) << "'" << bad << "'";
+  // a power too long for an int was a std::out_of_range from stoi (a fuzz finding)
+  EXPECT_NE(reason("1 kg*m^4444444444444444444444", kLength).find("out of range"), std::string::npos);
+  EXPECT_NE(reason("1 m^-99999", kLength).find("out of range"), std::string::npos);
 }
 
 TEST(Units, DimensionNames) {
