@@ -29,12 +29,16 @@ rm -f build-fuzz/crash-* build-fuzz/timeout-* build-fuzz/leak-* build-fuzz/oom-*
 
 # leaks: yaml-cpp and our code are checked too (detect_leaks on by default)
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# CI runs with a fixed seed: the same inputs in the same order each time, so a
+# CI result can be reproduced (a finding shows on every run until it is fixed)
+SEED_OPT=()
+if [ "${FUZZ_CI:-0}" = 1 ]; then SEED_OPT=(-seed=1); fi
 run_target() {  # target seconds seed-dirs...
   local t=$1 secs=$2; shift 2
   [ "$secs" -gt 0 ] || return 0  # 0: skip (libFuzzer would take 0 as "no limit")
   local work=build-fuzz/corpus/$t
   mkdir -p "$work" "fuzz/corpus/$t"
-  (cd build-fuzz && ./fuzz/$t -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  (cd build-fuzz && ./fuzz/$t "${SEED_OPT[@]}" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
      -dict=../fuzz/$t.dict "../$work" "../fuzz/corpus/$t" "$@" 2>&1 | tee "fuzz_$t.log" | grep -E "^(#|stat::|==|SUMMARY|INFO: seed)" | grep -vE "^#[0-9]+\s+(NEW|REDUCE|pulse)" || true)
   grep -E "^(Done|stat::number_of_executed_units|INFO: -max_total_time)" "build-fuzz/fuzz_$t.log" | tail -3 || true
   [ "${FUZZ_CI:-0}" = 1 ] && return 0
