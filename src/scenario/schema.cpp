@@ -31,7 +31,11 @@ ARISIM_ENUM_TABLE(SpecificForceMode, {SpecificForceMode::Consistent, "consistent
                   {SpecificForceMode::Kinematic, "kinematic"})
 ARISIM_ENUM_TABLE(AccelerationSource, {AccelerationSource::Evaluated, "evaluated"},
                   {AccelerationSource::Interpolated, "interpolated"})
-ARISIM_ENUM_TABLE(StationMode, {StationMode::Prescribed, "prescribed"}, {StationMode::Free, "free"})
+ARISIM_ENUM_TABLE(StationMode, {StationMode::Prescribed, "prescribed"}, {StationMode::Free, "free"},
+                  {StationMode::Flexible, "flexible"})
+ARISIM_ENUM_TABLE(StationCoupling, {StationCoupling::TwoWay, "two_way"}, {StationCoupling::OneWay, "one_way"})
+ARISIM_ENUM_TABLE(StationInterface, {StationInterface::PerNode, "per_node"},
+                  {StationInterface::RigidPatch, "rigid_patch"})
 ARISIM_ENUM_TABLE(PreloadMode, {PreloadMode::Spring, "spring"}, {PreloadMode::Station, "station"},
                   {PreloadMode::Rack, "rack"}, {PreloadMode::None, "none"})
 ARISIM_ENUM_TABLE(DisturberModel, {DisturberModel::Body, "body"}, {DisturberModel::Force, "force"})

@@ -26,7 +26,13 @@ enum class SpecificForceMode { Consistent, Kinematic };
 // output.accelerations: evaluated (dynamics at the sample) | interpolated (the integrator's interpolant)
 enum class AccelerationSource { Evaluated, Interpolated };
 // station.mode
-enum class StationMode { Prescribed, Free };
+enum class StationMode { Prescribed, Free, Flexible };
+// station.coupling (flexible): two_way (the racks' reactions drive the modes) |
+// one_way (modal motion without the racks' reaction, then imposed).
+enum class StationCoupling { TwoWay, OneWay };
+// station.interface (flexible): per_node (each attachment at its own node) |
+// rigid_patch (every attachment of a rack moves with one node, rigidly transported).
+enum class StationInterface { PerNode, RigidPatch };
 // umbilicals[].preload (elements/umbilical.hpp applies it)
 enum class PreloadMode { Spring, Station, Rack, None };
 // disturbers[].model: body (a rotor body in the multibody model) | force (the prescribed m e W^2 force)
@@ -63,6 +69,8 @@ ARISIM_SCENARIO_ENUM(IntegratorMethod)
 ARISIM_SCENARIO_ENUM(SpecificForceMode)
 ARISIM_SCENARIO_ENUM(AccelerationSource)
 ARISIM_SCENARIO_ENUM(StationMode)
+ARISIM_SCENARIO_ENUM(StationCoupling)
+ARISIM_SCENARIO_ENUM(StationInterface)
 ARISIM_SCENARIO_ENUM(PreloadMode)
 ARISIM_SCENARIO_ENUM(DisturberModel)
 ARISIM_SCENARIO_ENUM(MotionKind)

@@ -91,6 +91,36 @@ struct OutputSpec {
   bool allow_aliasing = false;
 };
 
+// The flexible station (station.mode: flexible): the free rigid station plus
+// N structural modes of the station alone, free-free and mass-normalised, seen
+// at named nodes (rack interfaces, disturber mounts, science points).  The
+// modal coordinate eta_k [kg^1/2 m] moves node n by
+//   translation  sum_k phi_k(n) eta_k   (phi [kg^-1/2],           station axes)
+//   rotation     sum_k psi_k(n) eta_k   (psi [rad kg^-1/2 m^-1],  station axes)
+// relative to the rigid station frame, and obeys
+//   eta_k'' + 2 zeta_k w_k eta_k' + w_k^2 eta_k = sum_n [phi_k(n); psi_k(n)] . [F_n; T_n]
+// with F_n, T_n the force and torque the attachments apply to the station at node n.
+// YAML: station.nodes[i]
+struct StationNodeSpec {
+  std::string name;                  // station.nodes[i].name
+  Vec3 position = Vec3::Zero();      // station.nodes[i].position: from station CM, station axes [m]
+};
+// YAML: station.modes[k] (inline) or one mode of station.modes.file
+struct StationModeSpec {
+  double frequency = 0.0;            // frequency [Hz] (> 0)
+  double damping_ratio = 0.0;        // damping_ratio [-] (>= 0)
+  // Mass-normalised shape at each node, in the order of StationModalSpec::nodes:
+  // [phi (translation) kg^-1/2; psi (rotation) rad kg^-1/2 m^-1], station axes.
+  std::vector<Vec6> shape;
+};
+struct StationModalSpec {
+  std::vector<StationNodeSpec> nodes;
+  std::vector<StationModeSpec> modes;
+  std::string file;                  // station.modes.file, as resolved by the loader (empty: inline)
+  StationCoupling coupling = StationCoupling::TwoWay;        // station.coupling: two_way | one_way
+  StationInterface interface = StationInterface::PerNode;    // station.interface: per_node | rigid_patch
+};
+
 // YAML: station:
 struct StationSpec {
   StationMode mode = StationMode::Prescribed;  // station.mode: prescribed | free
@@ -100,6 +130,8 @@ struct StationSpec {
   Vec3 attitude_kp = Vec3::Zero();  // station.attitude_control.kp [N m/rad] per station axis (free mode)
   Vec3 attitude_kd = Vec3::Zero();  // station.attitude_control.kd [N m s/rad] (free mode)
   Vec3 external_force = Vec3::Zero();  // station.external_force: constant force (drag) in LVLH [N]
+  // station.mode: flexible -- the free rigid station plus structural modes.
+  StationModalSpec flexible;
 };
 
 // YAML: racks: [ {name: rack, ...}, ... ]
@@ -117,6 +149,10 @@ struct RackSpec {
   // racks[i].sway_limit [m]: the rack's sway space; a run flags samples whose
   // CM displacement from the station interface exceeds it (0: none).
   double sway_limit = 0.0;
+  // racks[i].station_node (flexible station): the node the rack's attachments
+  // sit on unless an umbilical or the ARIS names its own; rigid_patch moves all
+  // of them with it.  Empty: the first node.
+  std::string station_node;
 };
 
 // YAML: umbilicals[i].amplitude_dependence: {small_motion_factor: 2, transition: 1 mm,
@@ -145,6 +181,7 @@ struct UmbilicalSpec {
                                     //   rack: constant wrench held in rack axes
                                     //   none: no preload (rack is not in equilibrium)
   std::optional<AmplitudeDependenceSpec> amplitude_dependence;  // umbilicals[i].amplitude_dependence (absent: linear)
+  std::string station_node;          // umbilicals[i].station_node (flexible station; empty: the rack's node)
 };
 
 // YAML: disturbers: [ {name: fan, body: rack, ...} ]
@@ -168,6 +205,7 @@ struct DisturberSpec {
   // from 0 to `speed` over `ramp` seconds along a C2 profile (0: at once).
   double start = 0.0;               // disturbers[i].start [s]
   double ramp = 0.0;                // disturbers[i].ramp [s]
+  std::string node;                 // disturbers[i].node: station node it is mounted on (flexible station, body station)
 };
 
 // One sinusoidal component.  YAML: disturbances.station.sines[i]
@@ -223,6 +261,7 @@ struct PointForceSpec {
   double start = 0.0;             // [s] step / impulse time; a sine is zero before it
   double duration = 1e-3;         // [s] impulse width (a rectangle of area amplitude)
   double ramp = 0.0;              // [s] sine / step: C2 rise of the amplitude from start (disturbance/envelope.hpp)
+  std::string node;               // forces[i].node: station node it acts at (flexible station, body station)
 };
 
 // Science points where specific force is recorded.  YAML: points[i]
@@ -230,6 +269,7 @@ struct PointSpec {
   std::string name;
   std::string body = "rack";
   Vec3 position = Vec3::Zero();   // body axes from body CM [m]
+  std::string node;               // points[i].node: a station node whose motion the point follows (flexible station)
 };
 
 // YAML: racks[i].aris: (or the top-level aris: with its rack:).  The ARIS
@@ -250,6 +290,9 @@ struct ArisSpec {
   // (a scalar for all 8, or a list of 8); empty = no limit.
   std::vector<double> force_limit;
   bool record_states = false;            // aris.record_states: write /aris/controller_states
+  // aris.actuator_nodes (flexible station): the station node of each actuator's
+  // lower end, 8 names; empty: the rack's node.
+  std::vector<std::string> actuator_nodes;
   // aris.sensors.accelerometers: where the 8 sensing axes read and their errors.
   struct Accelerometers {
     AccelerometerLocation location = AccelerometerLocation::Heads;  // heads: specific force at each head point; cm: the CM's, via Txtow
