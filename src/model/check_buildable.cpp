@@ -14,7 +14,10 @@
 namespace arisim {
 
 void check_run_memory(const Scenario& sc) {
-  const double mem = 96.0 * (sc.duration + 10.0);
+  // The perturbed reference orbit keeps one 24-byte start state per block of
+  // ReferenceOrbit::kBlock steps (1024 s) beside its fixed cache.
+  const double block_s = ReferenceOrbit::kBlock * 0.25;
+  const double mem = 24.0 * (sc.duration / block_s + 2.0);
   double limit = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
   struct rlimit rl;
   if (::getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY)
@@ -22,9 +25,9 @@ void check_run_memory(const Scenario& sc) {
   if (limit > 0 && mem > limit) {
     char buf[320];
     std::snprintf(buf, sizeof buf,
-                  "a run of %.17g s needs about %.3g GB of memory for its reference orbit (96 bytes per simulated "
-                  "second), more than the %.3g GB available",
-                  sc.duration, mem / 1e9, limit / 1e9);
+                  "a run of %.17g s needs about %.3g GB of memory for its reference orbit (24 bytes per %g "
+                  "simulated seconds), more than the %.3g GB available",
+                  sc.duration, mem / 1e9, block_s, limit / 1e9);
     throw InputError(sc.source_file, 0, "duration", buf);
   }
 }

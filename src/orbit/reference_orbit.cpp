@@ -1,7 +1,6 @@
 #include "arisim/orbit/reference_orbit.hpp"
 
 #include <cmath>
-#include <stdexcept>
 
 namespace arisim {
 namespace {
@@ -35,30 +34,67 @@ ReferenceOrbit::ReferenceOrbit(const OrbitSpec& spec, const Vec3& a_ext, double 
   keplerian_ = a_ext.squaredNorm() == 0.0;
   if (keplerian_) return;
 
-  // Numeric in-plane propagation of (r, r', h) with the external acceleration.
-  const double ar = -a_ext.z(), at = a_ext.x();
-  auto deriv = [&](const double* y, double* dy) {
-    const double r = y[0], rd = y[1], h = y[2];
-    dy[0] = rd;
-    dy[1] = h * h / (r * r * r) - mu / (r * r) + ar;
-    dy[2] = r * at;
-  };
   const double r0 = p_ / (1.0 + e * std::cos(f0));
-  double y[3] = {r0, (mu / h_) * e * std::sin(f0), h_};
-  const long n = static_cast<long>(std::ceil((duration + 10.0) / dt_)) + 2;
-  r_.reserve(n); rd_.reserve(n); h_s_.reserve(n);
-  for (long k = 0; k < n; ++k) {
-    r_.push_back(y[0]); rd_.push_back(y[1]); h_s_.push_back(y[2]);
-    double k1[3], k2[3], k3[3], k4[3], yt[3];
-    deriv(y, k1);
-    for (int i = 0; i < 3; ++i) yt[i] = y[i] + 0.5 * dt_ * k1[i];
-    deriv(yt, k2);
-    for (int i = 0; i < 3; ++i) yt[i] = y[i] + 0.5 * dt_ * k2[i];
-    deriv(yt, k3);
-    for (int i = 0; i < 3; ++i) yt[i] = y[i] + dt_ * k3[i];
-    deriv(yt, k4);
-    for (int i = 0; i < 3; ++i) y[i] += dt_ / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+  starts_.push_back({r0, (mu / h_) * e * std::sin(f0), h_});
+  (void)duration;  // any t >= 0 can be queried (blocks are propagated on demand)
+}
+
+// Numeric in-plane propagation of (r, r', h) with the external acceleration.
+void ReferenceOrbit::step(double* y) const {
+  const double mu = spec_.mu, ar = -a_ext_.z(), at = a_ext_.x();
+  auto deriv = [&](const double* x, double* dx) {
+    const double r = x[0], rd = x[1], h = x[2];
+    dx[0] = rd;
+    dx[1] = h * h / (r * r * r) - mu / (r * r) + ar;
+    dx[2] = r * at;
+  };
+  double k1[3], k2[3], k3[3], k4[3], yt[3];
+  deriv(y, k1);
+  for (int i = 0; i < 3; ++i) yt[i] = y[i] + 0.5 * dt_ * k1[i];
+  deriv(yt, k2);
+  for (int i = 0; i < 3; ++i) yt[i] = y[i] + 0.5 * dt_ * k2[i];
+  deriv(yt, k3);
+  for (int i = 0; i < 3; ++i) yt[i] = y[i] + dt_ * k3[i];
+  deriv(yt, k4);
+  for (int i = 0; i < 3; ++i) y[i] += dt_ / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+}
+
+const ReferenceOrbit::Block& ReferenceOrbit::block(long b) const {
+  ++uses_;
+  for (auto& c : cache_)
+    if (c.index == b) {
+      c.last_use = uses_;
+      return c;
+    }
+  // The start states up to block b (each found once, in order).
+  while (static_cast<long>(starts_.size()) <= b) {
+    std::array<double, 3> y = starts_.back();
+    for (long j = 0; j < kBlock; ++j) step(y.data());
+    starts_.push_back(y);
   }
+  Block* slot = &cache_[0];
+  for (auto& c : cache_)
+    if (c.last_use < slot->last_use) slot = &c;
+  slot->index = b;
+  slot->last_use = uses_;
+  slot->r.resize(kBlock + 1);
+  slot->rd.resize(kBlock + 1);
+  slot->h.resize(kBlock + 1);
+  std::array<double, 3> y = starts_[b];
+  for (long j = 0; j <= kBlock; ++j) {
+    slot->r[j] = y[0];
+    slot->rd[j] = y[1];
+    slot->h[j] = y[2];
+    if (j < kBlock) step(y.data());
+  }
+  if (static_cast<long>(starts_.size()) == b + 1) starts_.push_back(y);  // the next block's start, found on the way
+  return *slot;
+}
+
+long ReferenceOrbit::cached_samples() const {
+  long n = 0;
+  for (const auto& c : cache_) n += static_cast<long>(c.r.size());
+  return n;
 }
 
 double ReferenceOrbit::period() const { return kTwoPi / n_; }
@@ -85,11 +121,10 @@ FrameState ReferenceOrbit::kepler(double t) const {
 FrameState ReferenceOrbit::numeric(double t) const {
   if (t < 0) t = 0;
   const double s = t / dt_;
-  long k = static_cast<long>(s);
-  if (k >= static_cast<long>(r_.size()) - 1) {
-    throw std::runtime_error("reference orbit queried at t = " + std::to_string(t) +
-                             " s, beyond the propagated span");
-  }
+  const long k = static_cast<long>(s);
+  const Block& blk = block(k / kBlock);
+  const long j = k - blk.index * kBlock;  // 0 <= j < kBlock: samples j and j + 1 are in the block
+  const std::vector<double>&r_ = blk.r, &rd_ = blk.rd, &h_s_ = blk.h;
   const double u = s - k, h = dt_;
   // cubic Hermite for r (using r'), and for h (using h' = r a_t)
   const double h00 = 2 * u * u * u - 3 * u * u + 1, h10 = u * u * u - 2 * u * u + u;
@@ -97,9 +132,9 @@ FrameState ReferenceOrbit::numeric(double t) const {
   const double d00 = (6 * u * u - 6 * u) / h, d10 = 3 * u * u - 4 * u + 1;
   const double d01 = (-6 * u * u + 6 * u) / h, d11 = 3 * u * u - 2 * u;
   const double at = a_ext_.x();
-  const double r = h00 * r_[k] + h10 * h * rd_[k] + h01 * r_[k + 1] + h11 * h * rd_[k + 1];
-  const double rd = d00 * r_[k] + d10 * rd_[k] + d01 * r_[k + 1] + d11 * rd_[k + 1];
-  const double hh = h00 * h_s_[k] + h10 * h * r_[k] * at + h01 * h_s_[k + 1] + h11 * h * r_[k + 1] * at;
+  const double r = h00 * r_[j] + h10 * h * rd_[j] + h01 * r_[j + 1] + h11 * h * rd_[j + 1];
+  const double rd = d00 * r_[j] + d10 * rd_[j] + d01 * r_[j + 1] + d11 * rd_[j + 1];
+  const double hh = h00 * h_s_[j] + h10 * h * r_[j] * at + h01 * h_s_[j + 1] + h11 * h * r_[j + 1] * at;
   const double hd = r * at;
   const double fd = hh / (r * r);
   const double fdd = hd / (r * r) - 2.0 * hh * rd / (r * r * r);

@@ -513,14 +513,14 @@ TEST(BadInput, DenormalMassDurationBeyondMemoryAndOutputBeyondTheDisk) {
     EXPECT_NE(r.output().find("racks[0].mass: value 4.9406564584124654e-324 is denormal"), std::string::npos)
         << r.output();
   }
-  // 1e11 s: the perturbed reference orbit alone would need ~9.6 TB of memory
+  // 1e15 s: the perturbed reference orbit's block starts alone would need ~23 TB of memory
   const std::string q = kSrc + "/scenarios/one_orbit_quasi_steady.yaml";
   for (const std::string cmd : {"validate", "run"}) {
-    std::vector<std::string> args = {cmd, q, "--set", "duration=1e11 s"};
+    std::vector<std::string> args = {cmd, q, "--set", "duration=1e15 s"};
     if (cmd == "run") args.insert(args.end(), {"--no-progress", "-o", tmp("huge.h5")});
     const CommandResult r = run_arisim_argv(args);
     EXPECT_EQ(r.status, 2) << cmd << r.output();
-    EXPECT_NE(r.output().find("duration: a run of 100000000000 s needs about"), std::string::npos) << r.output();
+    EXPECT_NE(r.output().find("duration: a run of 1000000000000000 s needs about"), std::string::npos) << r.output();
   }
   EXPECT_FALSE(fs::exists(tmp("huge.h5")));
   // fits in memory, not on the disk: refused before the run, unless asked for

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "arisim/orbit/reference_orbit.hpp"
 #include "arisim/orbit/terms.hpp"
@@ -133,5 +134,35 @@ TEST(ReferenceOrbit, NumericWithoutForceEqualsKepler) {
     EXPECT_NEAR(k.at(t).r, nu.at(t).r, 1e-6) << t;
     EXPECT_NEAR(k.at(t).omega.y(), nu.at(t).omega.y(), 1e-14) << t;
     EXPECT_NEAR(k.at(t).omega_dot.y(), nu.at(t).omega_dot.y(), 1e-14) << t;
+  }
+}
+
+// The numeric orbit is propagated in blocks on demand: a query far ahead, then
+// back, then far ahead again gives the same values as a sequential walk (an
+// evicted block is recomputed from its stored start), memory stays within the
+// fixed cache over 100 orbits, and the orbit still agrees with Kepler there.
+TEST(ReferenceOrbit, NumericBlocksAreBoundedAndOrderIndependent) {
+  OrbitSpec o;
+  o.semi_major_axis = 6778137.0;
+  o.eccentricity = 0.001;
+  const double T = 2 * M_PI * std::sqrt(o.semi_major_axis * o.semi_major_axis * o.semi_major_axis / o.mu);
+  ReferenceOrbit k(o, Vec3::Zero(), 0.0);
+  ReferenceOrbit walk(o, Vec3(1e-30, 0, 0), 0.0);
+  ReferenceOrbit jump(o, Vec3(1e-30, 0, 0), 0.0);
+  std::vector<double> times;
+  for (double t = 0; t < 100 * T; t += 97.3) times.push_back(t);
+  std::vector<double> r_walk;
+  for (double t : times) r_walk.push_back(walk.at(t).r);
+  EXPECT_LE(walk.cached_samples(), ReferenceOrbit::kCachedBlocks * (ReferenceOrbit::kBlock + 1));
+  // Jumps: last, first, middle, ... (every block evicted and recomputed many times).
+  for (size_t i = 0; i < times.size(); ++i) {
+    const size_t idx = (i % 2 == 0) ? times.size() - 1 - i / 2 : i / 2;
+    EXPECT_EQ(jump.at(times[idx]).r, r_walk[idx]) << times[idx];
+  }
+  EXPECT_LE(jump.cached_samples(), ReferenceOrbit::kCachedBlocks * (ReferenceOrbit::kBlock + 1));
+  // 100 orbits: RK4 at 0.25 s against Kepler's equation.
+  for (double t : {50 * T + 11.0, 100 * T - 3.0}) {
+    EXPECT_NEAR(k.at(t).r, walk.at(t).r, 1e-5) << t;
+    EXPECT_NEAR(k.at(t).omega.y(), walk.at(t).omega.y(), 1e-13) << t;
   }
 }

@@ -11,10 +11,17 @@
 // (Kepler's equation).  With a constant external acceleration a_ext (LVLH
 // components: the composite's drag divided by its mass) the in-plane polar
 // equations  r'' = r f'^2 - mu/r^2 + a_r,  h' = r a_t  (a_r = -a_z, a_t = a_x)
-// are integrated once at construction (RK4, 0.25 s) and interpolated with
-// cubic Hermite polynomials, so drag produces no spurious drift in L.
+// are integrated with RK4 at 0.25 s and interpolated with cubic Hermite
+// polynomials, so drag produces no spurious drift in L.  The propagation is
+// kept in blocks of kBlock steps: the state at every block start is stored
+// (24 bytes per 1024 s), the samples of only a few recently used blocks
+// (a fixed cache), and an evicted block is recomputed from its start state,
+// bit for bit the same.  So memory does not grow with the run's duration and
+// any time t >= 0 can be queried.  Not thread-safe (the cache is mutable):
+// one ReferenceOrbit per model, never shared between threads.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "arisim/scenario/scenario.hpp"
@@ -49,9 +56,25 @@ class ReferenceOrbit {
   Vec3 a_ext_;
   double n_ = 0.0, h_ = 0.0, p_ = 0.0, M0_ = 0.0;
   bool keplerian_ = true;
-  // numeric propagation samples: r, r', h at t = k dt
+  // numeric propagation: RK4 at dt_, in blocks of kBlock steps
+ public:
+  static constexpr long kBlock = 4096;  // steps per block (1024 s)
+  static constexpr int kCachedBlocks = 4;
+  // Samples held at present (for the memory test): at most kCachedBlocks (kBlock + 1).
+  long cached_samples() const;
+
+ private:
+  struct Block {
+    long index = -1;
+    long last_use = 0;
+    std::vector<double> r, rd, h;  // kBlock + 1 samples: t = (index kBlock + j) dt_
+  };
+  const Block& block(long b) const;
+  void step(double* y) const;  // one RK4 step of (r, r', h)
   double dt_ = 0.25;
-  std::vector<double> r_, rd_, h_s_;
+  mutable std::vector<std::array<double, 3>> starts_;  // state at each block start computed so far
+  mutable std::array<Block, kCachedBlocks> cache_;
+  mutable long uses_ = 0;
 };
 
 }  // namespace arisim
