@@ -3,10 +3,17 @@
 # RSS), integrator comparison on baseline_passive, and a tolerance-halving check
 # on every shipped scenario.  Optionally the kernel micro-benchmarks.
 #
-# usage: benchmarks/run_benchmarks.sh [--quick] [--kernels]
+# usage: benchmarks/run_benchmarks.sh [--quick] [--kernels] [--aris-only] [--table]
 #   --quick     one repetition per run (default REPEAT=3, best wall kept)
 #   --kernels   also build and run bench_kernels (Google Benchmark)
 #   --aris-only only the section on baseline_aris, the linear models and one orbit
+#   --table     only the one-table summary: every shipped time-domain scenario
+#               (full at its own settings, linearized, thesis where it applies:
+#               wall, real-time factor, steps, evaluations, error against a
+#               dopri5 1e-12 reference of the full model), then `arisim rme` on
+#               rme_high_gain, `arisim terms --steady` on baseline_passive and
+#               the 72-case sweep study_disturber_speed.yaml (--jobs 2).  It is
+#               also the first section of a default run.
 # environment:
 #   ARISIM_BIN  the arisim binary (default: $BUILD_DIR/arisim)
 #   BUILD_DIR   build folder used when the binary must be built (default: build)
@@ -30,12 +37,14 @@ REPEAT="${REPEAT:-3}"
 PY="${PY:-/usr/bin/python3}"
 KERNELS=0
 ARIS_ONLY=0
+TABLE_ONLY=0
 for a in "$@"; do
   case "$a" in
     --quick) REPEAT=1 ;;
     --kernels) KERNELS=1 ;;
     --aris-only) ARIS_ONLY=1 ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    --table) TABLE_ONLY=1 ;;
+    -h|--help) sed -n '2,27p' "$0"; exit 0 ;;
     *) echo "unknown argument: $a" >&2; exit 2 ;;
   esac
 done
@@ -135,6 +144,92 @@ timed() {  # TAG SCENARIO args...
 
 declare -A WALL CPU STEPS RSS SIM
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN {if (a == "" || b == "") print "n/a"; else printf "%.3f", a / b}'; }
+
+# ---------------------------------------------------------------- 0. the one table
+# evaluations of a run (root attribute integrator_evaluations)
+evals_of() {
+  "$PY" -c 'import sys, h5py; f = h5py.File(sys.argv[1], "r"); print(int(f.attrs.get("integrator_evaluations", -1)))' "$1" 2>/dev/null || echo "?"
+}
+# max |diff| of every rack's /RACK/specific_force_cm between two files [ug]
+maxdiff_racks_ug() {
+  "$PY" - "$1" "$2" <<'EOF'
+import sys, h5py, numpy as np
+a, b = (h5py.File(f, "r") for f in sys.argv[1:3])
+ta, tb = a["/time"][:], b["/time"][:]
+n = min(len(ta), len(tb))
+if n == 0 or np.max(np.abs(ta[:n] - tb[:n])) > 1e-9:
+    print("time-mismatch"); sys.exit(0)
+worst = 0.0
+for g in a:
+    if g != "station" and isinstance(a[g], h5py.Group) and "specific_force_cm" in a[g] and g in b:
+        worst = max(worst, float(np.max(np.abs(a[g]["specific_force_cm"][:n] - b[g]["specific_force_cm"][:n]))))
+print("%.3e" % (worst / 9.80665e-6))
+EOF
+}
+declare -A FULL_OVER_LIN
+one_table() {
+  echo "## One table: every shipped time-domain scenario (all orbital terms on)"
+  echo "# full: the scenario's own integrator settings; linearized / thesis: exact discretisation (FOH) on the"
+  echo "# same output grid; error: max over the racks of |specific force at the CM - reference| [ug], the"
+  echo "# reference being the full model with dopri5 at 1e-12 and evaluated accelerations; wall: best of $REPEAT."
+  local tfmt="%-24s %-11s %9s %9s %8s %9s %12s %9s\n"
+  printf "$tfmt" "scenario" "model" "wall [s]" "RTF" "steps" "evals" "error [ug]" "/ linear"
+  local f s tag m ref_ok err rel nfail
+  for f in "$SC"/*.yaml; do
+    s=$(basename "$f" .yaml)
+    grep -q '^name:' "$f" || continue   # a study file (base: ...), not a scenario
+    REPEAT=1 run_one "tab_${s}_ref" "$f" --integrator dopri5 --set integrator.accuracy=1e-12 \
+      --set output.accelerations=evaluated
+    ref_ok=$R_OK
+    for m in linearized full thesis; do
+      tag="tab_${s}_$m"
+      nfail=${#FAILURES[@]}
+      if ! run_one "$tag" "$f" --model "$m"; then
+        if [[ $m == thesis ]]; then
+          # the thesis model covers one rack on a prescribed station: a refusal is no failure
+          FAILURES=("${FAILURES[@]:0:$nfail}")
+          printf "$tfmt" "$s" "$m" "n/a" "" "" "" "" ""
+        else
+          printf "$tfmt" "$s" "$m" "FAILED" "" "" "" "" ""
+        fi
+        continue
+      fi
+      WALL[$tag]=$R_WALL
+      err="no ref"; rel=""
+      ((ref_ok)) && err=$(maxdiff_racks_ug "$WORK/tab_${s}_ref.h5" "$WORK/$tag.h5")
+      if [[ $m == full && -n "${WALL[tab_${s}_linearized]:-}" ]]; then
+        rel=$(ratio "$R_WALL" "${WALL[tab_${s}_linearized]}")
+        FULL_OVER_LIN[$s]=$rel
+      fi
+      printf "$tfmt" "$s" "$m" "$R_WALL" "$(awk -v s="$R_SIM" -v w="$R_WALL" 'BEGIN {printf "%.0f", s / w}')" \
+        "$R_STEPS" "$(evals_of "$WORK/$tag.h5")" "$err" "$rel"
+    done
+    rm -f "$WORK"/tab_"${s}"_*.h5
+  done
+  echo "(targets: full >= 500x real time at < 1e-4 ug and within 3x of linearized; linearized >= 2000x)"
+  echo
+  echo "## Analyses (whole commands, wall from the shell)"
+  local t0 t1 log="$WORK/analysis.log" cmd
+  for cmd in "rme $SC/rme_high_gain.yaml --jobs 2 -o $WORK/rme.json" \
+             "terms $SC/baseline_passive.yaml --steady" \
+             "sweep $SC/study_disturber_speed.yaml --jobs 2 -o $WORK/sweep72.h5"; do
+    t0=$(date +%s.%N)
+    # shellcheck disable=SC2086
+    if "$ARISIM_BIN" $cmd >"$log" 2>&1; then
+      t1=$(date +%s.%N)
+      printf "  arisim %-66s %8.1f s wall\n" "${cmd//$SC\//scenarios/}" "$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')"
+    else
+      printf "  arisim %-66s FAILED: %s\n" "${cmd//$SC\//scenarios/}" "$(grep -v '^\s*$' "$log" | tail -1)"
+    fi
+  done
+  echo "(targets: rme under 30 s on 2 cores; terms --steady under 5 s)"
+  echo
+}
+if [[ $ARIS_ONLY == 0 ]]; then one_table; fi
+if [[ $TABLE_ONLY == 1 ]]; then
+  echo "# load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
+  exit 0
+fi
 if [[ $ARIS_ONLY == 0 ]]; then
 # ---------------------------------------------------------------- 1. whole runs
 echo "## Whole runs (default settings of each scenario; all orbital terms on)"
