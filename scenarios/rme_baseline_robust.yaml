@@ -13,6 +13,14 @@ orbit:
   altitude: 400 km          # circular orbit (Sec. 4.1)
   eccentricity: 0
 
+# The 8th-order 250 Hz elliptic filters put lightly damped controller poles
+# near 1600 rad/s: an explicit method needs ~780 steps per simulated second to
+# stay stable there and BDF (not A-stable near the imaginary axis above order
+# 2) even more; ARKode's L-stable SDIRK steps over them (docs/performance.md).
+integrator:
+  method: arkode_dirk
+  accuracy: 1e-8            # relative tolerance [-]
+
 output:
   rate: 20 Hz               # the RME comparison is valid 0.04-1.2 Hz (Sec. 9.2)
 
