@@ -171,9 +171,10 @@ one_table() {
   echo "## One table: every shipped time-domain scenario (all orbital terms on)"
   echo "# full: the scenario's own integrator settings; linearized / thesis: exact discretisation (FOH) on the"
   echo "# same output grid; error: max over the racks of |specific force at the CM - reference| [ug], the"
-  echo "# reference being the full model with dopri5 at 1e-12 and evaluated accelerations; wall: best of $REPEAT."
-  local tfmt="%-24s %-11s %9s %9s %8s %9s %12s %9s\n"
-  printf "$tfmt" "scenario" "model" "wall [s]" "RTF" "steps" "evals" "error [ug]" "/ linear"
+  echo "# reference being the full model with dopri5 at 1e-12 and evaluated accelerations; wall: best of $REPEAT;"
+  echo "# cpu: user + system of that run (the steadier number on a loaded machine); / linear: wall/cpu ratios."
+  local tfmt="%-24s %-11s %9s %9s %8s %9s %8s %9s %12s %9s\n"
+  printf "$tfmt" "scenario" "model" "wall [s]" "RTF" "cpu [s]" "RTF cpu" "steps" "evals" "error [ug]" "/ linear"
   local f s tag m ref_ok err rel nfail
   for f in "$SC"/*.yaml; do
     s=$(basename "$f" .yaml)
@@ -188,20 +189,21 @@ one_table() {
         if [[ $m == thesis ]]; then
           # the thesis model covers one rack on a prescribed station: a refusal is no failure
           FAILURES=("${FAILURES[@]:0:$nfail}")
-          printf "$tfmt" "$s" "$m" "n/a" "" "" "" "" ""
+          printf "$tfmt" "$s" "$m" "n/a" "" "" "" "" "" "" ""
         else
-          printf "$tfmt" "$s" "$m" "FAILED" "" "" "" "" ""
+          printf "$tfmt" "$s" "$m" "FAILED" "" "" "" "" "" "" ""
         fi
         continue
       fi
-      WALL[$tag]=$R_WALL
+      WALL[$tag]=$R_WALL; CPU[$tag]=$R_CPU
       err="no ref"; rel=""
       ((ref_ok)) && err=$(maxdiff_racks_ug "$WORK/tab_${s}_ref.h5" "$WORK/$tag.h5")
       if [[ $m == full && -n "${WALL[tab_${s}_linearized]:-}" ]]; then
-        rel=$(ratio "$R_WALL" "${WALL[tab_${s}_linearized]}")
+        rel="$(ratio "$R_WALL" "${WALL[tab_${s}_linearized]}")/$(ratio "$R_CPU" "${CPU[tab_${s}_linearized]}")"
         FULL_OVER_LIN[$s]=$rel
       fi
       printf "$tfmt" "$s" "$m" "$R_WALL" "$(awk -v s="$R_SIM" -v w="$R_WALL" 'BEGIN {printf "%.0f", s / w}')" \
+        "$R_CPU" "$(awk -v s="$R_SIM" -v w="$R_CPU" 'BEGIN {printf "%.0f", (w > 0 ? s / w : 0)}')" \
         "$R_STEPS" "$(evals_of "$WORK/$tag.h5")" "$err" "$rel"
     done
     rm -f "$WORK"/tab_"${s}"_*.h5
