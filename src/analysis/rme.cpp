@@ -2,9 +2,11 @@
 // "RME comparison".
 #include "arisim/analysis/rme.hpp"
 #include "arisim/analysis/sine_dwell.hpp"
+#include "arisim/analysis/parallel.hpp"
 
 #include <cmath>
 #include <limits>
+#include <mutex>
 
 #include "arisim/aris/controller.hpp"
 #include "arisim/disturbance/station_motion.hpp"
@@ -197,7 +199,15 @@ std::vector<linear::SineDwellPoint> aris_sine_dwell(const Scenario& sc, int axis
   return sine_dwell(base, axis, axis, f_hz, lo, so).points;
 }
 
-RmeResult rme_compare(const Scenario& sc_in, const RmeOptions& o) {
+RmeResult rme_compare(const Scenario& sc_in, const RmeOptions& o_in) {
+  // progress lines come from the dwells' threads: one at a time
+  RmeOptions o = o_in;
+  std::mutex progress_mu;
+  if (o_in.progress)
+    o.progress = [&](const std::string& line) {
+      const std::lock_guard<std::mutex> lock(progress_mu);
+      o_in.progress(line);
+    };
   const RmeBandScheme bs = rme_band_scheme();
   const std::vector<double> grid = rme_grid_hz();
   RmeResult r;
@@ -239,7 +249,44 @@ RmeResult rme_compare(const Scenario& sc_in, const RmeOptions& o) {
     return d;
   };
   const auto& flight = rme_flight_db();
-  for (int axis : o.axes) {
+  // The sine dwells of every axis and umbilical case, one list in the order of
+  // the results (axis by axis: the nominal umbilical's frequencies, then the
+  // amplitude-dependent one's), each an independent run on its own model.
+  struct Dwell {
+    size_t axis_slot;
+    bool amplitude;
+    size_t fi;
+  };
+  std::vector<Dwell> dwells;
+  const bool amplitude_dwells = r.has_amplitude && o.full && o.amplitude_full;
+  for (size_t s = 0; s < o.axes.size(); ++s) {
+    if (o.full)
+      for (size_t i = 0; i < fpts.size(); ++i) dwells.push_back({s, false, i});
+    if (amplitude_dwells)
+      for (size_t i = 0; i < fpts.size(); ++i) dwells.push_back({s, true, i});
+  }
+  const StartLoop nominal_start = [&](double) { return nominal.ss; };
+  const std::function<linear::SineDwellPoint(size_t)> run_dwell = [&](size_t k) {
+    const Dwell& d = dwells[k];
+    const int axis = o.axes[d.axis_slot];
+    if (!d.amplitude) return aris_sine_dwell(sc, axis, {fpts[d.fi]}, o.amplitude.station_accel, nominal_start, o).at(0);
+    const StartLoop start = [&](double f) {
+      return amplitude_closed_loop(sc_in, co, axis, f, o.amplitude.station_accel, o.amplitude.iterations).ss;
+    };
+    return aris_sine_dwell(sc_in, axis, {fpts[d.fi]}, o.amplitude.station_accel, start, o).at(0);
+  };
+  const std::vector<linear::SineDwellPoint> points =
+      o.map_dwells ? o.map_dwells(dwells.size(), run_dwell) : dwell_map(o.jobs)(dwells.size(), run_dwell);
+  if (points.size() != dwells.size()) throw RunError("rme: the dwell map returned the wrong count");
+  // |H| of the dwells of one axis and case, in frequency order
+  auto dwell_mag = [&](size_t slot, bool amplitude) {
+    std::vector<double> m(fpts.size(), kNaN);
+    for (size_t k = 0; k < dwells.size(); ++k)
+      if (dwells[k].axis_slot == slot && dwells[k].amplitude == amplitude) m[dwells[k].fi] = std::abs(points[k].h);
+    return m;
+  };
+  for (size_t slot = 0; slot < o.axes.size(); ++slot) {
+    const int axis = o.axes[slot];
     RmeAxisResult ax;
     ax.axis = std::string(1, "xyz"[axis]);
     for (int j : r.bands) ax.flight_db.push_back(flight[axis][j]);
@@ -248,11 +295,7 @@ RmeResult rme_compare(const Scenario& sc_in, const RmeOptions& o) {
     ax.thesis_db = bands_db(fpts, mag);
     ax.rms_thesis = rms_diff(ax.thesis_db, ax.flight_db);
     if (o.full) {
-      const StartLoop start = [&](double) { return nominal.ss; };
-      const auto pts = aris_sine_dwell(sc, axis, fpts, o.amplitude.station_accel, start, o);
-      std::vector<double> fm;
-      for (const auto& p : pts) fm.push_back(std::abs(p.h));
-      ax.full_db = bands_db(fpts, fm);
+      ax.full_db = bands_db(fpts, dwell_mag(slot, false));
       ax.rms_full = rms_diff(ax.full_db, ax.flight_db);
     } else {
       ax.full_db.assign(r.bands.size(), kNaN);
@@ -270,14 +313,8 @@ RmeResult rme_compare(const Scenario& sc_in, const RmeOptions& o) {
       ax.amplitude_thesis_db = bands_db(fpts, ma);
       ax.amplitude_small_db = bands_db(fpts, ms);
       ax.rms_amplitude_thesis = rms_diff(ax.amplitude_thesis_db, ax.flight_db);
-      if (o.full && o.amplitude_full) {
-        const StartLoop start = [&](double f) {
-          return amplitude_closed_loop(sc_in, co, axis, f, o.amplitude.station_accel, o.amplitude.iterations).ss;
-        };
-        const auto pts = aris_sine_dwell(sc_in, axis, fpts, o.amplitude.station_accel, start, o);
-        std::vector<double> fm;
-        for (const auto& p : pts) fm.push_back(std::abs(p.h));
-        ax.amplitude_full_db = bands_db(fpts, fm);
+      if (amplitude_dwells) {
+        ax.amplitude_full_db = bands_db(fpts, dwell_mag(slot, true));
         ax.rms_amplitude_full = rms_diff(ax.amplitude_full_db, ax.flight_db);
       } else {
         ax.rms_amplitude_full = kNaN;

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 
+#include "arisim/analysis/parallel.hpp"
 #include "arisim/analysis/sine_dwell.hpp"
 #include "arisim/analysis/views.hpp"
 #include "arisim/error.hpp"
@@ -48,6 +49,7 @@ struct FreqArgs {
   bool open_loop = false;
   bool closed_loop = false;  // accepted, no effect
   bool json = false;
+  int jobs = 0;
 };
 
 std::string trim(const std::string& s) {
@@ -171,6 +173,10 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
                "leave the rack's ARIS out (its loop open; --method linear); the header says so");
   app.add_flag("--closed-loop", a->closed_loop,
                "accepted for old scripts and ignored: an enabled ARIS is always closed unless --open-loop");
+  app.add_option("--jobs", a->jobs,
+                 "sine: dwell frequencies run at once, threads (default: the machine's cores; 1: one after the\n"
+                 "other).  The result is the same bit for bit for every N")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--from-rest", a->from_rest, "sine: start at the equilibrium at rest instead of the linear steady state");
   app.add_option("--rack", a->rack, "rack name (default: the first rack)");
   app.add_option("--thesis-terms", a->thesis_terms, "thesis model: off (default, Eq. 73) | scenario")
@@ -239,6 +245,7 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
         so.steady_start = !a->from_rest;
         so.settle_time = a->settle;
         so.fit_periods = a->periods;
+        so.map_dwells = analysis::dwell_map(a->jobs > 0 ? a->jobs : analysis::default_jobs());
         install_stop_signal_handlers();
         const linear::SineDwellResult sr = analysis::sine_dwell(sc, in, out, f, lo, so);
         for (const auto& n : sr.notes) header.push_back("note: " + n);

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <algorithm>
 
+#include "arisim/analysis/parallel.hpp"
 #include "arisim/analysis/rme.hpp"
 #include "arisim/error.hpp"
 #include "arisim/scenario/loader.hpp"
@@ -34,6 +35,7 @@ struct RmeArgs {
   std::string axes = "xyz";
   double settle = 20.0, fit = 40.0;
   bool json = false, no_full = false, no_amplitude_full = false;
+  int jobs = 0;
 };
 
 double at(const std::vector<double>& v, size_t i) {
@@ -107,6 +109,10 @@ Registrar rme_cmd("rme", 45, [](CLI::App& app) -> std::function<int()> {
   app.add_option("--axes", a->axes, "axes to compare, any of x, y, z (default xyz)");
   app.add_flag("--no-full", a->no_full, "thesis model only (no sine dwell)");
   app.add_flag("--no-amplitude-full", a->no_amplitude_full, "no sine dwell with the amplitude-dependent umbilical");
+  app.add_option("--jobs", a->jobs,
+                 "sine dwells run at once: threads (default: the machine's cores; 1: one after the other).\n"
+                 "The result is the same bit for bit for every N")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--json", a->json, "print JSON: bands[] {center_hz, flight_db, thesis_db, full_db, diff}, rms");
   app.add_option("-o,--output-file", a->out_file, "also write the JSON to FILE");
   return [a]() {
@@ -154,6 +160,7 @@ Registrar rme_cmd("rme", 45, [](CLI::App& app) -> std::function<int()> {
     }
     install_stop_signal_handlers();
     o.progress = [](const std::string& s) { std::cerr << s << "\n"; };
+    o.jobs = a->jobs > 0 ? a->jobs : analysis::default_jobs();
     const analysis::RmeResult r = analysis::rme_compare(sc, o);
     if (!a->out_file.empty()) {
       std::ofstream f(a->out_file);

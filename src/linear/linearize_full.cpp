@@ -17,6 +17,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <mutex>
 
 namespace arisim::linear {
 
@@ -544,9 +545,12 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
   const int n = lin.n_mech;
   const Mat3 R_SR = body123(rack.attitude);
   const Vec3 r_c = rack.position + R_SR * lin.angaccel_center;
-  std::vector<std::complex<double>> hs;
-  for (double f : freqs) {
+  for (double f : freqs)
     if (!(f > 0.0)) throw InputError("", 0, "frequency", "sine dwell frequencies must be > 0");
+  std::mutex on_point_mu;  // on_point one call at a time when the dwells run in parallel
+  // one dwell: its own scenario copy, model and integrator (nothing shared is written)
+  const std::function<SineDwellPoint(size_t)> dwell = [&](size_t i) -> SineDwellPoint {
+    const double f = freqs[i];
     const double w = kTwoPi * f, T = 1.0 / f;
     double amp = so.amplitude;
     if (!(amp > 0.0)) {
@@ -645,10 +649,20 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
     p.periods = periods;
     p.residual_rel = fit.rms / std::max(std::hypot(fit.a, fit.b), 1e-300);
     p.dc = fit.c0;
-    res.points.push_back(p);
-    hs.push_back(p.h);
-    if (so.on_point) so.on_point(p);
+    if (so.on_point) {
+      const std::lock_guard<std::mutex> lock(on_point_mu);
+      so.on_point(p);
+    }
+    return p;
+  };
+  if (so.map_dwells) {
+    res.points = so.map_dwells(freqs.size(), dwell);
+    if (res.points.size() != freqs.size()) throw RunError("sine dwell: the dwell map returned the wrong count");
+  } else {
+    for (size_t i = 0; i < freqs.size(); ++i) res.points.push_back(dwell(i));
   }
+  std::vector<std::complex<double>> hs;
+  for (const auto& p : res.points) hs.push_back(p.h);
   res.resp = make_freqresp(input_names()[input], output_names()[output], freqs, hs);
   return res;
 }

@@ -99,7 +99,12 @@ struct RmeOptions {
   double settle_min = 20.0, fit_min = 40.0;
   int samples_per_period = 64;
   double max_step = 0.05;            // integrator max step [s] for the dwell
-  std::function<void(const std::string&)> progress;  // optional progress lines
+  std::function<void(const std::string&)> progress;  // optional progress lines (one call at a time)
+  // The sine dwells (every axis, frequency and umbilical case: one list) run on
+  // `jobs` threads, or through map_dwells when it is set (MPI ranks); the
+  // result is the same bit for bit as jobs = 1.
+  int jobs = 1;
+  linear::DwellMap map_dwells;
 };
 
 struct RmeResult {

@@ -217,6 +217,7 @@ struct SineDwellPoint {
   double residual_rel = 0.0;      // RMS of the fit residual / fitted amplitude
   double dc = 0.0;                // fitted constant (quasi-steady part of the output)
 };
+using DwellMap = std::function<std::vector<SineDwellPoint>(size_t n, const std::function<SineDwellPoint(size_t)>& dwell)>;
 struct SineOptions {
   double amplitude = 0.0;      // SI unit of the input; 0: automatic (above)
   bool steady_start = true;
@@ -232,6 +233,13 @@ struct SineOptions {
   // run.station_motion.
   std::function<void(Scenario& run, ModelStart& start, double f_hz, double amplitude)> start;
   std::function<void(const SineDwellPoint&)> on_point;  // after each frequency's fit (progress)
+  // How the frequencies' dwells are spread: map_dwells(n, dwell) returns
+  // dwell(i) for i = 0 .. n-1, in that order, computed on any threads (or
+  // processes) in any order (analysis::dwell_map: threads).  Each dwell builds
+  // its own scenario copy, model and integrator, so the result is the same bit
+  // for bit however they are spread.  Empty: one after the other.  With it,
+  // on_point is called as dwells finish, one call at a time.
+  DwellMap map_dwells;
 };
 struct SineDwellResult {
   FreqResp resp;                  // SI; make_freqresp of the fitted h
