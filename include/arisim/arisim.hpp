@@ -233,7 +233,7 @@ struct FrequencyOptions {
   bool from_rest = false;                 // sine: as --from-rest
   // sine: when it becomes true (e.g. from another thread) the dwell stops at
   // its next step with Error (Kind::Run, "interrupted ...")
-  const std::atomic<bool>* stop = nullptr;
+  const std::atomic<bool>* stop = nullptr;  int jobs = 0;  // sine: as --jobs, dwells at once (0: the machine's cores); the result is the same for every value
 };
 
 struct FrequencyResponse {
@@ -352,7 +352,7 @@ struct RmeOptions {
   bool amplitude_full = true;             // false: as --no-amplitude-full
   std::function<void(const std::string&)> progress;  // the progress lines the command prints on stderr
   // When it becomes true the sine dwells stop at their next step with Error (Kind::Run, "interrupted ...").
-  const std::atomic<bool>* stop = nullptr;
+  const std::atomic<bool>* stop = nullptr;  int jobs = 0;  // as --jobs: sine dwells at once (0: the machine's cores); the result is the same for every value
 };
 
 struct RmeAxis {

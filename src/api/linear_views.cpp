@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "arisim/analysis/parallel.hpp"
 #include "arisim/analysis/rme.hpp"
 #include "arisim/linear/freqresp.hpp"
 #include "arisim/linear/linearize_full.hpp"
@@ -90,6 +91,7 @@ linear::SineDwellResult sine_response(const arisim::Scenario& sc, int in, int ou
   so.steady_start = !fo.from_rest;
   so.settle_time = fo.settle_s;
   so.fit_periods = fo.periods;
+  so.map_dwells = analysis::dwell_map(fo.jobs > 0 ? fo.jobs : analysis::default_jobs());
   const auto runner = [](const OrbitalModel& m, double t_end, double dt, const std::function<void(const Sample&)>& cb) {
     Simulator sim(m);
     sim.run(t_end, dt, cb);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "arisim/analysis/parallel.hpp"
 #include "arisim/analysis/rme.hpp"
 #include "arisim/linear/scenario_options.hpp"
 #include "arisim/study/sweep.hpp"
@@ -61,6 +62,7 @@ Rme rme(const Scenario& scenario, const RmeOptions& a) {
         if (u.rack == sc.racks[o.rack_index].name) u.amplitude_dependence = ad;
     }
     o.progress = a.progress;
+    o.jobs = a.jobs > 0 ? a.jobs : analysis::default_jobs();
     const StopBridge bridge(a.stop);
     const analysis::RmeResult r = analysis::rme_compare(sc, o);
     Rme out;

@@ -17,6 +17,8 @@
 #include "arisim/linear/linearize_full.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/simulation.hpp"
+#include "arisim/study/mpi_dwells.hpp"
+#include "arisim/study/sweep.hpp"
 #include "arisim/units/units.hpp"
 #include "arisim/version.hpp"
 #include "command.hpp"
@@ -175,7 +177,8 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
                "accepted for old scripts and ignored: an enabled ARIS is always closed unless --open-loop");
   app.add_option("--jobs", a->jobs,
                  "sine: dwell frequencies run at once, threads (default: the machine's cores; 1: one after the\n"
-                 "other).  The result is the same bit for bit for every N")
+                 "other; under mpirun: threads of rank 0 beside the other ranks, default 1).  The result is the same\n"
+                 "bit for bit for every N and every number of ranks")
       ->check(CLI::PositiveNumber);
   app.add_flag("--from-rest", a->from_rest, "sine: start at the equilibrium at rest instead of the linear steady state");
   app.add_option("--rack", a->rack, "rack name (default: the first rack)");
@@ -204,6 +207,7 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
     header.push_back("scenario: " + a->scenario);
     header.push_back("input: " + a->input + ", output: " + a->output);
     linear::FreqResp r;
+    std::unique_ptr<study::MpiDwells> mpi;  // under mpirun (--method sine)
     if (a->open_loop && a->closed_loop)
       throw InputError("", 0, "--open-loop", "--open-loop and --closed-loop contradict each other");
     if (sine && a->open_loop)
@@ -245,7 +249,12 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
         so.steady_start = !a->from_rest;
         so.settle_time = a->settle;
         so.fit_periods = a->periods;
-        so.map_dwells = analysis::dwell_map(a->jobs > 0 ? a->jobs : analysis::default_jobs());
+        if (study::launched_by_mpi()) {  // the dwells over the ranks; rank 0 prints and writes
+          mpi = std::make_unique<study::MpiDwells>(a->jobs > 0 ? a->jobs : 1);
+          so.map_dwells = mpi->map();
+        } else {
+          so.map_dwells = analysis::dwell_map(a->jobs > 0 ? a->jobs : analysis::default_jobs());
+        }
         install_stop_signal_handlers();
         const linear::SineDwellResult sr = analysis::sine_dwell(sc, in, out, f, lo, so);
         for (const auto& n : sr.notes) header.push_back("note: " + n);
@@ -273,6 +282,7 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
         r = sr.resp;
       }
     }
+    if (mpi && mpi->rank() != 0) return 0;
     if (a->units == "thesis") {
       r = linear::to_thesis_units(r);
       header.push_back("units: thesis (ft, lbf, rad, s)");

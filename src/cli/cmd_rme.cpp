@@ -15,6 +15,8 @@
 #include "arisim/error.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/simulation.hpp"
+#include "arisim/study/mpi_dwells.hpp"
+#include "arisim/study/sweep.hpp"
 #include "arisim/units/units.hpp"
 #include "command.hpp"
 #include "quantity_option.hpp"
@@ -110,8 +112,9 @@ Registrar rme_cmd("rme", 45, [](CLI::App& app) -> std::function<int()> {
   app.add_flag("--no-full", a->no_full, "thesis model only (no sine dwell)");
   app.add_flag("--no-amplitude-full", a->no_amplitude_full, "no sine dwell with the amplitude-dependent umbilical");
   app.add_option("--jobs", a->jobs,
-                 "sine dwells run at once: threads (default: the machine's cores; 1: one after the other).\n"
-                 "The result is the same bit for bit for every N")
+                 "sine dwells run at once: threads (default: the machine's cores; 1: one after the other; under\n"
+                 "mpirun: threads of rank 0 beside the other ranks, default 1).  The result is the same bit for bit\n"
+                 "for every N and every number of ranks")
       ->check(CLI::PositiveNumber);
   app.add_flag("--json", a->json, "print JSON: bands[] {center_hz, flight_db, thesis_db, full_db, diff}, rms");
   app.add_option("-o,--output-file", a->out_file, "also write the JSON to FILE");
@@ -160,8 +163,15 @@ Registrar rme_cmd("rme", 45, [](CLI::App& app) -> std::function<int()> {
     }
     install_stop_signal_handlers();
     o.progress = [](const std::string& s) { std::cerr << s << "\n"; };
-    o.jobs = a->jobs > 0 ? a->jobs : analysis::default_jobs();
+    std::unique_ptr<study::MpiDwells> mpi;  // under mpirun: the dwells over the ranks; rank 0 prints and writes
+    if (study::launched_by_mpi()) {
+      mpi = std::make_unique<study::MpiDwells>(a->jobs > 0 ? a->jobs : 1);
+      o.map_dwells = mpi->map();
+    } else {
+      o.jobs = a->jobs > 0 ? a->jobs : analysis::default_jobs();
+    }
     const analysis::RmeResult r = analysis::rme_compare(sc, o);
+    if (mpi && mpi->rank() != 0) return 0;
     if (!a->out_file.empty()) {
       std::ofstream f(a->out_file);
       if (!f) throw RunError("cannot write '" + a->out_file + "'");
