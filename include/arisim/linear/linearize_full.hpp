@@ -238,7 +238,9 @@ struct SineOptions {
   // processes) in any order (analysis::dwell_map: threads).  Each dwell builds
   // its own scenario copy, model and integrator, so the result is the same bit
   // for bit however they are spread.  Empty: one after the other.  With it,
-  // on_point is called as dwells finish, one call at a time.
+  // on_point is called as dwells finish, one call at a time, but `run` and
+  // `start` are called from several threads at once: whatever they write
+  // outside the dwell's own model needs a lock.
   DwellMap map_dwells;
 };
 struct SineDwellResult {
