@@ -37,6 +37,10 @@ Estimate thesis_estimate(const std::string& name) {
   if (name == "rotational_coupling") return {"7.2(a): ~10x below the smallest damping eigenvalue; dropped", -1};
   if (name == "disturber_coupling") return {"7.1(d)-(h): disturber mass ~0.5% of the rotor; dropped", -1};
   if (name == "thesis_linear") return {"Sec. 10: coupling terms negligible at the micro-g level", -1};
+  if (name == "station_feedback")
+    return {"7.1(a): the station's local motion at the connection points is unaffected by the rack; no number", -1};
+  if (name == "station_local_rigidity")
+    return {"7.1(b): the station is locally rigid (one rotation about every connection point); no number", -1};
   return {"", -1};
 }
 
@@ -111,6 +115,37 @@ Scenario term_case_scenario(const Scenario& base, const std::string& name) {
   return s;
 }
 
+const std::vector<std::string>& station_term_names() {
+  static const std::vector<std::string> names = {"station_feedback", "station_local_rigidity"};
+  return names;
+}
+
+TermStudyPlan term_study_plan(const Scenario& base) {
+  TermStudyPlan p;
+  p.runs.push_back({"all_terms", base, false});
+  for (const auto& n : term_case_names()) {
+    p.runs.push_back({n, n == "thesis_linear" ? base : term_case_scenario(base, n), n == "thesis_linear"});
+    p.rows.push_back({n, p.runs.size() - 1, 0});
+  }
+  if (base.station.mode != StationMode::Flexible) return p;
+  // the run of `base` with one station switch set: the given scenario when it has that value already
+  auto variant = [&](const std::string& name, auto field, auto value, const std::string& label) -> size_t {
+    if (base.station.flexible.*field == value) return 0;
+    Scenario s = base;
+    s.station.flexible.*field = value;
+    p.runs.push_back({name + "." + label, std::move(s), false});
+    return p.runs.size() - 1;
+  };
+  const size_t two = variant("station_feedback", &StationModalSpec::coupling, StationCoupling::TwoWay, "two_way");
+  const size_t one = variant("station_feedback", &StationModalSpec::coupling, StationCoupling::OneWay, "one_way");
+  p.rows.push_back({"station_feedback", two, one});
+  const size_t per = variant("station_local_rigidity", &StationModalSpec::interface, StationInterface::PerNode, "per_node");
+  const size_t patch =
+      variant("station_local_rigidity", &StationModalSpec::interface, StationInterface::RigidPatch, "rigid_patch");
+  p.rows.push_back({"station_local_rigidity", per, patch});
+  return p;
+}
+
 void run_term_case(const Scenario& base, const std::string& name, const RunOptions& ro) {
   if (name == "thesis_linear") run_thesis_to_file(base, ro);
   else run_to_file(term_case_scenario(base, name), ro);
@@ -168,8 +203,9 @@ TermStudy run_term_study(const Scenario& base, const TermStudyOptions& opt) {
   const fs::path dir = own_dir ? fs::temp_directory_path() / ("arisim_terms_" + std::to_string(::getpid()))
                                : fs::path(opt.work_dir);
   fs::create_directories(dir);
-  std::vector<std::string> names = {"all_terms"};
-  for (const auto& n : term_case_names()) names.push_back(n);
+  const TermStudyPlan plan = term_study_plan(base);
+  std::vector<std::string> names;
+  for (const auto& r : plan.runs) names.push_back(r.name);
   std::vector<std::string> errors(names.size());
   std::vector<std::string> files(names.size());
   for (size_t i = 0; i < names.size(); ++i) files[i] = (dir / (names[i] + ".h5")).string();
@@ -183,7 +219,9 @@ TermStudy run_term_study(const Scenario& base, const TermStudyOptions& opt) {
     try {
       RunOptions ro;
       ro.output_path = files[i];
-      run_term_case(base, names[i], ro);
+      const TermRun& run = plan.runs[i];
+      if (run.thesis_linear) run_thesis_to_file(run.scenario, ro);
+      else run_to_file(run.scenario, ro);
     } catch (const std::exception& e) {
       errors[i] = e.what();
     }
@@ -203,9 +241,14 @@ TermStudy run_term_study(const Scenario& base, const TermStudyOptions& opt) {
   const double fs_hz = base.output.rate;
   const long first = static_cast<long>(std::ceil(opt.discard * fs_hz - 1e-9));
   for (const auto& sig : signals_of(base)) {
-    const Eigen::MatrixXd ref = h5_read_matrix(files[0], sig);
-    for (size_t i = 1; i < names.size(); ++i)
-      st.rows.push_back(compare_term_case(names[i], sig, ref, h5_read_matrix(files[i], sig), fs_hz, first, opt.requirement));
+    std::vector<Eigen::MatrixXd> rec(names.size());
+    auto record = [&](size_t i) -> const Eigen::MatrixXd& {
+      if (rec[i].size() == 0) rec[i] = h5_read_matrix(files[i], sig);
+      return rec[i];
+    };
+    for (const TermComparison& c : plan.rows)
+      st.rows.push_back(compare_term_case(c.name, sig, record(c.subtrahend), record(c.minuend), fs_hz, first,
+                                          opt.requirement));
   }
   if (own_dir) fs::remove_all(dir);
   return st;

@@ -32,6 +32,9 @@ Registrar terms_cmd("terms", 40, [](CLI::App& app) -> std::function<int()> {
       "difference in rack and science-point specific force (micro-g): quasi-steady and vibratory, peak, RMS and\n"
       "1/3-octave bands against the requirement, beside the thesis's own estimate (thesis_ug).  Verdicts in words,\n"
       "vibratory and quasi-steady (against the 1 ug quasi-steady requirement); the rule is printed under the table.\n"
+      "On a flexible station (station.mode: flexible) two more entries, each the difference of two runs of the same\n"
+      "assembly: station_feedback (station.coupling two_way minus one_way) and station_local_rigidity\n"
+      "(station.interface per_node minus rigid_patch).\n"
       "On a terminal, a progress line goes to stderr.");
   app.add_option("scenario", a->scenario, "scenario YAML file")->required();
   app.add_option("-o,--output", a->output, "HDF5 file for the table (/terms/table, attribute json)");
@@ -58,7 +61,7 @@ Registrar terms_cmd("terms", 40, [](CLI::App& app) -> std::function<int()> {
         if (done == total) std::fprintf(stderr, "\n");
         std::fflush(stderr);
       };
-      std::fprintf(stderr, "arisim terms: %zu runs of %g s\n", analysis::term_case_names().size() + 1, sc.duration);
+      std::fprintf(stderr, "arisim terms: %zu runs of %g s\n", analysis::term_study_plan(sc).runs.size(), sc.duration);
     }
     const analysis::TermStudy st = analysis::run_term_study(sc, opt);
     if (!a->output.empty()) analysis::write_term_study(a->output, st);

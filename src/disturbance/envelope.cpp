@@ -68,6 +68,12 @@ double point_force_magnitude(const PointForceSpec& f, double t) {
   const double e = Envelope{f.start, f.ramp}.value(t);
   if (e == 0.0) return 0.0;  // not started: exactly zero (and a bad amplitude stays out of the dynamics until then)
   if (f.shape == ForceShape::Step) return f.amplitude * e;
+  if (f.shape == ForceShape::Harmonics) {
+    double sum = 0.0;
+    for (size_t k = 0; k < f.harmonics.size(); ++k)
+      sum += f.harmonics[k].amplitude * std::sin(kTwoPi * static_cast<double>(k + 1) * f.frequency * t + f.harmonics[k].phase);
+    return e * sum;
+  }
   return e * f.amplitude * std::sin(kTwoPi * f.frequency * t + f.phase);  // sine
 }
 

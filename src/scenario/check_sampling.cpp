@@ -75,6 +75,11 @@ std::vector<Excitation> known_excitations(const Scenario& s) {
   for (size_t i = 0; i < s.forces.size(); ++i)
     if (s.forces[i].shape == ForceShape::Sine)
       out.push_back({"disturbances.forces[" + std::to_string(i) + "].frequency", s.forces[i].frequency});
+    else if (s.forces[i].shape == ForceShape::Harmonics && !s.forces[i].harmonics.empty()) {  // the highest harmonic counts
+      const size_t n = s.forces[i].harmonics.size();
+      out.push_back({"disturbances.forces[" + std::to_string(i) + "].harmonics[" + std::to_string(n - 1) + "]",
+                     static_cast<double>(n) * s.forces[i].frequency});
+    }
   return out;
 }
 

@@ -197,6 +197,8 @@ Json force(const PointForceSpec& f) {
   j["start"] = f.start;
   j["duration"] = f.duration;
   j["ramp"] = f.ramp;
+  j["harmonics"] = Json::array();
+  for (const auto& h : f.harmonics) j["harmonics"].push_back({{"amplitude", h.amplitude}, {"phase", h.phase}});
   return j;
 }
 

@@ -364,6 +364,19 @@ void read_station_motion(const Ctx& c, StationMotionSpec& s) {
   if (auto v = m.get("csv")) s.csv = read_csv_spec(*v);
 }
 
+// disturbances.forces[i].harmonics: harmonic k+1 of the fundamental, one {amplitude, phase} each.
+void read_harmonics(const MapView& m, PointForceSpec& f) {
+  const Ctx list = m.require("harmonics", "a harmonics force needs a list of {amplitude, phase}");
+  for (const auto& e : read_seq(list)) {
+    const MapView h = scenario_map(e);
+    ForceHarmonicSpec k;
+    k.amplitude = read_scalar(h.require("amplitude"), u::kForce);
+    if (auto v = h.get("phase")) k.phase = read_scalar(*v, u::kAngle);
+    f.harmonics.push_back(k);
+  }
+  if (f.harmonics.empty()) list.fail("a harmonics force needs at least one harmonic");
+}
+
 PointForceSpec read_force(const Ctx& c, const Bodies& bodies, std::set<std::string>& names) {
   const MapView m = scenario_map(c);
   PointForceSpec f;
@@ -372,10 +385,20 @@ PointForceSpec read_force(const Ctx& c, const Bodies& bodies, std::set<std::stri
   if (auto v = m.get("point")) f.point = read_vec3(*v, u::kLength);
   if (auto v = m.get("direction")) f.direction = read_axis(*v);
   if (auto v = m.get("shape")) f.shape = read_enum<ForceShape>(*v);
-  f.amplitude = read_scalar(m.require("amplitude"), f.shape == ForceShape::Impulse ? u::kImpulse : u::kForce);
+  const bool harmonics = f.shape == ForceShape::Harmonics;
+  if (!harmonics)
+    f.amplitude = read_scalar(m.require("amplitude"), f.shape == ForceShape::Impulse ? u::kImpulse : u::kForce);
+  else if (auto v = m.get("amplitude"))
+    v->fail("a harmonics force has no amplitude of its own: give each harmonic its amplitude (harmonics[k].amplitude)");
   if (auto v = m.get("frequency")) f.frequency = read_nonnegative(*v, u::kFrequency);
   else if (f.shape == ForceShape::Sine) m.fail_missing("frequency", "a sine force needs one");
-  if (auto v = m.get("phase")) f.phase = read_scalar(*v, u::kAngle);
+  else if (harmonics) m.fail_missing("frequency", "a harmonics force needs its fundamental frequency");
+  if (harmonics) read_harmonics(m, f);
+  else if (auto v = m.get("harmonics")) v->fail("harmonics are for shape: harmonics (this force's shape is " + to_string(f.shape) + ")");
+  if (auto v = m.get("phase")) {
+    if (harmonics) v->fail("a harmonics force has no phase of its own: give each harmonic its phase (harmonics[k].phase)");
+    f.phase = read_scalar(*v, u::kAngle);
+  }
   if (auto v = m.get("start")) f.start = read_nonnegative(*v, u::kTime);
   if (auto v = m.get("duration")) f.duration = read_positive(*v, u::kTime);
   if (auto v = m.get("ramp")) {

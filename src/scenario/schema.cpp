@@ -41,7 +41,7 @@ ARISIM_ENUM_TABLE(PreloadMode, {PreloadMode::Spring, "spring"}, {PreloadMode::St
 ARISIM_ENUM_TABLE(DisturberModel, {DisturberModel::Body, "body"}, {DisturberModel::Force, "force"})
 ARISIM_ENUM_TABLE(MotionKind, {MotionKind::Translation, "translation"}, {MotionKind::Rotation, "rotation"})
 ARISIM_ENUM_TABLE(ForceShape, {ForceShape::Sine, "sine"}, {ForceShape::Step, "step"},
-                  {ForceShape::Impulse, "impulse"})
+                  {ForceShape::Impulse, "impulse"}, {ForceShape::Harmonics, "harmonics"})
 ARISIM_ENUM_TABLE(AccelerometerLocation, {AccelerometerLocation::Heads, "heads"}, {AccelerometerLocation::Cm, "cm"})
 ARISIM_ENUM_TABLE(aris::PkMass, {aris::PkMass::Diagonal, "diagonal"}, {aris::PkMass::Full, "full"})
 #undef ARISIM_ENUM_TABLE
@@ -345,15 +345,22 @@ void disturbances(Table& t) {
   t.vector3("disturbances.forces[].direction", u::kDimensionless, vec(f.direction, u::kDimensionless),
             "direction, body axes (normalised)");
   t.choice("disturbances.forces[].shape", f.shape, "time shape");
-  req(t.add("disturbances.forces[].amplitude", Type::Number, {u::kForce, u::kImpulse}, "",
-            "amplitude [N] (impulse: area [N s])"));
-  t.number("disturbances.forces[].frequency", u::kFrequency, "", "frequency [Hz] (required for a sine)");
-  t.number("disturbances.forces[].phase", u::kAngle, num(f.phase, u::kAngle), "phase [rad] (sine)");
+  t.add("disturbances.forces[].amplitude", Type::Number, {u::kForce, u::kImpulse}, "required (not for harmonics)",
+        "amplitude [N] (impulse: area [N s]); a harmonics force gives one per harmonic instead");
+  t.number("disturbances.forces[].frequency", u::kFrequency, "",
+           "frequency [Hz] (required for a sine; harmonics: the fundamental)");
+  t.number("disturbances.forces[].phase", u::kAngle, num(f.phase, u::kAngle),
+           "phase [rad] (sine; a harmonics force gives one per harmonic)");
   t.number("disturbances.forces[].start", u::kTime, num(f.start, u::kTime),
-           "step or impulse time [s]; a sine is zero before it");
+           "step or impulse time [s]; a sine or harmonics force is zero before it");
   t.number("disturbances.forces[].duration", u::kTime, num(f.duration, u::kTime), "impulse width [s]");
   t.number("disturbances.forces[].ramp", u::kTime, num(f.ramp, u::kTime),
-           "sine or step: amplitude rise time from start [s] (C2 quintic envelope; 0: at once)");
+           "sine, harmonics or step: amplitude rise time from start [s] (C2 quintic envelope; 0: at once)");
+  t.list("disturbances.forces[].harmonics",
+         "shape harmonics (required there): an exercise-like periodic force, harmonic k+1 at (k+1) frequency");
+  req(t.number("disturbances.forces[].harmonics[].amplitude", u::kForce, "", "amplitude of the harmonic [N]"));
+  t.number("disturbances.forces[].harmonics[].phase", u::kAngle, num(ForceHarmonicSpec().phase, u::kAngle),
+           "phase of the harmonic [rad]: amplitude sin(2 pi (k+1) frequency t + phase)");
 }
 
 void points(Table& t) {

@@ -138,9 +138,17 @@ std::string scenario_summary(const Scenario& s) {
   for (const auto& u : s.umbilicals) umbilical_lines(os, u);
   for (const auto& d : s.disturbers) disturber_lines(os, d);
   motion_lines(os, s.station_motion);
-  for (const auto& f : s.forces)
-    os << "  force '" << f.name << "' on " << f.body << ": " << to_string(f.shape) << ", amplitude " << g(f.amplitude)
-       << (f.shape == ForceShape::Impulse ? " N s" : " N") << " along " << v3(f.direction) << "\n";
+  for (const auto& f : s.forces) {
+    os << "  force '" << f.name << "' on " << f.body << ": " << to_string(f.shape);
+    if (f.shape == ForceShape::Harmonics) {
+      os << " of " << g(f.frequency) << " Hz, amplitudes";
+      for (const auto& h : f.harmonics) os << " " << g(h.amplitude);
+      os << " N";
+    } else {
+      os << ", amplitude " << g(f.amplitude) << (f.shape == ForceShape::Impulse ? " N s" : " N");
+    }
+    os << " along " << v3(f.direction) << "\n";
+  }
   for (const auto& p : s.points)
     os << "  point '" << p.name << "' on " << p.body << " at " << q(p.position, "points[].position") << "\n";
   for (const auto& a : s.aris) aris_lines(os, a);

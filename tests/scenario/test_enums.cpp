@@ -104,7 +104,8 @@ Text scenario_text(const std::function<std::string(const std::string&)>& value) 
   put("        psd_value: [1e-12" + pu + ", 1e-12" + pu + "]");
   put("  forces:");
   const std::string fs = key("    - ", "shape", "disturbances.forces[].shape");
-  put(std::string("      amplitude: 1 ") + (fs == "impulse" ? "N*s" : "N"));
+  if (fs == "harmonics") put("      harmonics: [{amplitude: 1 N, phase: 0 rad}]");
+  else put(std::string("      amplitude: 1 ") + (fs == "impulse" ? "N*s" : "N"));
   put("      frequency: 1 Hz");
   put("aris:");
   put("  enabled: true");
@@ -180,11 +181,11 @@ TEST(ScenarioEnums, EveryTableHoldsEveryValueOnceAndRoundTrips) {
   check_table<IntegratorMethod>(8, "IntegratorMethod");
   check_table<SpecificForceMode>(2, "SpecificForceMode");
   check_table<AccelerationSource>(2, "AccelerationSource");
-  check_table<StationMode>(2, "StationMode");
+  check_table<StationMode>(3, "StationMode");
   check_table<PreloadMode>(4, "PreloadMode");
   check_table<DisturberModel>(2, "DisturberModel");
   check_table<MotionKind>(2, "MotionKind");
-  check_table<ForceShape>(3, "ForceShape");
+  check_table<ForceShape>(4, "ForceShape");
   check_table<AccelerometerLocation>(2, "AccelerometerLocation");
   check_table<aris::PkMass>(2, "PkMass");
 }

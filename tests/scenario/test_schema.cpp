@@ -77,6 +77,8 @@ disturbances:
               components: 10, seed: 3}]
     csv: {file: accel.csv, time_column: time, columns: [ax, ay, az], unit: ug}
   forces:
+    - {name: exercise, body: rack, point: [0, 0, 0.1 m], direction: [0, 0, 1], shape: harmonics, frequency: 1.2 Hz,
+       harmonics: [{amplitude: 0.05 N, phase: 0 rad}, {amplitude: 0.02 N, phase: 1 rad}], start: 0 s, ramp: 1 s, duration: 1 ms}
     - {name: push, body: rack, point: [0, 0, 0.1 m], direction: [0, 1, 0], shape: sine, amplitude: 0.1 N,
        frequency: 1 Hz, phase: 0.3 rad, start: 0 s, duration: 1 ms}
 points:

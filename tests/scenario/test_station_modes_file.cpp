@@ -453,4 +453,42 @@ TEST(StationModesFileCsv, Refusals) {
   }
 }
 
+// ------------------------------------------------------------ the shipped set
+
+// scenarios/station_modes.h5 and .csv (scripts/make_station_modes.py) hold the
+// same set: 20 elastic modes in 0.1-5 Hz, damping 0.5-2 %, four nodes.
+TEST(StationModesFileShipped, HdfAndCsvHoldTheSameSet) {
+  const std::string dir = std::string(ARISIM_SOURCE_DIR) + "/scenarios/";
+  StationModalSpec h;
+  read_station_modes_file(dir + "station_modes.h5", "flexible_station.yaml", 1, h);
+  ASSERT_EQ(h.modes.size(), 20u);
+  ASSERT_EQ(h.nodes.size(), 4u);
+  EXPECT_EQ(h.nodes[0].name, "rack_site_a");
+  EXPECT_EQ(h.nodes[1].name, "rack_site_b");
+  EXPECT_EQ(h.nodes[2].name, "exercise");
+  EXPECT_EQ(h.nodes[3].name, "pump");
+  for (size_t k = 0; k < h.modes.size(); ++k) {
+    EXPECT_GE(h.modes[k].frequency, 0.1);
+    EXPECT_LE(h.modes[k].frequency, 5.0);
+    EXPECT_GE(h.modes[k].damping_ratio, 0.005 - 1e-12);
+    EXPECT_LE(h.modes[k].damping_ratio, 0.02 + 1e-12);
+    if (k > 0) {
+      EXPECT_GE(h.modes[k].frequency, h.modes[k - 1].frequency);
+    }
+  }
+  StationModalSpec c;
+  c.nodes = h.nodes;
+  read_station_modes_file(dir + "station_modes.csv", "flexible_station.yaml", 1, c);
+  ASSERT_EQ(c.modes.size(), h.modes.size());
+  double scale = 0.0;
+  for (const auto& m : h.modes)
+    for (const auto& v : m.shape) scale = std::max(scale, v.cwiseAbs().maxCoeff());
+  for (size_t k = 0; k < h.modes.size(); ++k) {
+    EXPECT_NEAR(c.modes[k].frequency, h.modes[k].frequency, 1e-11 * h.modes[k].frequency);
+    EXPECT_NEAR(c.modes[k].damping_ratio, h.modes[k].damping_ratio, 1e-5 * h.modes[k].damping_ratio);
+    for (size_t n = 0; n < h.nodes.size(); ++n)
+      EXPECT_LT((c.modes[k].shape[n] - h.modes[k].shape[n]).cwiseAbs().maxCoeff(), 1e-9 * scale) << k << " " << n;
+  }
+}
+
 }  // namespace

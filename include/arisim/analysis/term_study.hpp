@@ -11,7 +11,9 @@
 // part (mean removed), reported as peak and RMS (micro-g) and band by band on
 // the 1/3-octave scheme as a fraction of the requirement.  Samples before
 // `discard` seconds are dropped from every statistic (transients: the slowest
-// passive mode decays with a time constant of ~200 s).
+// passive mode decays with a time constant of ~200 s).  On a flexible station,
+// two more entries measure the thesis's structural assumptions (see
+// station_term_names below).
 #pragma once
 
 #include <functional>
@@ -94,6 +96,33 @@ Scenario term_case_scenario(const Scenario& base, const std::string& name);
 void run_term_case(const Scenario& base, const std::string& name, const RunOptions& ro);
 TermRow compare_term_case(const std::string& name, const std::string& signal, const Eigen::MatrixXd& ref,
                           const Eigen::MatrixXd& other, double fs, long first, const std::string& requirement);
+
+// On a flexible station (station.mode: flexible) the study adds two entries for
+// the thesis's structural assumptions, each the difference of two runs of the
+// same assembly with one switch of station.* changed:
+//   station_feedback        two_way minus one_way coupling (station.coupling:
+//                           the rack's reaction on the station's modes, assumption (a))
+//   station_local_rigidity  per_node minus rigid_patch interface (station.interface:
+//                           the station locally rigid at a rack's attachments, assumption (b))
+// The other switch keeps the scenario's value.  None on a rigid station.
+const std::vector<std::string>& station_term_names();
+// The runs of a study and the rows' pairs: row `name` is the record of
+// runs[minuend] minus that of runs[subtrahend], signal by signal.  runs[0] is
+// the scenario as given (all_terms); a station variant equal to it reuses it.
+struct TermRun {
+  std::string name;        // also the case file's name
+  Scenario scenario;
+  bool thesis_linear = false;  // run the thesis's linear model instead of the full one
+};
+struct TermComparison {
+  std::string name;
+  size_t minuend = 0, subtrahend = 0;  // indices into TermStudyPlan::runs
+};
+struct TermStudyPlan {
+  std::vector<TermRun> runs;
+  std::vector<TermComparison> rows;
+};
+TermStudyPlan term_study_plan(const Scenario& base);
 TermStudy run_term_study(const Scenario& base, const TermStudyOptions& opt);
 std::string term_study_json(const TermStudy& st);
 std::string term_study_table(const TermStudy& st);

@@ -49,7 +49,8 @@ Vec3 imbalance_force(const DisturberSpec& d, double t);
 void rotor_axes(const Vec3& axis, Vec3& u1, Vec3& u2);
 
 // The signed magnitude of a point force at t [N] (impulse: its rectangle,
-// amplitude / duration), with its envelope for a sine or a step.
+// amplitude / duration), with its envelope for a sine, a step or harmonics
+// (sum over k of amplitude_k sin(2 pi (k+1) frequency t + phase_k)).
 double point_force_magnitude(const PointForceSpec& f, double t);
 
 }  // namespace arisim

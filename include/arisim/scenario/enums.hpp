@@ -40,7 +40,7 @@ enum class DisturberModel { Body, Force };
 // disturbances.station.sines[].kind, disturbances.station.random[].kind
 enum class MotionKind { Translation, Rotation };
 // disturbances.forces[].shape
-enum class ForceShape { Sine, Step, Impulse };
+enum class ForceShape { Sine, Step, Impulse, Harmonics };
 // aris.sensors.accelerometers.location: heads (each head point) | cm (the CM's, through Txtow)
 enum class AccelerometerLocation { Heads, Cm };
 // aris.controller.pk.mass is aris::PkMass (aris/controller_spec.hpp).

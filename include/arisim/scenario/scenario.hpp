@@ -248,13 +248,19 @@ struct StationMotionSpec {  // YAML: disturbances.station
   std::optional<CsvSeriesSpec> csv;
 };
 
+// One harmonic of a periodic force.  YAML: disturbances.forces[i].harmonics[k]
+struct ForceHarmonicSpec {
+  double amplitude = 0.0;         // [N]
+  double phase = 0.0;             // [rad]
+};
+
 // A force on a body at a point.  YAML: disturbances.forces[i]
 struct PointForceSpec {
   std::string name = "force";
   std::string body = "rack";
   Vec3 point = Vec3::Zero();      // body axes from body CM [m]
   Vec3 direction = Vec3::UnitX(); // unit, body axes
-  ForceShape shape = ForceShape::Sine;  // sine | step | impulse
+  ForceShape shape = ForceShape::Sine;  // sine | step | impulse | harmonics
   double amplitude = 0.0;         // [N] (impulse: [N s])
   double frequency = 0.0;         // [Hz] (sine)
   double phase = 0.0;             // [rad] (sine)
@@ -262,6 +268,9 @@ struct PointForceSpec {
   double duration = 1e-3;         // [s] impulse width (a rectangle of area amplitude)
   double ramp = 0.0;              // [s] sine / step: C2 rise of the amplitude from start (disturbance/envelope.hpp)
   std::string node;               // forces[i].node: station node it acts at (flexible station, body station)
+  // shape harmonics: an exercise-like periodic force, harmonic k (0-based) at
+  // (k+1) frequency: sum_k amplitude_k sin(2 pi (k+1) frequency t + phase_k), times the envelope
+  std::vector<ForceHarmonicSpec> harmonics;
 };
 
 // Science points where specific force is recorded.  YAML: points[i]
