@@ -183,6 +183,7 @@ TermStudy run_term_study(const Scenario& base, const TermStudyOptions& opt) {
     try {
       RunOptions ro;
       ro.output_path = files[i];
+      ro.steady = opt.steady;
       run_term_case(base, names[i], ro);
     } catch (const std::exception& e) {
       errors[i] = e.what();
@@ -200,6 +201,12 @@ TermStudy run_term_study(const Scenario& base, const TermStudyOptions& opt) {
   st.discard = opt.discard;
   st.to_s = base.duration;
   st.requirement = opt.requirement;
+  st.steady = opt.steady;
+  if (opt.steady)
+    for (const auto& f : files) {
+      st.steady_residual.push_back(h5_read_number_attribute(f, "/", "steady_state_residual_relative").value_or(-1.0));
+      st.steady_period.push_back(h5_read_number_attribute(f, "/", "steady_state_period").value_or(0.0));
+    }
   const double fs_hz = base.output.rate;
   const long first = static_cast<long>(std::ceil(opt.discard * fs_hz - 1e-9));
   for (const auto& sig : signals_of(base)) {
@@ -247,6 +254,13 @@ std::string term_study_json(const TermStudy& st) {
   win["from_s"] = st.discard;
   win["to_s"] = st.to_s;
   o["window"] = std::move(win);
+  o["start"] = st.steady ? "periodic steady state" : "equilibrium";
+  if (st.steady) {
+    json::Json sr;
+    for (size_t i = 0; i < st.cases.size() && i < st.steady_residual.size(); ++i) sr[st.cases[i]] = st.steady_residual[i];
+    o["steady_state_residual_relative"] = std::move(sr);
+    o["steady_state_period_s"] = st.steady_period.empty() ? 0.0 : st.steady_period[0];
+  }
   o["axes"] = json::Json::array({"x", "y", "z"});
   o["quasi_steady_limit_ug"] = kQuasiSteadyLimitUg;
   o["rule"] = term_study_rule();
@@ -263,6 +277,15 @@ std::string term_study_table(const TermStudy& st) {
                 "window: t = %g s to %g s (--discard %g s: the first %g s of every run are dropped)\n",
                 st.requirement.c_str(), kQuasiSteadyLimitUg, st.discard, st.to_s, st.discard, st.discard);
   o << line;
+  if (st.steady) {
+    double worst = 0.0;
+    for (double r : st.steady_residual) worst = std::max(worst, r);
+    std::snprintf(line, sizeof line,
+                  "start: every run at its own periodic steady state (--steady: shooting over T = %g s), largest "
+                  "relative residual |P(x)-x| of the %zu starts %.2e\n",
+                  st.steady_period.empty() ? 0.0 : st.steady_period[0], st.steady_residual.size(), worst);
+    o << line;
+  }
   std::snprintf(line, sizeof line, "%-24s %-34s %10s %10s %10s %10s %8s %9s %9s  %-58s %s\n", "term", "signal",
                 "peak", "rms", "quasi-st.", "vib. rms", "band Hz", "ratio", "thesis_ug", "verdict (vibratory)",
                 "quasi-steady verdict");

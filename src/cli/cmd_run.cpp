@@ -131,6 +131,7 @@ struct RunArgs {
   std::string resume;                // --resume FILE
   double checkpoint_interval = -1.0;  // --checkpoint-interval SECONDS
   bool allow_large_output = false;
+  bool steady = false;
 };
 
 Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
@@ -168,6 +169,12 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
                "run even when the ARIS closed loop (rigid-rack linearisation) has an unstable pole");
   add_quantity_option(app, "--checkpoint-interval", a->checkpoint_interval, units::kTime,
                       "write OUTPUT.ckpt at this interval of simulated time (sets output.checkpoint_interval)");
+  app.add_flag("--steady", a->steady,
+               "start the run at the periodic steady state of the scenario's periodic forcing (station sines, sine\n"
+               "forces, constant-speed rotors with a common period), found by shooting: Newton on the one-period\n"
+               "map of the full nonlinear model with the linearised monodromy matrix as its Jacobian (the linear\n"
+               "models: their own one-period map).  The residual |P(x)-x| is printed and stored in the root\n"
+               "attributes steady_state_*.  Refused (exit 2) when the forcing is not periodic");
   app.add_option("--resume", a->resume,
                  "continue the interrupted run of output FILE (its working file FILE.partial) from its checkpoint\n"
                  "FILE.ckpt (the scenario and --set values stored there are used; if given, they must resolve to the\n"
@@ -220,6 +227,7 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
     check_run_memory(sc);
     check_output_size(sc, opt.output_path, a->allow_large_output);
     opt.progress = !a->no_progress && isatty(STDERR_FILENO);
+    opt.steady = a->steady;
     install_stop_signal_handlers();
     ScenarioRun how;
     how.model = a->model == "thesis" ? RunModel::Thesis : a->model == "linearized" ? RunModel::Linearized : RunModel::Full;

@@ -18,6 +18,7 @@ struct TermsArgs {
   std::string scenario, output;
   std::vector<std::string> sets;
   bool json = false;
+  bool steady = false;
   int jobs = 0;
   double discard = 0.0, duration = -1.0;
   std::string requirement = "iss";
@@ -39,6 +40,11 @@ Registrar terms_cmd("terms", 40, [](CLI::App& app) -> std::function<int()> {
   add_quantity_option(app, "--duration", a->duration, units::kTime, "run length (overrides the scenario)");
   add_quantity_option(app, "--discard", a->discard, units::kTime,
                       "time dropped from the start of every statistic (transients; default 0, stated in the output)");
+  app.add_flag("--steady", a->steady,
+               "start every run (the reference and each case) at its own periodic steady state, found by shooting\n"
+               "(Newton on the one-period map of the full model; the thesis model's own map for thesis_linear), so\n"
+               "that no start-up transient needs discarding; the residual |P(x)-x| is printed.  Needs periodic\n"
+               "forcing (sines, constant-speed rotors; no random or CSV input, nothing ramping after t = 0)");
   app.add_option("--requirement", a->requirement, "requirement curve for the band ratios: iss | thesis")
       ->check(CLI::IsMember({"iss", "thesis"}));
   app.add_option("--jobs", a->jobs, "parallel runs (default: the machine's cores)");
@@ -50,6 +56,7 @@ Registrar terms_cmd("terms", 40, [](CLI::App& app) -> std::function<int()> {
     analysis::TermStudyOptions opt;
     opt.jobs = a->jobs > 0 ? a->jobs : std::max(1u, std::thread::hardware_concurrency());
     opt.discard = a->discard;
+    opt.steady = a->steady;
     opt.requirement = a->requirement;
     const bool tty = ::isatty(STDERR_FILENO) == 1;
     if (tty) {

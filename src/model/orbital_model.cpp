@@ -75,6 +75,14 @@ OrbitalModel::OrbitalModel(const Scenario& sc, ModelStart start) : sc_(sc), star
   solve_equilibrium();
   if (!aris_.empty()) capture_aris_bias();
   set_initial_offsets();
+  if (!start_.y.empty()) {  // ModelStart::y: the whole state at t = 0
+    SimTK::Vector& Y = state0_.updY();
+    if (static_cast<int>(start_.y.size()) != Y.size())
+      throw RunError("model start: expected " + std::to_string(Y.size()) + " state values, got " +
+                     std::to_string(start_.y.size()));
+    for (int i = 0; i < Y.size(); ++i) Y[i] = start_.y[i];
+    realize_acceleration(state0_);
+  }
 }
 
 OrbitalModel::~OrbitalModel() = default;

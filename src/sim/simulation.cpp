@@ -16,6 +16,7 @@
 #include "arisim/model/aris_force.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/outputs.hpp"
+#include "arisim/sim/periodic_steady_state.hpp"
 #include "arisim/sim/stepper.hpp"
 #include "arisim/sim/stop_schedule.hpp"
 #include "arisim/version.hpp"
@@ -432,7 +433,14 @@ RestartPoint restart_point(const Checkpoint& c) {
 
 RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
-  OrbitalModel model(sc);
+  if (opt.steady && opt.resume) throw InputError(sc.source_file, 0, "--steady", "a resumed run continues its checkpoint");
+  std::optional<PeriodicSteadyState> steady;
+  ModelStart start;
+  if (opt.steady) {
+    steady = periodic_steady_state(sc);
+    start.y = steady->y;
+  }
+  OrbitalModel model(sc, std::move(start));
   const std::string ckpt_path = checkpoint_path(opt.output_path);
   if (opt.memory && (opt.resume || sc.output.checkpoint_interval > 0.0))
     throw InputError(sc.source_file, 0, "output.checkpoint_interval",
@@ -445,6 +453,7 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
   if (!opt.resume && !opt.memory) std::remove(ckpt_path.c_str());  // a stale checkpoint of an earlier run of this file
   rec.set_attribute("/", "specific_force_mode", to_string(sc.output.specific_force));
   rec.set_attribute("/", "equilibrium_residual", model.equilibrium().residual);
+  if (steady) write_steady_state_attributes(rec, *steady);
   OutputWriter out(model, rec);
   Simulator sim(model);
   if (opt.resume) {
@@ -505,6 +514,7 @@ RunResult run_to_file(const Scenario& sc, const RunOptions& opt) {
                         a->setup().controller.spec.sample_rate);
   }
   res.notes = out.finish();  // sway-space attributes and warnings
+  if (steady) res.notes.insert(res.notes.begin(), "note: " + steady->summary());
   rec.finish(true, res.status);
   if (!opt.memory) std::remove(ckpt_path.c_str());  // the run is whole: nothing left to resume
   return res;

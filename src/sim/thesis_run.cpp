@@ -1,5 +1,6 @@
 #include "arisim/sim/thesis_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -22,6 +23,7 @@
 #include "arisim/model/orbital_model.hpp"
 #include "arisim/orbit/terms.hpp"
 #include "arisim/sim/outputs.hpp"
+#include "arisim/sim/periodic_steady_state.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/version.hpp"
 
@@ -316,6 +318,48 @@ class ExactStepper {
   long pieces_ = 0;
 };
 
+// The periodic steady state of a linear run (RunOptions::steady): the affine
+// one-period map x(0) -> x(T) of the exact stepping at the output interval
+// (or T / ceil(T / dt) when T is no whole number of intervals), solved by one
+// Newton step with M = expm(A T) (sim/periodic_steady_state.hpp); the station
+// integrators [y; y'] keep their start (the station's own periodic motion).
+PeriodicSteadyState linear_steady_start(const Scenario& sc, const LinearRun& ls, bool first_order, Eigen::VectorXd& x0) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  PeriodicSteadyState st;
+  st.period = forcing_period(sc).period;
+  const double dt = 1.0 / sc.output.rate, T = st.period;
+  const long nr = std::lround(T / dt);
+  const long N = std::abs(nr * dt - T) <= 1e-9 * T && nr > 0 ? nr : static_cast<long>(std::ceil(T / dt));
+  ExactStepper stepper(ls, T / static_cast<double>(N), first_order);
+  auto P = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXd xs = x;
+    for (long k = 0; k < N; ++k) stepper.step(k * (T / static_cast<double>(N)), xs);
+    return xs;
+  };
+  const int n = static_cast<int>(ls.sys.A.rows());
+  std::vector<bool> fixed(n, false);
+  for (int i = 0; i < n; ++i) {
+    const std::string& name = ls.sys.state_names[i];
+    fixed[i] = name.rfind("y.", 0) == 0 || name.rfind("ydot.", 0) == 0;
+  }
+  const Eigen::MatrixXd M = aris::zoh(ls.sys.A, Eigen::MatrixXd::Zero(n, 1), T).Ad;
+  double r = 0.0;
+  x0 = linear_periodic_start(P, M, ls.x0, fixed, &r);
+  double scale = 0.0;
+  for (int i = 0; i < n; ++i)
+    if (!fixed[i]) scale = std::max(scale, std::abs(x0[i]));
+  st.iterations = 2;
+  st.unknowns = static_cast<int>(std::count(fixed.begin(), fixed.end(), false));
+  st.groups.push_back({ls.model + " model states", "SI (mixed)", r, scale, scale > 0 ? r / scale : 0.0});
+  st.residual_absolute = r;
+  st.residual_relative = st.groups[0].relative;
+  st.history.push_back(st.residual_relative);
+  st.converged = st.residual_relative <= 1e-9 || r == 0.0;
+  st.y.assign(x0.data(), x0.data() + n);
+  st.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return st;
+}
+
 RunResult run_linear_to_file(const Scenario& sc, const LinearRun& ls, const RunOptions& opt,
                              LinearStepping stepping, std::chrono::steady_clock::time_point t0) {
   const int n = static_cast<int>(ls.sys.A.rows());
@@ -364,11 +408,18 @@ RunResult run_linear_to_file(const Scenario& sc, const LinearRun& ls, const RunO
     if (opt.on_time) opt.on_time(t);
   };
   RunResult res;
+  LinearRun steady_run = ls;  // opt.steady: started at its periodic steady state
+  if (opt.steady) {
+    const PeriodicSteadyState st = linear_steady_start(sc, ls, stepping != LinearStepping::Zoh, steady_run.x0);
+    write_steady_state_attributes(rec, st);
+    res.notes.push_back("note: " + st.summary());
+  }
+  const LinearRun& lr = steady_run;
   try {
-    write(0.0, ls.x0);
+    write(0.0, lr.x0);
     if (stepping != LinearStepping::Dopri5) {
       ExactStepper stepper(ls, dt, stepping == LinearStepping::Foh);
-      Eigen::VectorXd x = ls.x0;
+      Eigen::VectorXd x = lr.x0;
       for (long k = 1; k <= n_out; ++k) {
         check_signal((k - 1) * dt);
         stepper.step((k - 1) * dt, x);
@@ -389,7 +440,7 @@ RunResult run_linear_to_file(const Scenario& sc, const LinearRun& ls, const RunO
       std::vector<double> atol(n, is.accuracy * is.length_scale);
       for (int i = 6; i < std::min(n, 12); ++i) atol[i] /= is.time_scale;
       Dopri5 ode(rhs, atol, is.accuracy, is.max_step);
-      std::vector<double> xi, x(ls.x0.data(), ls.x0.data() + n);
+      std::vector<double> xi, x(lr.x0.data(), lr.x0.data() + n);
       ode.reset(0.0, x);
       ode.set_limit(sc.duration);
       long k = 1;

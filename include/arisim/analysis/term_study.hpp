@@ -34,6 +34,10 @@ struct TermStudyOptions {
   // the total and the name of the run that finished; from the worker threads,
   // one call at a time.
   std::function<void(int done, int total, const std::string& name)> progress;
+  // Every run (the reference and each case) starts at its own periodic steady
+  // state (RunOptions::steady: shooting on the full model; the linear model's
+  // one-period map for thesis_linear), so that no transient needs discarding.
+  bool steady = false;
 };
 
 // The verdict rule (term_study_rule() prints it under the table):
@@ -76,6 +80,9 @@ struct TermStudy {
   double discard = 0.0;            // statistics from t = discard ...
   std::string requirement;
   double to_s = 0.0;               // ... to the end of the run, t = to_s [s]
+  bool steady = false;             // every run started at its periodic steady state (TermStudyOptions::steady)
+  std::vector<double> steady_residual;  // per case (cases order): largest relative |P(x) - x| of its start
+  std::vector<double> steady_period;    // per case: the period T [s]
 };
 
 // The verdict rule in words (printed under the table, in the JSON as "rule").

@@ -65,6 +65,11 @@ struct ModelStart {
   // a sine dwell), applied after the equilibrium solve (which always sees zero
   // controller states); a rack not listed starts at zeros.
   std::map<std::string, std::vector<double>> aris_states;
+  // Set: the whole Simbody state Y = [q; u; z] at t = 0 (a periodic steady
+  // state found by shooting, sim/periodic_steady_state.hpp), in place of the
+  // equilibrium, the racks' initial offsets and aris_states; the equilibrium
+  // is still solved (it sets the preloads and the controllers' bias).
+  std::vector<double> y;
 };
 
 class OrbitalModel {

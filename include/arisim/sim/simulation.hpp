@@ -85,6 +85,12 @@ struct RunOptions {
   const Checkpoint* resume = nullptr;
   // Fault injection for tests: stop as a signal would, after this many samples.
   long stop_after_samples = -1;
+  // Start at the periodic steady state of the scenario's periodic forcing
+  // (sim/periodic_steady_state.hpp: shooting; the linear models: their own
+  // one-period map) instead of the equilibrium; the residual |P(x) - x| goes
+  // into the root attributes steady_state_* and a note.  InputError when the
+  // forcing is not periodic.
+  bool steady = false;
 };
 
 struct RunResult {
