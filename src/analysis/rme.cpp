@@ -169,6 +169,11 @@ std::vector<linear::SineDwellPoint> aris_sine_dwell(const Scenario& sc, int axis
   so.min_settle_periods = 1;
   so.min_fit_time = o.fit_min;
   so.samples_per_period = o.samples_per_period;
+  if (o.steady) {  // the start is the periodic steady state: nothing to settle
+    so.shooting = true;
+    so.settle_time = 0.0;
+    so.min_settle_periods = 0;
+  }
   // steady-state start: state = Im(X a e^{jwt}) at t = 0, X = (jw - A)^-1 B e_axis,
   // the loop's states [z (pos, rot, vel, angvel); the controller's]
   so.start = [&](Scenario& s, ModelStart& ms, double f, double a) {
@@ -287,6 +292,9 @@ RmeResult rme_compare(const Scenario& sc_in, const RmeOptions& o) {
   }
   r.notes.push_back("bands: thesis code's scheme (edges 6 Hz / 2^12 .. 6 Hz, 3 per octave, arithmetic centres); "
                     "band value = 20 log10 of the mean linear |H| over the code's grid logspace(-3,2,150) rad/s / 6.28");
+  if (o.full && o.steady)
+    r.notes.push_back("full model: every sine dwell starts at the periodic steady state of the nonlinear model "
+                      "(shooting from the thesis loop's steady state), no settling");
   r.notes.push_back("thesis model: linear rigid-rack plant (Eq. 73) closed by the linear ARIS controller, orbital terms off");
   if (o.full)
     r.notes.push_back("full model: sine dwell on the nonlinear Simbody model with the ARIS force element at every grid "

@@ -2,19 +2,62 @@
 // include/arisim/analysis/sine_dwell.hpp.
 #include "arisim/analysis/sine_dwell.hpp"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "arisim/model/orbital_model.hpp"
+#include "arisim/sim/periodic_steady_state.hpp"
 #include "arisim/sim/simulation.hpp"
 
 namespace arisim::analysis {
 
+namespace {
+// Integrates model m from its initial state, or (shooting) from the periodic
+// steady state found from it: the sample at t = 0 from that state, then the
+// run resumed there.  *residual receives the start's relative residual.
+void run_dwell(const OrbitalModel& m, double t_end, double dt, const std::function<void(const Sample&)>& on_sample,
+               bool shooting, double* residual) {
+  Simulator sim(m);
+  if (!shooting) {
+    sim.run(t_end, dt, on_sample);
+    return;
+  }
+  const PeriodicSteadyState ps = periodic_steady_state(m);
+  *residual = ps.residual_relative;
+  SimTK::State s = m.initial_state();
+  SimTK::Vector& Y = s.updY();
+  for (int i = 0; i < Y.size(); ++i) Y[i] = ps.y[i];
+  m.realize_acceleration(s);
+  on_sample(RealizedSample(m, s));
+  RestartPoint p;
+  p.t = 0.0;
+  p.y = ps.y;
+  p.next_sample = 1;
+  sim.resume_from(p);
+  sim.run(t_end, dt, on_sample);
+}
+}  // namespace
+
 linear::SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std::vector<double>& freqs_hz,
                                    const linear::FullLinearOptions& lo, const linear::SineOptions& so) {
-  const linear::SimRunner run = [](const OrbitalModel& m, double t_end, double dt,
-                                   const std::function<void(const Sample&)>& on_sample) {
-    Simulator sim(m);
-    sim.run(t_end, dt, on_sample);
+  const bool shooting = so.shooting && so.steady_start;
+  std::vector<double> residuals;
+  const linear::SimRunner run = [&](const OrbitalModel& m, double t_end, double dt,
+                                    const std::function<void(const Sample&)>& on_sample) {
+    double r = -1.0;
+    run_dwell(m, t_end, dt, on_sample, shooting, &r);
+    if (shooting) residuals.push_back(r);
   };
-  return linear::sine_dwell(sc, input, output, freqs_hz, lo, so, run);
+  linear::SineDwellResult res = linear::sine_dwell(sc, input, output, freqs_hz, lo, so, run);
+  if (shooting && !residuals.empty()) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "start of every dwell: the periodic steady state of the nonlinear model by shooting, largest "
+                  "relative residual |P(x)-x| %.2e over %zu dwells",
+                  *std::max_element(residuals.begin(), residuals.end()), residuals.size());
+    res.notes.push_back(buf);
+  }
+  return res;
 }
 
 }  // namespace arisim::analysis

@@ -45,6 +45,7 @@ struct FreqArgs {
   double settle = 0.0;
   int periods = 0;
   bool from_rest = false;
+  bool steady = false;
   bool open_loop = false;
   bool closed_loop = false;  // accepted, no effect
   bool json = false;
@@ -171,6 +172,9 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
                "leave the rack's ARIS out (its loop open; --method linear); the header says so");
   app.add_flag("--closed-loop", a->closed_loop,
                "accepted for old scripts and ignored: an enabled ARIS is always closed unless --open-loop");
+  app.add_flag("--steady", a->steady,
+               "sine: refine the linear steady start to the periodic steady state of the nonlinear model by shooting\n"
+               "(Newton on the one-period map; its residual is printed)");
   app.add_flag("--from-rest", a->from_rest, "sine: start at the equilibrium at rest instead of the linear steady state");
   app.add_option("--rack", a->rack, "rack name (default: the first rack)");
   app.add_option("--thesis-terms", a->thesis_terms, "thesis model: off (default, Eq. 73) | scenario")
@@ -237,6 +241,8 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
           }
         }
         so.steady_start = !a->from_rest;
+        if (a->steady && a->from_rest) throw InputError("", 0, "--steady", "--steady and --from-rest exclude each other");
+        so.shooting = a->steady;
         so.settle_time = a->settle;
         so.fit_periods = a->periods;
         install_stop_signal_handlers();
@@ -244,8 +250,9 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
         for (const auto& n : sr.notes) header.push_back("note: " + n);
         header.push_back(std::string("model: full nonlinear Simbody model, ") + loop +
                          " loop, method: sine dwell; initial state: " +
-                         (so.steady_start ? "steady-state response of the linearised full model at t = 0"
-                                          : "equilibrium at rest") +
+                         (so.shooting       ? "periodic steady state of the nonlinear model (shooting)"
+                          : so.steady_start ? "steady-state response of the linearised full model at t = 0"
+                                            : "equilibrium at rest") +
                          "; least-squares fit of c0 + a sin + b cos over whole periods");
         double settle_total = 0.0, sim_total = 0.0;
         for (const auto& p : sr.points) {

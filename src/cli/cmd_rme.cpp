@@ -34,6 +34,7 @@ struct RmeArgs {
   std::string axes = "xyz";
   double settle = 20.0, fit = 40.0;
   bool json = false, no_full = false, no_amplitude_full = false;
+  bool steady = false;
 };
 
 double at(const std::vector<double>& v, size_t i) {
@@ -105,6 +106,9 @@ Registrar rme_cmd("rme", 45, [](CLI::App& app) -> std::function<int()> {
                       "sine dwell: time discarded before the fit, at least one period (default 20 s)");
   add_quantity_option(app, "--fit", a->fit, units::kTime, "sine dwell: time fitted, whole periods, at least 2 (default 40 s)");
   app.add_option("--axes", a->axes, "axes to compare, any of x, y, z (default xyz)");
+  app.add_flag("--steady", a->steady,
+               "full model: start every sine dwell at the periodic steady state of the nonlinear model, found by\n"
+               "shooting from the thesis loop's steady state (no settling: --settle is not used)");
   app.add_flag("--no-full", a->no_full, "thesis model only (no sine dwell)");
   app.add_flag("--no-amplitude-full", a->no_amplitude_full, "no sine dwell with the amplitude-dependent umbilical");
   app.add_flag("--json", a->json, "print JSON: bands[] {center_hz, flight_db, thesis_db, full_db, diff}, rms");
@@ -118,6 +122,7 @@ Registrar rme_cmd("rme", 45, [](CLI::App& app) -> std::function<int()> {
     if (!(a->settle >= 0.0) || !(a->fit > 0.0)) throw InputError("", 0, "--settle/--fit", "need settle >= 0, fit > 0");
     o.settle_min = a->settle;
     o.fit_min = a->fit;
+    o.steady = a->steady;
     try {
       o.amplitude.station_accel = units::to_si(a->amplitude, units::kAcceleration);
     } catch (const std::invalid_argument& e) {

@@ -5,6 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+
+#include <Eigen/Eigenvalues>
 
 #include "arisim/aris/discretize.hpp"
 #include "arisim/error.hpp"
@@ -20,7 +23,7 @@ namespace {
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 // A singular value of M - I below this fraction of the largest is a neutral
 // direction (a free station's orbital drift), left where it starts.
-constexpr double kNeutral = 1e-6;
+constexpr double kNeutral = 1e-7;
 
 std::string num(double v) { return units::shortest_text(v); }
 
@@ -61,10 +64,14 @@ double common_period(const Scenario& sc, const std::vector<double>& f, double ma
 // index (q = [angles; translation], u likewise), as linear/linearize_full.cpp.
 int mob_index(int k) { return k < 3 ? 3 + k : k - 3; }
 
-// The pseudo-inverse of J with singular values below kNeutral * the largest
-// dropped; *dropped receives their number.
-Eigen::MatrixXd neutral_pinv(const Eigen::MatrixXd& J, int* dropped) {
+// The pseudo-inverse of J, in the variables scaled by d (each unknown's
+// integrator tolerance, so that mixed units compare), with singular values
+// below kNeutral * the largest dropped; *dropped receives their number.
+Eigen::MatrixXd neutral_pinv(const Eigen::MatrixXd& J0, const Eigen::VectorXd& d, int* dropped) {
+  const Eigen::MatrixXd J = d.cwiseInverse().asDiagonal() * J0 * d.asDiagonal();
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  if (std::getenv("ARISIM_PSS_DEBUG"))
+    std::fprintf(stderr, "scaled sv max %g min %g\n", svd.singularValues()(0), svd.singularValues()(J.rows() - 1));
   const Eigen::VectorXd& s = svd.singularValues();
   Eigen::VectorXd inv = Eigen::VectorXd::Zero(s.size());
   int k = 0;
@@ -73,7 +80,7 @@ Eigen::MatrixXd neutral_pinv(const Eigen::MatrixXd& J, int* dropped) {
     else ++k;
   }
   if (dropped) *dropped = k;
-  return svd.matrixV() * inv.asDiagonal() * svd.matrixU().transpose();
+  return d.asDiagonal() * (svd.matrixV() * inv.asDiagonal() * svd.matrixU().transpose()) * d.cwiseInverse().asDiagonal();
 }
 
 struct Group {
@@ -135,7 +142,7 @@ Eigen::VectorXd linear_periodic_start(const std::function<Eigen::VectorXd(const 
   Eigen::MatrixXd J(nv, nv);
   for (int i = 0; i < nv; ++i)
     for (int j = 0; j < nv; ++j) J(i, j) = M(v[i], v[j]) - (i == j ? 1.0 : 0.0);
-  const Eigen::MatrixXd Jinv = neutral_pinv(J, nullptr);
+  const Eigen::MatrixXd Jinv = neutral_pinv(J, Eigen::VectorXd::Ones(nv), nullptr);
   Eigen::VectorXd x = x0;
   auto res = [&](const Eigen::VectorXd& xs) {
     const Eigen::VectorXd d = P(xs) - xs;
@@ -222,8 +229,21 @@ PeriodicSteadyState periodic_steady_state(const OrbitalModel& model, const Stead
   for (int i = 0; i < nv; ++i)
     for (int j = 0; j < nv; ++j) A(i, j) = lin.ss.A(li[i], li[j]);
   const Eigen::MatrixXd M = aris::zoh(A, Eigen::MatrixXd::Zero(nv, 1), T).Ad;
+  if (std::getenv("ARISIM_PSS_DEBUG")) {
+    Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
+    std::vector<double> re;
+    for (int i = 0; i < nv; ++i) re.push_back(std::abs(es.eigenvalues()(i)));
+    std::sort(re.begin(), re.end());
+    for (int i = 0; i < std::min(nv, 24); ++i) std::fprintf(stderr, "|lambda| %g\n", re[i]);
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(M - Eigen::MatrixXd::Identity(nv, nv));
+    std::fprintf(stderr, "sv max %g min %g\n", svd.singularValues()(0), svd.singularValues()(nv - 1));
+  }
   int neutral = 0;
-  const Eigen::MatrixXd Jinv = neutral_pinv(M - Eigen::MatrixXd::Identity(nv, nv), &neutral);
+  Simulator sim(model);
+  const std::vector<double>& atol = sim.absolute_tolerances();
+  Eigen::VectorXd dscale(nv);
+  for (int k = 0; k < nv; ++k) dscale(k) = atol[yi[k]];
+  const Eigen::MatrixXd Jinv = neutral_pinv(M - Eigen::MatrixXd::Identity(nv, nv), dscale, &neutral);
   if (neutral > 0)
     out.notes.push_back(std::to_string(neutral) + " neutral direction" + (neutral == 1 ? "" : "s") +
                         " of the one-period map (M - I singular: a free station's orbital drift) left at the start");
@@ -240,8 +260,6 @@ PeriodicSteadyState periodic_steady_state(const OrbitalModel& model, const Stead
       rotors.push_back({b.name, static_cast<int>(b.term.mobod.getFirstQIndex(s0)), sc.disturbers[b.disturber].speed});
 
   // --- the one-period map of the full nonlinear model
-  Simulator sim(model);
-  const std::vector<double>& atol = sim.absolute_tolerances();
   auto P = [&](const std::vector<double>& y) {
     RestartPoint rp;
     rp.t = 0.0;
@@ -273,7 +291,7 @@ PeriodicSteadyState periodic_steady_state(const OrbitalModel& model, const Stead
       StateGroupResidual s{g.name, g.unit, 0.0, 0.0, 0.0};
       for (int k : g.members) {
         s.absolute = std::max(s.absolute, std::abs(r(k)));
-        s.scale = std::max(s.scale, std::abs(y[yi[k]]));
+        s.scale = std::max({s.scale, std::abs(y[yi[k]]), std::abs(yT[yi[k]])});
       }
       for (int k : g.members)
         worst = std::max(worst, std::abs(r(k)) / std::max({opt.rel_tol * s.scale, opt.abs_factor * atol[yi[k]], 1e-300}));

@@ -100,6 +100,9 @@ struct RmeOptions {
   int samples_per_period = 64;
   double max_step = 0.05;            // integrator max step [s] for the dwell
   std::function<void(const std::string&)> progress;  // optional progress lines
+  // Sine dwell: start at the periodic steady state of the nonlinear model by
+  // shooting (linear::SineOptions::shooting), no settling.
+  bool steady = false;
 };
 
 struct RmeResult {

@@ -232,6 +232,11 @@ struct SineOptions {
   // run.station_motion.
   std::function<void(Scenario& run, ModelStart& start, double f_hz, double amplitude)> start;
   std::function<void(const SineDwellPoint&)> on_point;  // after each frequency's fit (progress)
+  // With steady_start: refine the start (the linear steady state, or so.start's)
+  // to the periodic steady state of the nonlinear model by shooting (analysis::
+  // sine_dwell's runner; sim/periodic_steady_state.hpp), so that no settling
+  // is needed (settle_time 0 then suffices).
+  bool shooting = false;
 };
 struct SineDwellResult {
   FreqResp resp;                  // SI; make_freqresp of the fitted h

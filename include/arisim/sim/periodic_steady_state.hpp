@@ -23,7 +23,7 @@
 // the angle at the start plus Omega T, a whole number of turns; the rotor
 // group's residual is |q(T) - q(0) - Omega T|).  A free station's orbital
 // drift (the composite CM's neutral along-track direction, Hill's equations)
-// makes M - I singular: such directions (singular values below 1e-6 of the
+// makes M - I singular: such directions (singular values of the tolerance-scaled M - I below 1e-7 of the
 // largest) are left where they start and named in the notes.
 //
 // The linear models (`run --model thesis|linearized`) have their own affine
@@ -60,7 +60,7 @@ struct SteadyStateOptions {
   // Converged when every unknown's |P(x) - x| is below
   //   max(rel_tol * (largest |x| of its group), abs_factor * the integrator's absolute tolerance of it)
   double rel_tol = 1e-9;
-  double abs_factor = 10.0;
+  double abs_factor = 100.0;
 };
 
 // One group of states and its residual |P(x) - x| (infinity norm).
