@@ -310,9 +310,11 @@ PeriodicSteadyState periodic_steady_state(const OrbitalModel& model, const Stead
       best_y = y;
       best_groups = gres;
     }
-    const bool converged = worst <= 1.0;
-    // stop: converged, out of steps, or no longer improving (the integration's noise floor)
-    if (converged || it >= opt.max_iterations || worst > 0.5 * prev) {
+    // stop: out of steps, or no longer improving by half (the integration's
+    // noise floor); within the tolerance, one more step is taken only while
+    // the residual is above the integrator's own absolute tolerance
+    const bool at_floor = worst * opt.abs_factor <= 1.0;
+    if (at_floor || it >= opt.max_iterations || worst > 0.5 * prev) {
       out.converged = best <= 1.0;
       break;
     }

@@ -57,8 +57,10 @@ ForcingPeriod forcing_period(const Scenario& sc, double max_period = 1000.0, dou
 struct SteadyStateOptions {
   double max_period = 1000.0;   // [s] longest common period accepted
   int max_iterations = 8;       // Newton steps
-  // Converged when every unknown's |P(x) - x| is below
-  //   max(rel_tol * (largest |x| of its group), abs_factor * the integrator's absolute tolerance of it)
+  // Converged when every unknown's |P(x) - x| is below its tolerance
+  //   max(rel_tol * (largest |x| of its group), abs_factor * the integrator's absolute tolerance of it).
+  // Newton steps go on while the residual at least halves, until it is below
+  // 1 / abs_factor of that tolerance (the integration's noise floor), or max_iterations.
   double rel_tol = 1e-9;
   double abs_factor = 100.0;
 };
