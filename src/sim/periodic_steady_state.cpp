@@ -5,9 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-
-#include <Eigen/Eigenvalues>
 
 #include "arisim/aris/discretize.hpp"
 #include "arisim/error.hpp"
@@ -70,8 +67,6 @@ int mob_index(int k) { return k < 3 ? 3 + k : k - 3; }
 Eigen::MatrixXd neutral_pinv(const Eigen::MatrixXd& J0, const Eigen::VectorXd& d, int* dropped) {
   const Eigen::MatrixXd J = d.cwiseInverse().asDiagonal() * J0 * d.asDiagonal();
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  if (std::getenv("ARISIM_PSS_DEBUG"))
-    std::fprintf(stderr, "scaled sv max %g min %g\n", svd.singularValues()(0), svd.singularValues()(J.rows() - 1));
   const Eigen::VectorXd& s = svd.singularValues();
   Eigen::VectorXd inv = Eigen::VectorXd::Zero(s.size());
   int k = 0;
@@ -229,15 +224,6 @@ PeriodicSteadyState periodic_steady_state(const OrbitalModel& model, const Stead
   for (int i = 0; i < nv; ++i)
     for (int j = 0; j < nv; ++j) A(i, j) = lin.ss.A(li[i], li[j]);
   const Eigen::MatrixXd M = aris::zoh(A, Eigen::MatrixXd::Zero(nv, 1), T).Ad;
-  if (std::getenv("ARISIM_PSS_DEBUG")) {
-    Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
-    std::vector<double> re;
-    for (int i = 0; i < nv; ++i) re.push_back(std::abs(es.eigenvalues()(i)));
-    std::sort(re.begin(), re.end());
-    for (int i = 0; i < std::min(nv, 24); ++i) std::fprintf(stderr, "|lambda| %g\n", re[i]);
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(M - Eigen::MatrixXd::Identity(nv, nv));
-    std::fprintf(stderr, "sv max %g min %g\n", svd.singularValues()(0), svd.singularValues()(nv - 1));
-  }
   int neutral = 0;
   Simulator sim(model);
   const std::vector<double>& atol = sim.absolute_tolerances();
@@ -291,7 +277,7 @@ PeriodicSteadyState periodic_steady_state(const OrbitalModel& model, const Stead
       StateGroupResidual s{g.name, g.unit, 0.0, 0.0, 0.0};
       for (int k : g.members) {
         s.absolute = std::max(s.absolute, std::abs(r(k)));
-        s.scale = std::max({s.scale, std::abs(y[yi[k]]), std::abs(yT[yi[k]])});
+        s.scale = std::max({s.scale, std::abs(y[yi[k]]), std::abs(yT[yi[k]]), atol[yi[k]]});
       }
       for (int k : g.members)
         worst = std::max(worst, std::abs(r(k)) / std::max({opt.rel_tol * s.scale, opt.abs_factor * atol[yi[k]], 1e-300}));

@@ -71,7 +71,7 @@ struct StateGroupResidual {
                          // "station ..." (free), "aris rack controller", "rotor NAME angle"
   std::string unit;      // m, rad, m/s, rad/s, "controller units" (mixed)
   double absolute = 0.0; // max |P(x) - x| over the group [unit]
-  double scale = 0.0;    // max |x| over the group at the steady state [unit]
+  double scale = 0.0;    // max of |x|, |P(x)| and the integrator's absolute tolerance over the group [unit]
   double relative = 0.0; // absolute / scale (0 when scale is 0)
 };
 
