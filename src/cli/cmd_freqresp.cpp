@@ -48,6 +48,7 @@ struct FreqArgs {
   double settle = 0.0;
   int periods = 0;
   bool from_rest = false;
+  bool steady = false;
   bool open_loop = false;
   bool closed_loop = false;  // accepted, no effect
   bool json = false;
@@ -180,6 +181,9 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
                  "other; under mpirun: threads of rank 0 beside the other ranks, default 1).  The result is the same\n"
                  "bit for bit for every N and every number of ranks")
       ->check(CLI::PositiveNumber);
+  app.add_flag("--steady", a->steady,
+               "sine: refine the linear steady start to the periodic steady state of the nonlinear model by shooting\n"
+               "(Newton on the one-period map; its residual is printed)");
   app.add_flag("--from-rest", a->from_rest, "sine: start at the equilibrium at rest instead of the linear steady state");
   app.add_option("--rack", a->rack, "rack name (default: the first rack)");
   app.add_option("--thesis-terms", a->thesis_terms, "thesis model: off (default, Eq. 73) | scenario")
@@ -247,6 +251,8 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
           }
         }
         so.steady_start = !a->from_rest;
+        if (a->steady && a->from_rest) throw InputError("", 0, "--steady", "--steady and --from-rest exclude each other");
+        so.shooting = a->steady;
         so.settle_time = a->settle;
         so.fit_periods = a->periods;
         if (study::launched_by_mpi()) {  // the dwells over the ranks; rank 0 prints and writes
@@ -260,8 +266,9 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
         for (const auto& n : sr.notes) header.push_back("note: " + n);
         header.push_back(std::string("model: full nonlinear Simbody model, ") + loop +
                          " loop, method: sine dwell; initial state: " +
-                         (so.steady_start ? "steady-state response of the linearised full model at t = 0"
-                                          : "equilibrium at rest") +
+                         (so.shooting       ? "periodic steady state of the nonlinear model (shooting)"
+                          : so.steady_start ? "steady-state response of the linearised full model at t = 0"
+                                            : "equilibrium at rest") +
                          "; least-squares fit of c0 + a sin + b cos over whole periods");
         double settle_total = 0.0, sim_total = 0.0;
         for (const auto& p : sr.points) {

@@ -105,6 +105,9 @@ struct RmeOptions {
   // result is the same bit for bit as jobs = 1.
   int jobs = 1;
   linear::DwellMap map_dwells;
+  // Sine dwell: start at the periodic steady state of the nonlinear model by
+  // shooting (linear::SineOptions::shooting), no settling.
+  bool steady = false;
 };
 
 struct RmeResult {

@@ -242,6 +242,11 @@ struct SineOptions {
   // `start` are called from several threads at once: whatever they write
   // outside the dwell's own model needs a lock.
   DwellMap map_dwells;
+  // With steady_start: refine the start (the linear steady state, or so.start's)
+  // to the periodic steady state of the nonlinear model by shooting (analysis::
+  // sine_dwell's runner; sim/periodic_steady_state.hpp), so that no settling
+  // is needed (settle_time 0 then suffices).
+  bool shooting = false;
 };
 struct SineDwellResult {
   FreqResp resp;                  // SI; make_freqresp of the fitted h
