@@ -25,13 +25,13 @@ Mat3 so3_left_jacobian_inverse(const Vec3& th) {
   return Mat3::Identity() - 0.5 * S + c * S * S;
 }
 
-UmbilicalForceImpl::UmbilicalForceImpl(const SimTK::MobilizedBody& station, const SimTK::Transform& X_SF,
+UmbilicalForceImpl::UmbilicalForceImpl(const StationSide& station, const SimTK::Transform& X_SF,
                                        const SimTK::MobilizedBody& rack, const SimTK::Transform& X_RM,
                                        const UmbilicalParams* params)
-    : station_(station), rack_(rack), X_SF_(X_SF), X_RM_(X_RM), p_(params) {}
+    : side_(station), rack_(rack), X_SF_(X_SF), X_RM_(X_RM), p_(params) {}
 
 UmbilicalReading UmbilicalForceImpl::read(const SimTK::State& s) const {
-  return read(motion_of(station_, s), motion_of(rack_, s));
+  return read(side_.motion(s), motion_of(rack_, s));
 }
 
 UmbilicalReading UmbilicalForceImpl::read(const BodyMotion& st, const BodyMotion& rk) const {
@@ -68,20 +68,19 @@ UmbilicalReading UmbilicalForceImpl::read(const BodyMotion& st, const BodyMotion
 
 void UmbilicalForceImpl::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                    SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
-  const UmbilicalReading r = read(s);
-  const SimTK::Rotation R_GF = (station_.getBodyTransform(s) * X_SF_).R();
+  const BodyMotion st = side_.motion(s);
+  const UmbilicalReading r = read(st, motion_of(rack_, s));
+  const SimTK::Rotation R_GF = (st.X_GB * X_SF_).R();
   const SimTK::Vec3 f_G = R_GF * to_simtk(Vec3(r.wrench.head<3>()));
   const SimTK::Vec3 t_G = R_GF * to_simtk(Vec3(r.wrench.tail<3>()));
   const SimTK::Vec3 p_GM = (rack_.getBodyTransform(s) * X_RM_).p();
   rack_.applyForceToBodyPoint(s, X_RM_.p(), f_G, bodyForces);
   rack_.applyBodyTorque(s, t_G, bodyForces);
-  const SimTK::Vec3 p_SM = station_.findStationAtGroundPoint(s, p_GM);
-  station_.applyForceToBodyPoint(s, p_SM, -f_G, bodyForces);
-  station_.applyBodyTorque(s, -t_G, bodyForces);
+  side_.apply(s, p_GM, -f_G, -t_G, bodyForces);  // the station side: the same point, the opposite wrench
 }
 
 SimTK::Real UmbilicalForceImpl::calcPotentialEnergy(const SimTK::State& s) const {
-  const SimTK::Transform X_FM = ~(station_.getBodyTransform(s) * X_SF_) * (rack_.getBodyTransform(s) * X_RM_);
+  const SimTK::Transform X_FM = ~(side_.motion(s).X_GB * X_SF_) * (rack_.getBodyTransform(s) * X_RM_);
   Vec6 x;
   x.head<3>() = to_eigen(X_FM.p());
   x.tail<3>() = rotation_vector(to_eigen(X_FM.R()));

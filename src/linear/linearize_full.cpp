@@ -7,6 +7,7 @@
 #include "arisim/elements/umbilical.hpp"
 #include "arisim/error.hpp"
 #include "arisim/model/aris_force.hpp"
+#include "arisim/model/station_modes.hpp"
 #include "arisim/elements/convert.hpp"
 #include "arisim/orbit/terms.hpp"
 #include "arisim/json/json.hpp"
@@ -164,7 +165,12 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
   }
   out.controller_states = nc;
   out.controller_start = c0;
-  const int ns = c0 + nc;
+  // a flexible station's modal states [eta; eta'], after the controllers'
+  const StationModesForce* modes = model.station_modes();
+  const int nmod = modes ? 2 * modes->modes() : 0;
+  out.modal_start = c0 + nc;
+  out.modal_states = nmod;
+  const int ns = c0 + nc + nmod;
   const int nu_in = 9, ny = 12;
   for (int i = 0; i < nb; ++i)
     for (int k = 0; k < 6; ++k) out.dofs.push_back(bodies[fb[i]].name + "." + kDofSuffix[k]);
@@ -173,11 +179,12 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
   system.realize(s0, SimTK::Stage::Acceleration);
   std::vector<int> zy0;  // each controller's first state in Y = [q; u; z]
   for (const ArisForceImpl* a : elements) zy0.push_back(a->y_start(s0));
+  const int my0 = modes ? modes->y_start(s0) : 0;  // eta's first index in Y
 
   // xd = [x'; x''; xc'] (2 n + nc): the mechanical rows, then the controller's
   auto eval = [&](SimTK::State& s, Eigen::VectorXd& xd, Eigen::VectorXd& y) {
     system.realize(s, SimTK::Stage::Acceleration);  // not realize_acceleration: no re-prescribing
-    xd.resize(2 * n + nc);
+    xd.resize(2 * n + nc + nmod);
     for (int i = 0; i < nb; ++i) {
       const auto& mb = bodies[fb[i]].term.mobod;
       for (int k = 0; k < 6; ++k) {
@@ -189,12 +196,14 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
     for (size_t k = 0; k < elements.size(); ++k)
       for (int i = 0; i < out.controllers[k].states; ++i)
         xd[out.controllers[k].start - c0 + 2 * n + i] = yd[zy0[k] + i];
+    for (int i = 0; i < nmod; ++i) xd[2 * n + nc + i] = yd[my0 + i];
     y = full_outputs(model, out.rack_body, RealizedSample(model, s));
   };
   // a derivative [d xd; d y] (as eval's xd and y) into column `col` of A and C
   auto store = [&](int col, const Eigen::VectorXd& d) {
     out.ss.A.block(0, col, 2 * n, 1) = d.head(2 * n);
     if (nc) out.ss.A.block(c0, col, nc, 1) = d.segment(2 * n, nc);
+    if (nmod) out.ss.A.block(c0 + nc, col, nmod, 1) = d.segment(2 * n + nc, nmod);
     out.ss.C.col(col) = d.tail(ny);
   };
   // the central difference of two evaluations at +h and -h
@@ -327,6 +336,26 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
       store(out.controllers[k].start + i, difference(xp, yp, xm, ym, h));
     }
   }
+  // modal columns: eta moves the nodes by Phi eta (the length step at the
+  // largest shape), eta' likewise with the velocity step; Richardson as above
+  if (modes) {
+    const Eigen::VectorXd g = modes->shape_scale();
+    const int nm = modes->modes();
+    for (int i = 0; i < nmod; ++i) {
+      const double gi = g[i % nm] > 0.0 ? g[i % nm] : 1.0;
+      const double h = sc_h * (i < nm ? opt.length_step : opt.velocity_step) / gi;
+      auto central_z = [&](double hh) {
+        Eigen::VectorXd xp, yp, xm, ym;
+        for (int sgn : {+1, -1}) {
+          SimTK::State s = s0;
+          s.updY()[my0 + i] += sgn * hh;
+          eval(s, sgn > 0 ? xp : xm, sgn > 0 ? yp : ym);
+        }
+        return difference(xp, yp, xm, ym, hh);
+      };
+      store(c0 + nc + i, (4.0 * central_z(0.5 * h) - central_z(h)) / 3.0);
+    }
+  }
   out.rigid_map = T;
   if (station_prescribed) {
     for (int k = 0; k < 6; ++k) ss.A(2 * n + k, 2 * n + 6 + k) = 1.0;
@@ -424,6 +453,8 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
     for (int i = 0; i < c.states; ++i)
       ss.state_names.push_back((out.controllers.size() == 1 ? std::string("aris") : "aris." + c.rack) + ".xc." +
                           std::to_string(i));
+  for (int i = 0; i < nmod; ++i)
+    ss.state_names.push_back((i < nmod / 2 ? "station.eta." : "station.eta_dot.") + std::to_string(i % (nmod / 2)));
   return out;
 }
 

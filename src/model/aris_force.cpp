@@ -10,6 +10,7 @@
 #include "arisim/error.hpp"
 #include "arisim/elements/convert.hpp"
 #include "arisim/model/rack_at_cm.hpp"
+#include "arisim/model/station_modes.hpp"
 #include "arisim/orbit/terms.hpp"
 
 namespace arisim {
@@ -64,7 +65,7 @@ ArisForceImpl::ArisForceImpl(const ArisSpec& spec, ArisPlacement placement, SimT
       sub_(forces), station_(at_.station), rack_(at_.rack.mobod), setup_(std::move(setup)) {
   reader_params_.name = "aris_pose";
   reader_params_.preload = PreloadMode::None;
-  reader_ = std::make_unique<UmbilicalForceImpl>(station_, at_.X_SF, rack_, SimTK::Transform(), &reader_params_);
+  reader_ = std::make_unique<UmbilicalForceImpl>(at_.pose_side, at_.X_SF, rack_, SimTK::Transform(), &reader_params_);
   const std::string& source_file = at_.source_file;
   const aris::Lti& ss = setup_.controller.ss_axes;
   n_ = ss.states();
@@ -123,7 +124,7 @@ void ArisForceImpl::set_states(SimTK::State& s, const Eigen::VectorXd& xc) const
 Vec6 ArisForceImpl::relative_pose(const SimTK::State& s) const { return reader_->read(s).x; }
 
 Vec6 ArisForceImpl::relative_pose(const Sample& smp) const {
-  return reader_->read(smp.motion(station_), smp.motion(rack_)).x;
+  return reader_->read(side_motion(at_.pose_side, smp), smp.motion(rack_)).x;
 }
 
 Vec8 ArisForceImpl::commands(const SimTK::State& s, const Vec6& zrel) const {
@@ -179,7 +180,7 @@ void ArisForceImpl::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spati
     const SimTK::Vec3 p_R = to_simtk(g.spec.ract[j]);
     rack_.applyForceToBodyPoint(s, p_R, F_G, bf);
     const SimTK::Vec3 p_G = rack_.findStationLocationInGround(s, p_R);
-    station_.applyForceToBodyPoint(s, station_.findStationAtGroundPoint(s, p_G), -F_G, bf);
+    at_.actuator_sides[j].apply(s, p_G, -F_G, SimTK::Vec3(0), bf);  // the lower end: the same point
   }
 }
 

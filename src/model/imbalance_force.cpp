@@ -14,6 +14,12 @@ void ImbalanceForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spat
   for (size_t i = 0; i < imbalances_.size(); ++i) {
     const SimTK::MobilizedBody& mb = imbalances_[i].host;
     const Vec3 F_B = force_B(i, t);
+    if (const StationSide& side = imbalances_[i].side; side.on_node()) {
+      const BodyMotion m = side.motion(s);
+      side.apply(s, m.station_location(to_simtk(imbalances_[i].spec.position)), m.R() * to_simtk(F_B),
+                 SimTK::Vec3(0), bf);
+      continue;
+    }
     mb.applyForceToBodyPoint(s, to_simtk(imbalances_[i].spec.position), mb.getBodyRotation(s) * to_simtk(F_B), bf);
   }
 }

@@ -14,6 +14,7 @@
 #include "arisim/model/imbalance_force.hpp"
 #include "arisim/model/point_load_force.hpp"
 #include "arisim/model/rack_at_cm.hpp"
+#include "arisim/model/station_modes.hpp"
 #include "arisim/model/station_motion_load.hpp"
 
 namespace arisim {
@@ -91,6 +92,11 @@ void OrbitalModel::build() {
   matter_ = std::make_unique<SimbodyMatterSubsystem>(*system_);
   forces_ = std::make_unique<GeneralForceSubsystem>(*system_);
   station_motion_ = std::make_unique<StationMotion>(sc_.station_motion);
+  for (const auto& d : sc_.disturbers)
+    if (d.model == DisturberModel::Body && !d.node.empty())
+      throw InputError(sc_.source_file, 0, "disturbers.node",
+                       "disturber '" + d.name + "': a rotor body (model: body) on a flexible station's node is not "
+                       "modelled; use model: force there (the prescribed m e W^2 force moves with the node)");
 
   // --- geometry relative to the station CM (LVLH axes), then the composite CM
   const Mat3 R_LS = to_eigen(rotation_123(sc_.station.attitude).asMat33());
@@ -164,6 +170,10 @@ void OrbitalModel::build() {
     e.term.external_force_L = sc_.station.external_force;
     bodies_.push_back(e);
     if (!e.prescribed) term_bodies.push_back(e.term);
+    if (sc_.station.mode == StationMode::Flexible) {  // the first force: it zeroes the modal forces' sum
+      modes_ = new StationModesForce(sc_.station.flexible, e.term.mobod, forces_->getMySubsystemIndex());
+      Force::Custom(*forces_, modes_);
+    }
   }
   for (size_t i = 0; i < sc_.racks.size(); ++i) {
     const auto& r = sc_.racks[i];
@@ -229,7 +239,10 @@ void OrbitalModel::build() {
     const Mat3 R_SR = to_eigen(rotation_123(rs.attitude).asMat33());
     const Transform X_SF(Rotation(to_simtk(R_SR)), to_simtk(Vec3(rs.position + R_SR * u.point)));
     const Transform X_RM(Rotation(), to_simtk(u.point));
-    auto* impl = new UmbilicalForceImpl(bodies_[0].term.mobod, X_SF, bodies_[ri].term.mobod, X_RM, params.get());
+    const std::string& node = sc_.station.flexible.interface == StationInterface::PerNode && !u.station_node.empty()
+                                  ? u.station_node
+                                  : rack_node(rs);
+    auto* impl = new UmbilicalForceImpl(station_side(node, true), X_SF, bodies_[ri].term.mobod, X_RM, params.get());
     UmbilicalEntry ue;
     ue.name = u.name;
     ue.rack_body = ri;
@@ -282,11 +295,17 @@ void OrbitalModel::add_loads_and_station_control() {
     return bodies_[bi].term.mobod;
   };
   std::vector<PointLoad> loads;
-  for (const auto& f : sc_.forces) loads.push_back({f, mobod_of(f.body, "disturbances.forces.body")});
+  for (const auto& f : sc_.forces) {
+    loads.push_back({f, mobod_of(f.body, "disturbances.forces.body"), StationSide()});
+    if (!f.node.empty()) loads.back().side = station_side(f.node, false);
+  }
   if (!loads.empty()) SimTK::Force::Custom(*forces_, new PointLoadForce(std::move(loads), clock_.get()));
   std::vector<Imbalance> imbalances;
   for (const auto& d : sc_.disturbers)
-    if (d.model == DisturberModel::Force) imbalances.push_back({d, mobod_of(d.body, "disturbers.body")});
+    if (d.model == DisturberModel::Force) {
+      imbalances.push_back({d, mobod_of(d.body, "disturbers.body"), StationSide()});
+      if (!d.node.empty()) imbalances.back().side = station_side(d.node, false);
+    }
   if (!imbalances.empty()) SimTK::Force::Custom(*forces_, new ImbalanceForce(std::move(imbalances), clock_.get()));
   const BodyEntry& st = bodies_[0];
   if (st.prescribed) return;
@@ -430,6 +449,13 @@ void OrbitalModel::solve_equilibrium() {
       unknown_owner.push_back(-1);
       unknown_comp.push_back(j);
     }
+  // a flexible station: its static deflection under the quasi-steady loads
+  // (unknowns eta, equations eta'' = 0)
+  const int nm = modes_ ? modes_->modes() : 0;
+  for (int k = 0; k < nm; ++k) {
+    unknown_owner.push_back(-2);
+    unknown_comp.push_back(k);
+  }
   const int n = static_cast<int>(unknown_owner.size());
   if (n == 0) return;
   // the equilibrium is that of the quasi-steady loads alone: station at rest at
@@ -443,6 +469,7 @@ void OrbitalModel::solve_equilibrium() {
       for (int j = 0; j < 6; ++j) eqs.push_back({static_cast<int>(b), j});
   if (free_station)
     for (int j = 0; j < 3; ++j) eqs.push_back({0, j});
+  for (int k = 0; k < nm; ++k) eqs.push_back({-1, k});  // eta''_k
   const int m = static_cast<int>(eqs.size());
 
   auto set_unknowns = [&](const Eigen::VectorXd& x) {
@@ -451,11 +478,14 @@ void OrbitalModel::solve_equilibrium() {
       u.params->x0.setZero();
     }
     Vec3 ff = Vec3::Zero();
+    Eigen::VectorXd eta = Eigen::VectorXd::Zero(nm);
     for (int i = 0; i < n; ++i) {
-      if (unknown_owner[i] < 0) ff[unknown_comp[i]] = x[i];
+      if (unknown_owner[i] == -2) eta[unknown_comp[i]] = x[i];
+      else if (unknown_owner[i] < 0) ff[unknown_comp[i]] = x[i];
       else umbilicals_[unknown_owner[i]].params->w0[unknown_comp[i]] = x[i];
     }
     if (attitude_) attitude_->set_feed_forward(ff);
+    if (modes_) modes_->set_eta(state0_, eta);
   };
   auto residual = [&](const Eigen::VectorXd& x) {
     set_unknowns(x);
@@ -464,7 +494,9 @@ void OrbitalModel::solve_equilibrium() {
     for (int ph = 0; ph < phases; ++ph) {
       SimTK::State s = equilibrium_state(ph);
       realize_acceleration(s);
-      for (int i = 0; i < m; ++i) r[i] += bodies_[eqs[i].first].term.mobod.getOneUDot(s, SimTK::MobilizerUIndex(eqs[i].second));
+      for (int i = 0; i < m; ++i)
+        r[i] += eqs[i].first < 0 ? s.getYDot()[modes_->y_start(s) + nm + eqs[i].second]
+                                 : bodies_[eqs[i].first].term.mobod.getOneUDot(s, SimTK::MobilizerUIndex(eqs[i].second));
     }
     return Eigen::VectorXd(r / phases);
   };
@@ -522,6 +554,22 @@ void OrbitalModel::set_initial_offsets() {
   realize_acceleration(state0_);
 }
 
+// --- a flexible station's nodes (model/station_modes.hpp)
+StationSide OrbitalModel::station_side(const std::string& node, bool rack_connection) const {
+  const SimTK::MobilizedBody& st = bodies_[0].term.mobod;
+  if (!modes_) return StationSide(st);
+  const int i = node.empty() ? 0 : modes_->node_index(node);
+  if (i < 0) throw InputError(sc_.source_file, 0, "station.nodes", "no station node named '" + node + "'");
+  // one_way: the racks' connections move with the modes but do not drive them
+  const bool drives = !(rack_connection && sc_.station.flexible.coupling == StationCoupling::OneWay);
+  return modes_->side(i, drives);
+}
+
+std::string OrbitalModel::rack_node(const RackSpec& r) const {
+  if (!r.station_node.empty() || !modes_) return r.station_node;
+  return modes_->nodes().front().name;
+}
+
 // --- the ARIS elements: each is handed what it reads (model/aris_force.hpp)
 const ArisForceImpl* OrbitalModel::aris(const std::string& rack) const {
   for (const ArisForceImpl* a : aris_)
@@ -544,6 +592,12 @@ void OrbitalModel::add_aris(const ArisSpec& a) {
   at.orbit = orbit_.get();
   at.sensor_terms = specific_force_terms(sc_);
   at.source_file = sc_.source_file;
+  const std::string& node = rack_node(rs);
+  at.pose_side = station_side(node, true);
+  for (int j = 0; j < 8; ++j) {
+    const bool own = sc_.station.flexible.interface == StationInterface::PerNode && !a.actuator_nodes.empty();
+    at.actuator_sides[j] = station_side(own ? a.actuator_nodes[j] : node, true);
+  }
   auto* impl = new ArisForceImpl(a, std::move(at), forces_->getMySubsystemIndex(), build_aris_setup(sc_, a));
   aris_.push_back(impl);
   Force::Custom(*forces_, impl);
@@ -553,7 +607,7 @@ void OrbitalModel::add_aris(const ArisSpec& a) {
     params->name = "aris_passive";
     params->K = impl->setup().geometry.K_act;
     params->preload = PreloadMode::None;
-    Force::Custom(*forces_, new UmbilicalForceImpl(bodies_[0].term.mobod, X_SF, bodies_[ri].term.mobod, Transform(),
+    Force::Custom(*forces_, new UmbilicalForceImpl(station_side(node, true), X_SF, bodies_[ri].term.mobod, Transform(),
                                                    params.get()));
     umbilical_params_.push_back(std::move(params));  // kept alive with the model (not an umbilicals() entry)
   }

@@ -23,6 +23,12 @@ void PointLoadForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spat
   const double t = clock_->load_time(s.getTime());
   for (size_t i = 0; i < loads_.size(); ++i) {
     const SimTK::MobilizedBody& mb = loads_[i].body;
+    if (const StationSide& side = loads_[i].side; side.on_node()) {
+      const BodyMotion m = side.motion(s);
+      side.apply(s, m.station_location(to_simtk(loads_[i].spec.point)), m.R() * to_simtk(force_B(i, t)),
+                 SimTK::Vec3(0), bf);
+      continue;
+    }
     const SimTK::Vec3 F_G = mb.getBodyRotation(s) * to_simtk(force_B(i, t));
     mb.applyForceToBodyPoint(s, to_simtk(loads_[i].spec.point), F_G, bf);
   }

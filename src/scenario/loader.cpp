@@ -15,6 +15,7 @@
 #include "arisim/error.hpp"
 #include "arisim/orbit/terms.hpp"
 #include "arisim/scenario/schema.hpp"
+#include "arisim/scenario/station_modes_file.hpp"
 #include "loader_parts.hpp"
 
 namespace arisim {
@@ -44,9 +45,13 @@ std::string fmt(double v) {
   return os.str();
 }
 
-// Names of the bodies a disturber, force or point may sit on.
+// Names of the bodies a disturber, force or point may sit on (and a flexible
+// station's nodes).
 struct Bodies {
   std::vector<std::string> racks;
+  bool flexible = false;           // station.mode: flexible
+  std::vector<std::string> nodes;  // its station.nodes names
+  const StationModalSpec* modal = nullptr;  // its nodes' positions
   bool has(const std::string& b) const {
     return b == "station" || std::find(racks.begin(), racks.end(), b) != racks.end();
   }
@@ -79,6 +84,35 @@ std::string unique_name(const MapView& m, const std::string& fallback, std::set<
     m.ctx().fail_key("name", reason);
   }
   return n;
+}
+
+// A station node's name (racks[i].station_node, umbilicals[i].station_node,
+// disturbers/forces/points[i].node, aris.actuator_nodes[j]): a flexible
+// station's node.
+std::string read_node(const Ctx& c, const Bodies& bodies) {
+  const std::string n = read_name(c);
+  if (!bodies.flexible) c.fail("names a station node, but the station is not flexible (station.mode: flexible)");
+  if (std::find(bodies.nodes.begin(), bodies.nodes.end(), n) == bodies.nodes.end()) {
+    std::string have;
+    for (const auto& x : bodies.nodes) have += (have.empty() ? "" : ", ") + x;
+    c.fail("no station node named '" + n + "' (station.nodes: " + have + ")");
+  }
+  return n;
+}
+
+// The position of node `name` (read_node checked it).
+Vec3 node_position(const StationModalSpec& m, const std::string& name) {
+  for (const auto& n : m.nodes)
+    if (n.name == name) return n.position;
+  return Vec3::Zero();
+}
+
+// disturbers/forces/points[i].node: on the station body only.
+std::string read_body_node(const MapView& m, const Bodies& bodies, const std::string& body) {
+  const auto v = m.get("node");
+  if (!v) return "";
+  if (body != "station") v->fail("a node is a station node: give it with body: station (body is '" + body + "')");
+  return read_node(*v, bodies);
 }
 
 void read_orbit(const Ctx& c, OrbitSpec& o) {
@@ -147,6 +181,68 @@ Vec3 read_gains(const Ctx& c, const u::Dimension& d) {
   return g;
 }
 
+std::string folder_join(const std::string& dir, const std::string& file);
+
+// station.modes[k] (inline): frequency, damping_ratio, modal_mass and the
+// shape per node, stored mass-normalised (shape / sqrt(modal_mass)).
+StationModeSpec read_station_mode(const Ctx& c, const std::vector<StationNodeSpec>& nodes) {
+  const MapView m = scenario_map(c);
+  StationModeSpec k;
+  k.frequency = read_positive(m.require("frequency", "e.g. 0.8 Hz"), u::kFrequency);
+  if (auto v = m.get("damping_ratio")) k.damping_ratio = read_nonnegative(*v, u::kDimensionless);
+  const double mass = read_positive(m.require("modal_mass", "the generalised mass of the shape as given, e.g. 1e4 kg"),
+                                    u::kMass);
+  k.shape.assign(nodes.size(), Vec6::Zero());
+  const Ctx sc = m.require("shape", "per node: {translation: [..], rotation: [.. rad/m]}");
+  std::vector<std::string> names;
+  for (const auto& n : nodes) names.push_back(n.name);
+  const MapView sm(sc, names);  // an unknown node is an unknown key
+  const double scale = 1.0 / std::sqrt(mass);
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    const auto e = sm.get(nodes[i].name);
+    if (!e) continue;  // a node not listed: zero shape
+    const MapView nm(*e, {"translation", "rotation"});
+    if (auto v = nm.get("translation")) k.shape[i].head<3>() = scale * read_vec3(*v, u::kDimensionless);
+    if (auto v = nm.get("rotation")) k.shape[i].tail<3>() = scale * read_vec3(*v, u::kAngle / u::kLength);
+  }
+  return k;
+}
+
+// station.coupling, interface, nodes, modes (station.mode: flexible only).
+void read_flexible_station(const MapView& m, StationSpec& s) {
+  StationModalSpec& f = s.flexible;
+  const bool flexible = s.mode == StationMode::Flexible;
+  for (const char* key : {"coupling", "interface", "nodes", "modes"})
+    if (auto v = m.get(key); v && !flexible)
+      v->fail(std::string("'") + key + "' describes a flexible station: give it with station.mode: flexible");
+  if (!flexible) return;
+  if (auto v = m.get("coupling")) f.coupling = read_enum<StationCoupling>(*v);
+  if (auto v = m.get("interface")) f.interface = read_enum<StationInterface>(*v);
+  std::set<std::string> names;
+  if (auto v = m.get("nodes"))
+    for (const auto& e : read_seq(*v)) {
+      const MapView nm = scenario_map(e);
+      StationNodeSpec n;
+      nm.require("name", "e.g. rack_site_a");
+      n.name = unique_name(nm, "", names, "station node");
+      n.position = read_vec3(nm.require("position", "from the station CM, station axes, e.g. [10 m, 2 m, 0 m]"),
+                             u::kLength);
+      f.nodes.push_back(n);
+    }
+  const Ctx mc = m.require("modes", "a list of modes, or {file: station_modes.h5}");
+  if (mc.node().IsMap()) {
+    const MapView fm(mc, {"file"});
+    const Ctx fc = fm.require("file", "a modal file, .h5 or .csv (docs/scenario-reference.md)");
+    f.file = folder_join(fc.source().dir, read_string(fc));
+    read_station_modes_file(f.file, fc.source().file, fc.line(), f);
+  } else {
+    if (f.nodes.empty()) m.require("nodes").fail("a flexible station needs at least one node");
+    for (const auto& e : read_seq(mc)) f.modes.push_back(read_station_mode(e, f.nodes));
+  }
+  if (f.nodes.empty()) mc.fail("a flexible station needs at least one node (station.nodes, or the modal file's)");
+  if (f.modes.empty()) mc.fail("a flexible station needs at least one mode");
+}
+
 void read_station(const Ctx& c, StationSpec& s) {
   const MapView m = scenario_map(c);
   if (auto v = m.get("mode")) s.mode = read_enum<StationMode>(*v);
@@ -162,10 +258,11 @@ void read_station(const Ctx& c, StationSpec& s) {
     if (auto k = ac.get("kd")) s.attitude_kd = read_gains(*k, u::kDampingRot);
   }
   if (auto v = m.get("external_force")) s.external_force = read_vec3(*v, u::kForce);
+  read_flexible_station(m, s);
 }
 
 // aris_block: receives racks[i].aris (read after every rack is known).
-RackSpec read_rack(const Ctx& c, std::set<std::string>& names, std::optional<Ctx>& aris_block) {
+RackSpec read_rack(const Ctx& c, std::set<std::string>& names, std::optional<Ctx>& aris_block, const Bodies& bodies) {
   const MapView m = scenario_map(c);
   aris_block = m.get("aris");
   RackSpec r;
@@ -183,6 +280,7 @@ RackSpec read_rack(const Ctx& c, std::set<std::string>& names, std::optional<Ctx
   if (auto v = m.get("initial_velocity")) r.initial_velocity = read_vec3(*v, u::kVelocity);
   if (auto v = m.get("initial_angular_velocity")) r.initial_angular_velocity = read_vec3(*v, u::kAngularRate);
   if (auto v = m.get("sway_limit")) r.sway_limit = read_positive(*v, u::kLength);
+  if (auto v = m.get("station_node")) r.station_node = read_node(*v, bodies);
   return r;
 }
 
@@ -245,6 +343,7 @@ UmbilicalSpec read_umbilical(const Ctx& c, const Bodies& bodies, std::set<std::s
   if (dr) s.damping_ratio = read_nonnegative(*dr, u::kDimensionless);
   if (auto v = m.get("preload")) s.preload = read_enum<PreloadMode>(*v);
   if (auto v = m.get("amplitude_dependence")) s.amplitude_dependence = read_amplitude_dependence(*v);
+  if (auto v = m.get("station_node")) s.station_node = read_node(*v, bodies);
   return s;
 }
 
@@ -252,7 +351,15 @@ DisturberSpec read_disturber(const Ctx& c, const Bodies& bodies, std::set<std::s
   const MapView m = scenario_map(c);
   DisturberSpec d;
   d.name = unique_name(m, d.name, names, "disturber");
-  d.body = read_body(m, bodies, d.body);
+  if (auto h = m.get("host")) {  // a synonym of body
+    if (m.has("body")) h->fail("give either 'body' or its synonym 'host', not both");
+    d.body = read_string(*h);
+    if (!bodies.has(d.body)) h->fail("no body named '" + d.body + "' (bodies: " + bodies.list() + ")");
+  } else {
+    d.body = read_body(m, bodies, d.body);
+  }
+  d.node = read_body_node(m, bodies, d.body);
+  if (!d.node.empty()) d.position = node_position(*bodies.modal, d.node);  // unless given
   if (auto v = m.get("position")) d.position = read_vec3(*v, u::kLength);
   if (auto v = m.get("axis")) d.axis = read_axis(*v);
   d.speed = read_angular_speed(m.require("speed", "rad/s, rpm, or Hz = revolutions per second"));
@@ -369,6 +476,8 @@ PointForceSpec read_force(const Ctx& c, const Bodies& bodies, std::set<std::stri
   PointForceSpec f;
   f.name = unique_name(m, f.name, names, "force");
   f.body = read_body(m, bodies, f.body);
+  f.node = read_body_node(m, bodies, f.body);
+  if (!f.node.empty()) f.point = node_position(*bodies.modal, f.node);  // unless given
   if (auto v = m.get("point")) f.point = read_vec3(*v, u::kLength);
   if (auto v = m.get("direction")) f.direction = read_axis(*v);
   if (auto v = m.get("shape")) f.shape = read_enum<ForceShape>(*v);
@@ -399,6 +508,8 @@ PointSpec read_point(const Ctx& c, const Bodies& bodies, std::set<std::string>& 
   p.name = read_name(m.require("name"));
   if (!names.insert(p.name).second) m.require("name").fail("duplicate point name '" + p.name + "'");
   p.body = read_body(m, bodies, p.body);
+  p.node = read_body_node(m, bodies, p.body);
+  if (!p.node.empty()) p.position = node_position(*bodies.modal, p.node);  // unless given
   if (auto v = m.get("position")) p.position = read_vec3(*v, u::kLength);
   return p;
 }
@@ -578,6 +689,11 @@ ArisSpec read_aris(const Ctx& c, const Bodies& bodies, const std::string* own_ra
   }
   if (auto v = m.get("sensors")) read_aris_sensors(*v, a.accelerometers);
   if (auto v = m.get("record_states")) a.record_states = read_bool(*v);
+  if (auto v = m.get("actuator_nodes")) {
+    for (const auto& e : read_seq(*v)) a.actuator_nodes.push_back(read_node(e, bodies));
+    if (a.actuator_nodes.size() != 8)
+      v->fail("give the station node of each of the 8 actuators, got " + std::to_string(a.actuator_nodes.size()));
+  }
   return a;
 }
 
@@ -620,15 +736,18 @@ Scenario build_scenario(const Ctx& root) {
   if (auto v = m.get("output")) read_output(*v, s.output);
   if (auto v = m.get("station")) read_station(*v, s.station);
 
+  Bodies bodies;
+  bodies.flexible = s.station.mode == StationMode::Flexible;
+  for (const auto& n : s.station.flexible.nodes) bodies.nodes.push_back(n.name);
+  bodies.modal = &s.station.flexible;
   const Ctx rc = m.require("racks", "a list with at least one rack");
   std::set<std::string> names;
   std::vector<std::optional<Ctx>> rack_aris;  // racks[i].aris, per rack
   for (const auto& e : read_seq(rc)) {
     rack_aris.emplace_back();
-    s.racks.push_back(read_rack(e, names, rack_aris.back()));
+    s.racks.push_back(read_rack(e, names, rack_aris.back(), bodies));
   }
   if (s.racks.empty()) rc.fail("needs at least one rack");
-  Bodies bodies;
   for (const auto& r : s.racks) bodies.racks.push_back(r.name);
 
   names.clear();

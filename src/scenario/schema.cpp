@@ -195,7 +195,8 @@ void station(Table& t) {
   const StationSpec s;
   t.mapping("station", "the station body");
   t.choice("station.mode", s.mode,
-           "prescribed: the station follows the reference orbit; free: it moves under the racks' reactions");
+           "prescribed: the station follows the reference orbit; free: it moves under the racks' reactions; "
+           "flexible: free, plus structural modes seen at station.nodes (docs/model.md Sec. 4.4)");
   t.number("station.mass", u::kMass, num(s.mass, u::kMass), "station mass [kg]");
   t.add("station.inertia", Type::Matrix3, {u::kInertia}, "identity kg m^2", "inertia about the CM, station axes [kg m^2]");
   t.vector3("station.attitude", u::kAngle, vec(s.attitude, u::kAngle),
@@ -207,6 +208,29 @@ void station(Table& t) {
             "derivative gain per station axis [N m s/rad], >= 0");
   t.vector3("station.external_force", u::kForce, vec(s.external_force, u::kForce),
             "constant force (drag) in LVLH [N]");
+  // station.mode: flexible (docs/model.md Sec. 5.9); not in the resolved JSON
+  const StationModalSpec f;
+  yaml_only(t.choice("station.coupling", f.coupling,
+                     "flexible: two_way (every station-side force drives the modes) | one_way (the racks' umbilicals "
+                     "and actuators do not: the modal motion without the racks' reaction, imposed on them)"));
+  yaml_only(t.choice("station.interface", f.interface,
+                     "flexible: per_node (each attachment on its own node) | rigid_patch (every attachment of a rack "
+                     "moves with the rack's station_node, its translation carried rigidly to the attachment point)"));
+  yaml_only(t.list("station.nodes", "flexible: named station points that move with the modes (rack interfaces, "
+                                    "disturber mounts, science points)"));
+  yaml_only(req(t.name("station.nodes[].name", "", "node name")));
+  yaml_only(req(t.vector3("station.nodes[].position", u::kLength, "", "from the station CM, station axes [m]")));
+  yaml_only(t.list("station.modes",
+                   "flexible: the station's free-free structural modes, inline; or {file: PATH}: a modal file "
+                   "(.h5 or .csv, path relative to the scenario file; format in this reference)"));
+  yaml_only(t.string("station.modes.file", "", "flexible: modal file (.h5 or .csv) instead of the inline list"));
+  yaml_only(req(t.number("station.modes[].frequency", u::kFrequency, "", "natural frequency [Hz], > 0")));
+  yaml_only(t.number("station.modes[].damping_ratio", u::kDimensionless, "0", "modal damping ratio [-], >= 0"));
+  yaml_only(req(t.number("station.modes[].modal_mass", u::kMass, "",
+                         "generalised mass of the shape as given [kg]; the model divides the shape by its square root")));
+  yaml_only(req(t.mapping("station.modes[].shape",
+                          "per node NAME: {translation: [x, y, z] (dimensionless, m per m of modal coordinate), "
+                          "rotation: [x, y, z] rad/m}, station axes; a node not listed has zero shape")));
 }
 
 void aris(Table& t, const std::string& p);
@@ -232,6 +256,8 @@ void racks(Table& t) {
             "angular velocity relative to LVLH at t = 0, rack axes [rad/s]");
   t.number("racks[].sway_limit", u::kLength, "0 (none)",
            "sway space [m]: a run flags samples whose relative_position norm exceeds it");
+  yaml_only(t.name("racks[].station_node", "", "flexible station: the node the rack's attachments sit on (default: "
+                                              "the first node; rigid_patch moves all of them with it)"));
   aris(t, "racks[].aris");
 }
 
@@ -263,6 +289,8 @@ void umbilicals(Table& t) {
   req(t.number("umbilicals[].amplitude_dependence.transition", u::kLength, "", "transition amplitude x0 [m], > 0"));
   t.number("umbilicals[].amplitude_dependence.rotation_transition", u::kAngle, "0 (rotations linear)",
            "transition of the rotations [rad]");
+  yaml_only(t.name("umbilicals[].station_node", "", "flexible station, per_node: the node of the station side "
+                                                  "(default: the rack's station_node)"));
 }
 
 void disturbers(Table& t) {
@@ -270,6 +298,9 @@ void disturbers(Table& t) {
   t.list("disturbers", "imbalanced rotors on a body");
   t.name("disturbers[].name", d.name, "disturber name");
   t.string("disturbers[].body", d.body, "a rack name or station");
+  yaml_only(t.string("disturbers[].host", "", "a synonym of body")).excludes = {"body"};
+  yaml_only(t.name("disturbers[].node", "", "flexible station, body station: the node it is mounted on (position "
+                                           "defaults to the node's; model: force only)"));
   t.vector3("disturbers[].position", u::kLength, vec(d.position, u::kLength),
             "rotor centre from the body's CM, body axes [m]");
   t.vector3("disturbers[].axis", u::kDimensionless, vec(d.axis, u::kDimensionless), "spin axis, body axes (normalised)");
@@ -341,6 +372,8 @@ void disturbances(Table& t) {
   t.list("disturbances.forces", "point forces on a body");
   t.name("disturbances.forces[].name", f.name, "force name");
   t.string("disturbances.forces[].body", f.body, "a rack name or station");
+  yaml_only(t.name("disturbances.forces[].node", "", "flexible station, body station: the node it acts at (point "
+                                                    "defaults to the node's; point and direction move with the node)"));
   t.vector3("disturbances.forces[].point", u::kLength, vec(f.point, u::kLength), "point from the body CM, body axes [m]");
   t.vector3("disturbances.forces[].direction", u::kDimensionless, vec(f.direction, u::kDimensionless),
             "direction, body axes (normalised)");
@@ -361,6 +394,8 @@ void points(Table& t) {
   t.list("points", "science points where the specific force is recorded");
   req(t.name("points[].name", "", "point name (HDF5 /points/NAME)"));
   t.string("points[].body", p.body, "a rack name or station");
+  yaml_only(t.name("points[].node", "", "flexible station, body station: the node whose motion the point follows "
+                                       "(position defaults to the node's; specific force in the node's axes)"));
   t.vector3("points[].position", u::kLength, vec(p.position, u::kLength), "from the body CM, body axes [m]");
 }
 
@@ -431,6 +466,8 @@ void aris(Table& t, const std::string& p) {
   t.add(p + ".force_limit", Type::NumberList, {u::kForce}, "[] (none)",
         "per-actuator limit on the commanded force [N]: one for all, or a list of 8");
   t.boolean(p + ".record_states", a.record_states, "write /aris/controller_states");
+  yaml_only(t.add(p + ".actuator_nodes", Type::StringList, {}, "[] (the rack's node)",
+                  "flexible station, per_node: the station node of each actuator's lower end (8 names)"));
   t.mapping(p + ".sensors", "the controller's sensors");
   const ArisSpec::Accelerometers& s = a.accelerometers;
   const std::string ac = p + ".sensors.accelerometers";

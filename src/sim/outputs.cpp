@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "arisim/model/aris_force.hpp"
+#include "arisim/model/station_modes.hpp"
 #include "arisim/elements/convert.hpp"
 #include "arisim/elements/umbilical.hpp"
 
@@ -34,7 +35,8 @@ Vec3 point_specific_force(const OrbitalModel& m, int body, const Vec3& point_B, 
 }
 
 RelativePose relative_pose(const OrbitalModel& m, int rack_body, const RackSpec& r, const Sample& smp) {
-  const BodyMotion& st = smp.motion(m.bodies()[0].term.mobod);
+  // the interface: on a flexible station, carried by the rack's node
+  const BodyMotion st = side_motion(m.station_side(m.rack_node(r), true), smp);
   const TermBody& rb = m.bodies()[rack_body].term;
   const BodyMotion& rk = smp.motion(rb.mobod);
   const Mat3 R_GS = to_eigen(st.R().asMat33()), R_GR = to_eigen(rk.R().asMat33());
@@ -93,11 +95,21 @@ OutputWriter::OutputWriter(const OrbitalModel& model, Recorder& rec)
   }
   for (const auto& p : model.scenario().points) {
     const int bi = m_.body_index(p.body);
-    const int id = rec_.add_series("/points/" + p.name + "/specific_force", 3, "m/s^2", "body:" + p.body,
-                                   "specific force at the point (what an accelerometer reads), mode " + fmode);
+    const bool on_node = !p.node.empty();
+    const int id = rec_.add_series("/points/" + p.name + "/specific_force", 3, "m/s^2",
+                                   on_node ? "node:" + p.node : "body:" + p.body,
+                                   on_node ? "specific force at the point carried by station node '" + p.node +
+                                                 "' (rigid and modal motion), the node's axes, mode " + fmode
+                                           : "specific force at the point (what an accelerometer reads), mode " + fmode);
     rec_.set_attribute("/points/" + p.name, "position_body_m",
                        std::vector<double>{p.position.x(), p.position.y(), p.position.z()});
-    points_.push_back({bi, id, p.position});
+    points_.push_back({bi, id, p.position, on_node ? m_.station_side(p.node, false) : StationSide()});
+  }
+  if (const StationModesForce* sm = m_.station_modes()) {
+    eta_id_ = rec_.add_series("/station/modes/eta", sm->modes(), "kg^(1/2) m", "",
+                              "modal coordinates of the flexible station's modes (mass-normalised)");
+    eta_dot_id_ = rec_.add_series("/station/modes/eta_dot", sm->modes(), "kg^(1/2) m/s", "",
+                                  "rates of the modal coordinates");
   }
   for (const auto& u : m_.umbilicals())
     elements_.push_back(rec_.add_series("/elements/" + u.name + "/force_torque", 6, "N,N,N,N*m,N*m,N*m",
@@ -142,12 +154,19 @@ void OutputWriter::write(const Sample& smp) {
     rk.sway.add(p.position);
   }
   for (const auto& p : points_) {
-    const Vec3 f = point_specific_force(m_, p.body, p.point, smp, fs, f_terms_);
+    const Vec3 f = p.side.on_node() ? point_specific_force(m_.bodies()[p.body].term, p.point, side_motion(p.side, smp),
+                                                           fs, f_terms_)
+                                    : point_specific_force(m_, p.body, p.point, smp, fs, f_terms_);
     rec_.append(p.id, f.data());
+  }
+  if (const StationModesForce* sm = m_.station_modes()) {
+    const Eigen::VectorXd e = sm->eta(smp.raw_state()), ed = sm->eta_dot(smp.raw_state());
+    rec_.append(eta_id_, e.data());
+    rec_.append(eta_dot_id_, ed.data());
   }
   for (size_t k = 0; k < elements_.size(); ++k) {
     const UmbilicalForceImpl& u = *m_.umbilicals()[k].impl;
-    const Vec6 w = u.read(smp.motion(u.station()), smp.motion(u.rack())).wrench;
+    const Vec6 w = u.read(side_motion(u.station_side(), smp), smp.motion(u.rack())).wrench;
     rec_.append(elements_[k], w.data());
   }
   bool saturated = false;

@@ -14,6 +14,7 @@
 #include "arisim/error.hpp"
 #include "arisim/units/format.hpp"
 #include "arisim/model/aris_force.hpp"
+#include "arisim/model/station_modes.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "arisim/sim/outputs.hpp"
 #include "arisim/sim/stepper.hpp"
@@ -172,6 +173,7 @@ class Evaluator {
   void sample(double t, const std::vector<double>& y, const std::vector<double>* dy,
               const std::function<void(const Sample&)>& on_sample) {
     bool realized = true;
+    const double* ydot = dy ? dy->data() : nullptr;  // the flexible station's modal accelerations
     if (dy && closed_form_) {
       SimTK::Vector& Y = s_.updY();
       for (int i = 0; i < ny_; ++i) Y[i] = y[i];
@@ -190,7 +192,7 @@ class Evaluator {
       check_finite(m_, s_);
       simbody_motions(m_.matter(), s_, nullptr, motion_);
     }
-    on_sample(Sample(m_, s_, motion_, realized));
+    on_sample(Sample(m_, s_, motion_, realized, ydot));
   }
 
  private:
@@ -256,6 +258,16 @@ Simulator::Simulator(const OrbitalModel& model) : m_(model) {
   // auxiliary states z (the controller's): their own scales
   atol_.resize(st.getNY(), spec.accuracy);
   set_controller_atol(model, spec.accuracy, atol_);
+  if (const StationModesForce* sm = model.station_modes()) {
+    // a flexible station's eta [kg^1/2 m]: the node translation length_scale, through the largest shape
+    const Eigen::VectorXd g = sm->shape_scale();
+    const int y0 = sm->y_start(st), nm = sm->modes();
+    for (int k = 0; k < nm; ++k) {
+      const double a = spec.accuracy * spec.length_scale / (g[k] > 0.0 ? g[k] : 1.0);
+      atol_[y0 + k] = a;
+      atol_[y0 + nm + k] = a / spec.time_scale;
+    }
+  }
 }
 
 // Simbody's integrators run from the start to t_end in one piece: what needs

@@ -201,6 +201,33 @@ case("denormal_mass.yaml", "rack mass 4.9e-324 kg (denormal: Simbody would see a
 case("absurd_mass.yaml", "rack mass 1e40 kg (beyond 1e30 in SI)", sub("    mass: 54.916 slug", "    mass: 1e40 kg"), "racks[0].mass", "too large", marker="mass: 1e40 kg")
 case("denormal_stiffness.yaml", "umbilical stiffness 1e-320 N/m (denormal)", sub("k_translation: [86.4 lbf/ft,", "k_translation: [1e-320 N/m,"), "umbilicals[0].k_translation[0]", "is denormal", marker="k_translation: [1e-320 N/m")
 
+# --- the flexible station (station.mode: flexible)
+FLEX = """  mode: flexible
+  nodes:
+    - {name: site_a, position: [0 m, 3 m, 1.5 m]}
+    - {name: pump, position: [20 m, -5 m, 2 m]}
+  modes:
+    - frequency: 0.8 Hz
+      damping_ratio: 0.01
+      modal_mass: 1.0e4 kg
+      shape:
+        site_a: {translation: [0.0, 0.0, 1.0], rotation: [0 rad/m, 0.01 rad/m, 0 rad/m]}
+"""
+def flex(text=FLEX, base=BASE):
+    return sub("  mode: prescribed\n", text, base)
+case("flex_unknown_shape_node.yaml", "a mode shape at a node that station.nodes does not list", flex(FLEX.replace("        site_a: {", "        site_b: {")), "station.modes[0].shape.site_b", "did you mean 'site_a'?", marker="site_b: {")
+case("flex_duplicate_node.yaml", "two station nodes with one name", flex(FLEX.replace("name: pump", "name: site_a")), "station.nodes[1].name", "duplicate station node name 'site_a'", marker="name: site_a, position: [20 m")
+case("flex_zero_frequency.yaml", "a mode of frequency 0", flex(FLEX.replace("frequency: 0.8 Hz", "frequency: 0 Hz")), "station.modes[0].frequency", "must be positive", marker="frequency: 0 Hz")
+case("flex_negative_damping.yaml", "a mode with a negative damping ratio", flex(FLEX.replace("damping_ratio: 0.01", "damping_ratio: -0.01")), "station.modes[0].damping_ratio", "must not be negative", marker="damping_ratio: -0.01")
+case("flex_missing_modal_mass.yaml", "a mode without its modal mass", flex(FLEX.replace("      modal_mass: 1.0e4 kg\n", "")), "station.modes[0].modal_mass", "missing required key 'modal_mass'", marker="- frequency: 0.8 Hz")
+case("flex_rotation_unit.yaml", "a rotation shape without its unit rad/m", flex(FLEX.replace("rotation: [0 rad/m, 0.01 rad/m, 0 rad/m]", "rotation: [0 rad, 0.01 rad, 0 rad]")), "station.modes[0].shape.site_a.rotation[0]", "expected", marker="rotation: [0 rad,")
+case("flex_keys_on_rigid_station.yaml", "station.nodes on a station that is not flexible", sub("  mode: prescribed\n", "  mode: free\n  nodes:\n    - {name: site_a, position: [0 m, 3 m, 1.5 m]}\n"), "station.nodes", "give it with station.mode: flexible", marker="  nodes:")
+case("flex_no_modes.yaml", "a flexible station without modes", flex(FLEX[: FLEX.index("  modes:")]), "station.modes", "missing required key 'modes'", marker="  mode: flexible")
+case("flex_node_on_rigid_station.yaml", "racks[0].station_node on a station that is not flexible", sub("    position: [0 m, 3 m, 1.5 m]\n", "    position: [0 m, 3 m, 1.5 m]\n    station_node: site_a\n"), "racks[0].station_node", "the station is not flexible", marker="station_node: site_a")
+case("flex_unknown_rack_node.yaml", "racks[0].station_node names no station node", flex(base=sub("    position: [0 m, 3 m, 1.5 m]\n", "    position: [0 m, 3 m, 1.5 m]\n    station_node: site_x\n")), "racks[0].station_node", "no station node named 'site_x'", marker="station_node: site_x")
+case("flex_point_node_on_rack.yaml", "a science point on a node but on body rack", flex(base=sub("    position: [1.75 ft, 1.59 ft, 3.17 ft]\n", "    position: [1.75 ft, 1.59 ft, 3.17 ft]\n    node: pump\n")), "points[0].node", "give it with body: station", marker="    node: pump")
+case("flex_actuator_nodes_count.yaml", "aris.actuator_nodes with 2 names (needs 8)", flex(base=add("aris:\n  enabled: true\n  rack: rack\n  actuator_nodes: [site_a, pump]\n")), "aris.actuator_nodes", "8 actuators, got 2", marker="actuator_nodes")
+
 with open(out + "/README.md", "w") as f:
     f.write("""# Bad scenario inputs
 

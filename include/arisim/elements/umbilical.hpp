@@ -29,6 +29,7 @@
 
 #include "arisim/elements/amplitude_stiffness.hpp"
 #include "arisim/elements/body_motion.hpp"
+#include "arisim/elements/station_node.hpp"
 #include "arisim/scenario/scenario.hpp"
 
 namespace arisim {
@@ -61,20 +62,28 @@ struct UmbilicalReading {
 
 class UmbilicalForceImpl : public SimTK::Force::Custom::Implementation {
  public:
+  // station: the station side of F (the rigid station body, or a flexible
+  // station's node: elements/station_node.hpp); X_SF in station axes either way.
+  UmbilicalForceImpl(const StationSide& station, const SimTK::Transform& X_SF, const SimTK::MobilizedBody& rack,
+                     const SimTK::Transform& X_RM, const UmbilicalParams* params);
   UmbilicalForceImpl(const SimTK::MobilizedBody& station, const SimTK::Transform& X_SF,
-                     const SimTK::MobilizedBody& rack, const SimTK::Transform& X_RM, const UmbilicalParams* params);
+                     const SimTK::MobilizedBody& rack, const SimTK::Transform& X_RM, const UmbilicalParams* params)
+      : UmbilicalForceImpl(StationSide(station), X_SF, rack, X_RM, params) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                  SimTK::Vector_<SimTK::Vec3>& particleForces, SimTK::Vector& mobilityForces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
   UmbilicalReading read(const SimTK::State& s) const;
   // The same from the two bodies' motion (elements/body_motion.hpp): the element's law
-  // is a function of the station's and the rack's pose and velocity only.
+  // is a function of the station's and the rack's pose and velocity only
+  // (`station`: the station side's frame, StationSide::motion).
   UmbilicalReading read(const BodyMotion& station, const BodyMotion& rack) const;
-  const SimTK::MobilizedBody& station() const { return station_; }
+  const SimTK::MobilizedBody& station() const { return side_.station(); }
+  const StationSide& station_side() const { return side_; }
   const SimTK::MobilizedBody& rack() const { return rack_; }
 
  private:
-  SimTK::MobilizedBody station_, rack_;
+  StationSide side_;
+  SimTK::MobilizedBody rack_;
   SimTK::Transform X_SF_, X_RM_;
   const UmbilicalParams* p_;
 };

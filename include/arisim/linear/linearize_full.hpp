@@ -131,6 +131,9 @@ struct FullLinearModel {
   Eigen::VectorXd equilibrium_outputs;  // the 12 outputs at the linearisation point (SI)
   std::vector<std::string> notes;    // what was changed for the analysis (for the CLI to print)
   Scenario scenario;                 // the scenario that was linearised
+  // a flexible station's modes: states [modal_start, modal_start + modal_states)
+  // are [eta; eta'] (after the controllers' states)
+  int modal_start = 0, modal_states = 0;
 };
 
 // The time-invariant plant of a scenario (see the header comment); `notes`

@@ -26,6 +26,7 @@
 #include <Simbody.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -70,6 +71,11 @@ struct ArisPlacement {
   const ReferenceOrbit* orbit = nullptr;  // the reference orbit the accelerometers read in (outlives the element)
   TermSwitches sensor_terms;              // the terms in the specific force they read (specific_force_terms)
   std::string source_file;                // the scenario file, for error messages
+  // The station side of the pose reading and of each actuator's lower end
+  // (elements/station_node.hpp): the rigid station body, or a flexible
+  // station's nodes (aris.actuator_nodes, the rack's node).
+  StationSide pose_side;
+  std::array<StationSide, 8> actuator_sides;
 };
 
 class ArisForceImpl : public SimTK::Force::Custom::Implementation {

@@ -12,6 +12,7 @@
 
 #include <vector>
 
+#include "arisim/elements/station_node.hpp"
 #include "arisim/model/load_clock.hpp"
 #include "arisim/scenario/scenario.hpp"
 
@@ -21,6 +22,9 @@ namespace arisim {
 struct Imbalance {
   DisturberSpec spec;
   SimTK::MobilizedBody host;
+  // On a flexible station's node (forces[i].node, disturbers[i].node): that node's
+  // side (elements/station_node.hpp); the point and direction move with the node.
+  StationSide side;
 };
 
 class ImbalanceForce : public SimTK::Force::Custom::Implementation {

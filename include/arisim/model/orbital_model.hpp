@@ -34,6 +34,7 @@
 namespace arisim {
 
 class ArisForceImpl;  // model/aris_force.hpp
+class StationModesForce;  // model/station_modes.hpp
 class StationAttitudeControl;  // elements/station_attitude_control.hpp
 
 struct BodyEntry {
@@ -90,6 +91,15 @@ class OrbitalModel {
   const ArisForceImpl* aris(const std::string& rack) const;
   // The first element (in a scenario with one ARIS, the one), else nullptr.
   const ArisForceImpl* aris() const { return aris_.empty() ? nullptr : aris_.front(); }
+
+  // A flexible station's modal element (station.mode: flexible), else nullptr.
+  const StationModesForce* station_modes() const { return modes_; }
+  // The station side of an attachment on station node `node` (empty: the
+  // first node); the rigid station body when the station is not flexible.
+  // rack_connection: an umbilical or ARIS actuator (one_way: it does not drive the modes).
+  StationSide station_side(const std::string& node, bool rack_connection) const;
+  // The node a rack's attachments sit on (racks[i].station_node, else the first node; empty: rigid station).
+  std::string rack_node(const RackSpec& r) const;
 
   // Prepares s for evaluation at its (t, q, u): sets prescribed q and u,
   // realizes through Acceleration.
@@ -151,6 +161,7 @@ class OrbitalModel {
   std::unique_ptr<LoadClock> clock_ = std::make_unique<LoadClock>();
   StationAttitudeControl* attitude_ = nullptr;  // a free station's, owned by its Force::Custom (else none)
   std::vector<ArisForceImpl*> aris_;  // each owned by its Force::Custom
+  StationModesForce* modes_ = nullptr;  // a flexible station's, owned by its Force::Custom
   struct KinBody {
     int mobod = 0;           // MobilizedBodyIndex
     bool bushing = false;    // the prescribed station; else Free with Euler angles

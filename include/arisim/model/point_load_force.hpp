@@ -10,6 +10,7 @@
 
 #include <vector>
 
+#include "arisim/elements/station_node.hpp"
 #include "arisim/model/load_clock.hpp"
 #include "arisim/scenario/scenario.hpp"
 
@@ -19,6 +20,9 @@ namespace arisim {
 struct PointLoad {
   PointForceSpec spec;
   SimTK::MobilizedBody body;
+  // On a flexible station's node (forces[i].node, disturbers[i].node): that node's
+  // side (elements/station_node.hpp); the point and direction move with the node.
+  StationSide side;
 };
 
 class PointLoadForce : public SimTK::Force::Custom::Implementation {

@@ -36,8 +36,11 @@ class Sample {
  public:
   // `motion` per MobilizedBodyIndex (Ground first).  `s` holds the sample's
   // time and y; `realized`: s is realized through Velocity at least.
-  Sample(const OrbitalModel& m, SimTK::State& s, const std::vector<BodyMotion>& motion, bool realized)
-      : m_(&m), s_(&s), motion_(&motion), realized_(realized) {}
+  // `ydot`: Y' at the sample (the integrator's interpolant), or null: then
+  // the state's own when it is realized through Acceleration.
+  Sample(const OrbitalModel& m, SimTK::State& s, const std::vector<BodyMotion>& motion, bool realized,
+         const double* ydot = nullptr)
+      : m_(&m), s_(&s), motion_(&motion), realized_(realized), ydot_(ydot) {}
   Sample(const Sample&) = delete;
   Sample& operator=(const Sample&) = delete;
   double time() const { return s_->getTime(); }
@@ -46,12 +49,20 @@ class Sample {
   const SimTK::State& state() const;
   // The state's time, q, u and z without any realization (auxiliary states).
   const SimTK::State& raw_state() const { return *s_; }
+  // Y' at the sample (the flexible station's modal accelerations), or null
+  // when neither the integrator nor the state has it.
+  const double* ydot() const {
+    if (ydot_) return ydot_;
+    if (s_->getSystemStage() >= SimTK::Stage::Acceleration && s_->getNY() > 0) return &s_->getYDot()[0];
+    return nullptr;
+  }
 
  private:
   const OrbitalModel* m_;
   SimTK::State* s_;
   const std::vector<BodyMotion>* motion_;
   mutable bool realized_;
+  const double* ydot_ = nullptr;
 };
 
 // A state realized through Acceleration, seen as a Sample (Simbody's own

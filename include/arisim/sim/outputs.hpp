@@ -94,7 +94,9 @@ class OutputWriter {
   struct PointIds {
     int body, id;
     Vec3 point;
+    StationSide side;  // points[i].node on a flexible station: the point follows that node
   };
+  int eta_id_ = -1, eta_dot_id_ = -1;  // /station/modes/eta, eta_dot (flexible station)
   std::vector<PointIds> points_;
   std::vector<int> elements_;
   struct RackIds {
