@@ -180,8 +180,8 @@ TEST(FlexibleStation, ModalSuperpositionEqualsTwoRigidBodiesJoinedByASpring) {
   sys.realizeModel(st);
   C.setOneQ(st, 5, x0);
   RungeKuttaMersonIntegrator integ(sys);
-  integ.setAccuracy(1e-12);
-  integ.setMaximumStepSize(0.01);
+  integ.setAccuracy(1e-14);
+  integ.setMaximumStepSize(2e-3);
   TimeStepper ts(sys, integ);
   ts.initialize(st);
   double err = 0.0, zmax = 0.0;
@@ -452,10 +452,10 @@ racks:
 umbilicals:
   - {rack: rack, k_translation: [1000 N/m, 1000 N/m, 1000 N/m], k_rotation: [100 N*m/rad, 100 N*m/rad, 100 N*m/rad], damping_ratio: 0.02}
 disturbers:
-  - {name: pump_motor, host: station, node: pump, speed: 30 Hz, imbalance_mass: 0.01 kg, eccentricity: 0.01 m, model: force}
+  - {name: pump_motor, host: station, node: pump, speed: 3 Hz, imbalance_mass: 0.01 kg, eccentricity: 0.01 m, model: force}
 disturbances:
   forces:
-    - {name: exercise, body: station, node: pump, direction: [0, 0, 1], amplitude: 50 N, frequency: 1.2 Hz, ramp: 0.5 s}
+    - {name: exercise, body: station, node: pump, direction: [1, 0, 0], amplitude: 50 N, frequency: 1.2 Hz, ramp: 0.5 s}
 points:
   - {name: pump_sensor, body: station, node: pump}
 )";
