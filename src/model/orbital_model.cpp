@@ -296,14 +296,14 @@ void OrbitalModel::add_loads_and_station_control() {
   };
   std::vector<PointLoad> loads;
   for (const auto& f : sc_.forces) {
-    loads.push_back({f, mobod_of(f.body, "disturbances.forces.body"), StationSide()});
+    loads.push_back({f, mobod_of(f.body, "disturbances.forces.body")});
     if (!f.node.empty()) loads.back().side = station_side(f.node, false);
   }
   if (!loads.empty()) SimTK::Force::Custom(*forces_, new PointLoadForce(std::move(loads), clock_.get()));
   std::vector<Imbalance> imbalances;
   for (const auto& d : sc_.disturbers)
     if (d.model == DisturberModel::Force) {
-      imbalances.push_back({d, mobod_of(d.body, "disturbers.body"), StationSide()});
+      imbalances.push_back({d, mobod_of(d.body, "disturbers.body")});
       if (!d.node.empty()) imbalances.back().side = station_side(d.node, false);
     }
   if (!imbalances.empty()) SimTK::Force::Custom(*forces_, new ImbalanceForce(std::move(imbalances), clock_.get()));
@@ -480,7 +480,10 @@ void OrbitalModel::solve_equilibrium() {
     Vec3 ff = Vec3::Zero();
     Eigen::VectorXd eta = Eigen::VectorXd::Zero(nm);
     for (int i = 0; i < n; ++i) {
-      if (unknown_owner[i] == -2) eta[unknown_comp[i]] = x[i];
+      if (unknown_owner[i] == -2) {  // scaled by 1/w^2: a unit moves eta'' by about 1, as a unit preload moves udot
+        const double w = modes_->angular_frequency()[unknown_comp[i]];
+        eta[unknown_comp[i]] = x[i] / (w * w);
+      }
       else if (unknown_owner[i] < 0) ff[unknown_comp[i]] = x[i];
       else umbilicals_[unknown_owner[i]].params->w0[unknown_comp[i]] = x[i];
     }

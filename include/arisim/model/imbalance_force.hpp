@@ -24,7 +24,7 @@ struct Imbalance {
   SimTK::MobilizedBody host;
   // On a flexible station's node (forces[i].node, disturbers[i].node): that node's
   // side (elements/station_node.hpp); the point and direction move with the node.
-  StationSide side;
+  StationSide side = StationSide();
 };
 
 class ImbalanceForce : public SimTK::Force::Custom::Implementation {

@@ -22,7 +22,7 @@ struct PointLoad {
   SimTK::MobilizedBody body;
   // On a flexible station's node (forces[i].node, disturbers[i].node): that node's
   // side (elements/station_node.hpp); the point and direction move with the node.
-  StationSide side;
+  StationSide side = StationSide();
 };
 
 class PointLoadForce : public SimTK::Force::Custom::Implementation {
