@@ -223,7 +223,6 @@ void station(Table& t) {
   yaml_only(t.list("station.modes",
                    "flexible: the station's free-free structural modes, inline; or {file: PATH}: a modal file "
                    "(.h5 or .csv, path relative to the scenario file; format in this reference)"));
-  yaml_only(t.string("station.modes.file", "", "flexible: modal file (.h5 or .csv) instead of the inline list"));
   yaml_only(req(t.number("station.modes[].frequency", u::kFrequency, "", "natural frequency [Hz], > 0")));
   yaml_only(t.number("station.modes[].damping_ratio", u::kDimensionless, "0", "modal damping ratio [-], >= 0"));
   yaml_only(req(t.number("station.modes[].modal_mass", u::kMass, "",
@@ -297,7 +296,7 @@ void disturbers(Table& t) {
   const DisturberSpec d;
   t.list("disturbers", "imbalanced rotors on a body");
   t.name("disturbers[].name", d.name, "disturber name");
-  t.string("disturbers[].body", d.body, "a rack name or station");
+  t.string("disturbers[].body", d.body, "a rack name or station").excludes = {"host"};
   yaml_only(t.string("disturbers[].host", "", "a synonym of body")).excludes = {"body"};
   yaml_only(t.name("disturbers[].node", "", "flexible station, body station: the node it is mounted on (position "
                                            "defaults to the node's; model: force only)"));

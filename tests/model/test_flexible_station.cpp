@@ -10,6 +10,7 @@
 
 #include "arisim/elements/convert.hpp"
 #include "arisim/elements/umbilical.hpp"
+#include "arisim/linear/linearize_full.hpp"
 #include "arisim/model/orbital_model.hpp"
 #include "arisim/model/station_modes.hpp"
 #include "arisim/scenario/loader.hpp"
@@ -128,6 +129,29 @@ TEST(FlexibleStation, OneModeAndRackMatchTheAnalyticTwoDofSystem) {
   EXPECT_LT(err_x / max_x, 1e-6);
   EXPECT_LT(err_f / max_f, 1e-6);
   EXPECT_LT(err_eta / max_eta, 1e-6);
+}
+
+// The same system linearised (linearize_full, the station free, its modal
+// states in A): the two coupled frequencies are eigenvalues of A.
+TEST(FlexibleStation, LinearisationHasTheCoupledFrequencies) {
+  const double Ms = 2.0e4, m = 800.0, k = 3.0e4, f0 = 1.0, mmod = 5.0e3;
+  const double phi = 1.0 / std::sqrt(mmod), w = kTwoPi * f0;
+  const Scenario s = one_axis(Ms, m, k, {{f0, phi}});
+  FullLinearOptions opt;
+  opt.prescribe_free_station = false;
+  const FullLinearModel lin = linearize_full(s, opt);
+  ASSERT_EQ(lin.modal_states, 2);
+  const double mu = 1.0 + m / Ms;
+  const double B = k * mu + m * (w * w + k * phi * phi);
+  const double disc = std::sqrt(B * B - 4.0 * m * k * mu * w * w);
+  const Eigen::VectorXcd p = Eigen::EigenSolver<Eigen::MatrixXd>(lin.ss.A, false).eigenvalues();
+  for (const double l : {(B - disc) / (2.0 * m), (B + disc) / (2.0 * m)}) {
+    double best = 1e300;
+    for (Eigen::Index i = 0; i < p.size(); ++i) best = std::min(best, std::abs(std::abs(p[i]) - std::sqrt(l)));
+    std::printf("coupled frequency %.9f Hz: nearest eigenvalue of the linearised full model within %.2e relative\n",
+                std::sqrt(l) / kTwoPi, best / std::sqrt(l));
+    EXPECT_LT(best / std::sqrt(l), 1e-6);
+  }
 }
 
 // Two rigid bodies A (M1) and B (M2) joined by a spring kab along z, a rack

@@ -79,7 +79,10 @@ Text scenario_text(const std::function<std::string(const std::string&)>& value) 
   key("  ", "specific_force", "output.specific_force");
   key("  ", "accelerations", "output.accelerations");
   put("station:");
-  key("  ", "mode", "station.mode");
+  if (key("  ", "mode", "station.mode") == "flexible") {  // a flexible station needs a node and a mode
+    put("  nodes: [{name: site, position: [0 m, 0 m, 0 m]}]");
+    put("  modes: [{frequency: 1 Hz, modal_mass: 1e4 kg, shape: {site: {translation: [0, 0, 1]}}}]");
+  }
   put("umbilicals:");
   put("  - rack: rack");
   put("    k_translation: [10 N/m, 10 N/m, 10 N/m]");
@@ -180,7 +183,9 @@ TEST(ScenarioEnums, EveryTableHoldsEveryValueOnceAndRoundTrips) {
   check_table<IntegratorMethod>(8, "IntegratorMethod");
   check_table<SpecificForceMode>(2, "SpecificForceMode");
   check_table<AccelerationSource>(2, "AccelerationSource");
-  check_table<StationMode>(2, "StationMode");
+  check_table<StationMode>(3, "StationMode");
+  check_table<StationCoupling>(2, "StationCoupling");
+  check_table<StationInterface>(2, "StationInterface");
   check_table<PreloadMode>(4, "PreloadMode");
   check_table<DisturberModel>(2, "DisturberModel");
   check_table<MotionKind>(2, "MotionKind");
@@ -208,6 +213,8 @@ TEST(ScenarioEnums, SchemaKeysTakeTheirChoicesFromTheEnumTables) {
   for (const EnumKey& k : enum_keys()) covered.insert(k.pattern);
   for (const schema::Key& k : schema::keys()) {
     if (k.type != schema::Type::Enum || k.path == "bare_numbers" || k.path.rfind("racks[].aris.", 0) == 0) continue;
+    // a flexible station's input-only switches (no resolved JSON): tests/model/test_flexible_station.cpp loads them
+    if (k.path == "station.coupling" || k.path == "station.interface") continue;
     EXPECT_EQ(covered.count(k.path), 1u) << k.path << ": an enumerated key this test does not cover";
   }
 }

@@ -131,13 +131,23 @@ std::string full_path(bool own_aris = false) {
     const std::string anchor = "    initial_angular_velocity: [1e-5 rad/s, 0, 0]\n";
     text.insert(text.find(anchor) + anchor.size(), "    aris:\n" + own);
     std::ofstream(d / "own_aris.yaml") << text;
+    // a flexible station (station.nodes, station.modes)
+    std::string flex = full;
+    flex.replace(flex.find("  mode: free\n"), 13,
+                 "  mode: flexible\n  nodes: [{name: site, position: [0 m, 3 m, 1.5 m]}]\n"
+                 "  modes: [{frequency: 1 Hz, modal_mass: 1e4 kg, shape: {site: {translation: [0, 0, 1]}}}]\n");
+    std::ofstream(d / "flex.yaml") << flex;
     return d;
   }();
   return (dir / (own_aris ? "own_aris.yaml" : "full.yaml")).string();
 }
 
 // The fixture that holds the key at `pattern`.
-std::string fixture_for(const std::string& pattern) { return full_path(pattern.rfind("racks[].aris", 0) == 0); }
+std::string fixture_for(const std::string& pattern) {
+  if (pattern.rfind("station.nodes", 0) == 0 || pattern.rfind("station.modes", 0) == 0)
+    return (fs::path(full_path()).parent_path() / "flex.yaml").string();
+  return full_path(pattern.rfind("racks[].aris", 0) == 0);
+}
 
 bool is_block(const schema::Key& k) { return k.type == schema::Type::Mapping || k.type == schema::Type::List; }
 
