@@ -137,9 +137,9 @@ TEST(FlexibleStation, LinearisationHasTheCoupledFrequencies) {
   const double Ms = 2.0e4, m = 800.0, k = 3.0e4, f0 = 1.0, mmod = 5.0e3;
   const double phi = 1.0 / std::sqrt(mmod), w = kTwoPi * f0;
   const Scenario s = one_axis(Ms, m, k, {{f0, phi}});
-  FullLinearOptions opt;
+  linear::FullLinearOptions opt;
   opt.prescribe_free_station = false;
-  const FullLinearModel lin = linearize_full(s, opt);
+  const linear::FullLinearModel lin = linear::linearize_full(s, opt);
   ASSERT_EQ(lin.modal_states, 2);
   const double mu = 1.0 + m / Ms;
   const double B = k * mu + m * (w * w + k * phi * phi);
