@@ -144,7 +144,8 @@ std::string full_path(bool own_aris = false) {
 
 // The fixture that holds the key at `pattern`.
 std::string fixture_for(const std::string& pattern) {
-  if (pattern.rfind("station.nodes", 0) == 0 || pattern.rfind("station.modes", 0) == 0)
+  if (pattern.rfind("station.nodes", 0) == 0 || pattern.rfind("station.modes", 0) == 0 ||
+      pattern == "station.coupling" || pattern == "station.interface")
     return (fs::path(full_path()).parent_path() / "flex.yaml").string();
   return full_path(pattern.rfind("racks[].aris", 0) == 0);
 }
