@@ -77,7 +77,7 @@ for ((i = 1; i <= KILLS; i++)); do
   chunk=$(( RANDOM % 2 ? 16 : 1024 )); ck=$(( RANDOM % 2 ? 5 : 0 ))
   delay=$(awk -v r=$RANDOM 'BEGIN { printf "%.3f", 0.05 + 2.45 * r / 32767 }')
   out="$WORK/out.h5"
-  rm -f "$out" "$out".partial "$out".ckpt "$out".ckpt.tmp "$out".lock
+  rm -f "$out" "$out".partial "$out".partial.tmp "$out".ckpt "$out".ckpt.tmp "$out".lock
   cp "$WORK/old.h5" "$out"
   args=(run "$SCEN" --duration "$DUR" --no-progress --set output.chunk=$chunk -o "$out")
   [ "$ck" = 0 ] || args+=(--checkpoint-interval "$ck")

@@ -110,7 +110,8 @@ struct InPlaceOutput {
   // onto FILE already; an interrupted one wrote to it: it stays FILE.partial).
   ~InPlaceOutput() {
     struct stat now {};
-    if (!adopted || ::stat(work.c_str(), &now) != 0 || now.st_size != before.st_size ||
+    if (!adopted || ::stat(work.c_str(), &now) != 0 || now.st_ino != before.st_ino ||
+        now.st_size != before.st_size ||
         now.st_mtim.tv_sec != before.st_mtim.tv_sec || now.st_mtim.tv_nsec != before.st_mtim.tv_nsec)
       return;
     std::error_code ec;

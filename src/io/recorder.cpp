@@ -454,6 +454,117 @@ std::string format_double(double v) {
   return buf;
 }
 
+// ---------------------------------------------------------------- copies
+
+// Copies every attribute of `src` onto `dst` (any type, variable-length strings included).
+void copy_attributes(hid_t src, hid_t dst, const std::string& sname, const std::string& dname, const std::string& where) {
+  H5O_info_t info;
+  check(H5Oget_info2(src, &info, H5O_INFO_NUM_ATTRS), sname, "cannot read the attributes of '" + where + "'");
+  for (hsize_t i = 0; i < info.num_attrs; ++i) {
+    const std::string what = "cannot read an attribute of '" + where + "'";
+    Handle a = make(H5Aopen_by_idx(src, ".", H5_INDEX_CRT_ORDER, H5_ITER_NATIVE, i, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                    sname, what);
+    char name[1024] = {0};
+    if (H5Aget_name(a.get(), sizeof name, name) < 0) fail(sname, what);
+    Handle type = make(H5Aget_type(a.get()), H5Tclose, sname, what);
+    Handle space = make(H5Aget_space(a.get()), H5Sclose, sname, what);
+    const hssize_t n = std::max<hssize_t>(1, H5Sget_simple_extent_npoints(space.get()));
+    std::vector<unsigned char> buf(H5Tget_size(type.get()) * static_cast<size_t>(n) + 1);
+    check(H5Aread(a.get(), type.get(), buf.data()), sname, what);
+    delete_attribute_if_present(dst, name, dname, where);
+    Handle b = make(H5Acreate2(dst, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, dname,
+                    "cannot write attribute '" + std::string(name) + "' on '" + where + "'");
+    const herr_t w = H5Awrite(b.get(), type.get(), buf.data());
+    H5Dvlen_reclaim(type.get(), space.get(), H5P_DEFAULT, buf.data());
+    check(w, dname, "cannot write attribute '" + std::string(name) + "' on '" + where + "'");
+  }
+}
+
+// A scalar string attribute of an open object, "" when missing or not a string.
+std::string h5_attribute_or_empty(hid_t obj, const char* name) {
+  if (H5Aexists(obj, name) <= 0) return "";
+  Handle a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+  if (a.get() < 0) return "";
+  Handle type(H5Aget_type(a.get()), H5Tclose);
+  if (type.get() < 0 || H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) <= 0) return "";
+  char* str = nullptr;
+  if (H5Aread(a.get(), type.get(), &str) < 0) return "";
+  std::string out = str ? str : "";
+  if (str) H5free_memory(str);
+  return out;
+}
+
+herr_t collect_object(hid_t, const char* name, const H5O_info_t* info, void* data) {
+  auto* out = static_cast<std::vector<std::pair<std::string, H5O_type_t>>*>(data);
+  if (std::strcmp(name, ".") != 0) out->push_back({std::string("/") + name, info->type});
+  return 0;
+}
+
+bool is_series(hid_t dset) {
+  Handle space(H5Dget_space(dset), H5Sclose);
+  hsize_t dims[2] = {0, 0}, maxdims[2] = {0, 0};
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 1 || rank > 2 || H5Sget_simple_extent_dims(space.get(), dims, maxdims) < 0) return false;
+  return maxdims[0] == H5S_UNLIMITED;
+}
+
+
+// A fresh copy of the run file `src` in the new, empty file `dst`: every group,
+// dataset and attribute (the root's included), each series (a dataset
+// extendible along its rows) cut to its first `rows` rows (all of them when
+// it has fewer).  Only `src` is read.  Nothing of src's storage is carried
+// over (chunk index, free space, end of file): the copy is laid out by this
+// process alone, as a new run's file is.
+void copy_run_file(hid_t src, const std::string& sname, hid_t dst, const std::string& dname, long rows) {
+  std::vector<std::pair<std::string, H5O_type_t>> objects;
+  check(H5Ovisit2(src, H5_INDEX_NAME, H5_ITER_INC, collect_object, &objects, H5O_INFO_BASIC), sname,
+        "cannot list the objects");
+  for (const auto& [p, type] : objects) {  // by name: a group before what it holds
+    if (type == H5O_TYPE_GROUP) {
+      Handle gcpl = group_create_plist(dname);
+      Handle sg = make(H5Gopen2(src, p.c_str(), H5P_DEFAULT), H5Gclose, sname, "cannot open '" + p + "'");
+      Handle dg = make(H5Gcreate2(dst, p.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose, dname,
+                       "cannot create group '" + p + "'");
+      copy_attributes(sg.get(), dg.get(), sname, dname, p);
+      continue;
+    }
+    if (type != H5O_TYPE_DATASET) continue;
+    Handle sd = make(H5Dopen2(src, p.c_str(), H5P_DEFAULT), H5Dclose, sname, "cannot open '" + p + "'");
+    if (!is_series(sd.get())) {
+      check(H5Ocopy(src, p.c_str(), dst, p.c_str(), H5P_DEFAULT, H5P_DEFAULT), dname, "cannot copy '" + p + "'");
+      continue;
+    }
+    const std::string what = "cannot copy the rows of '" + p + "'";
+    Handle space = make(H5Dget_space(sd.get()), H5Sclose, sname, what);
+    const int rank = H5Sget_simple_extent_ndims(space.get());
+    hsize_t dims[2] = {0, 1}, maxdims[2] = {0, 0};
+    H5Sget_simple_extent_dims(space.get(), dims, maxdims);
+    dims[0] = std::min<hsize_t>(dims[0], static_cast<hsize_t>(std::max(0L, rows)));
+    Handle nspace = make(H5Screate_simple(rank, dims, maxdims), H5Sclose, dname, what);
+    Handle dcpl = make(H5Dget_create_plist(sd.get()), H5Pclose, sname, what);
+    Handle ftype = make(H5Dget_type(sd.get()), H5Tclose, sname, what);
+    Handle dd = make(H5Dcreate2(dst, p.c_str(), ftype.get(), nspace.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                     H5Dclose, dname, what);
+    const hsize_t width = rank == 2 ? dims[1] : 1;
+    std::vector<double> buf;
+    for (hsize_t r0 = 0; r0 < dims[0]; r0 += 4096) {
+      hsize_t start[2] = {r0, 0}, count[2] = {std::min<hsize_t>(4096, dims[0] - r0), width};
+      buf.resize(static_cast<size_t>(count[0] * width));
+      Handle ms = make(H5Screate_simple(rank, count, nullptr), H5Sclose, dname, what);
+      Handle fs = make(H5Dget_space(sd.get()), H5Sclose, sname, what);
+      check(H5Sselect_hyperslab(fs.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), sname, what);
+      check(H5Dread(sd.get(), H5T_NATIVE_DOUBLE, ms.get(), fs.get(), H5P_DEFAULT, buf.data()), sname, what);
+      Handle ts = make(H5Dget_space(dd.get()), H5Sclose, dname, what);
+      check(H5Sselect_hyperslab(ts.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), dname, what);
+      check(H5Dwrite(dd.get(), H5T_NATIVE_DOUBLE, ms.get(), ts.get(), H5P_DEFAULT, buf.data()), dname, what);
+    }
+    copy_attributes(sd.get(), dd.get(), sname, dname, p);
+  }
+  Handle sroot = make(H5Gopen2(src, "/", H5P_DEFAULT), H5Gclose, sname, "cannot open root group");
+  Handle droot = make(H5Gopen2(dst, "/", H5P_DEFAULT), H5Gclose, dname, "cannot open root group");
+  copy_attributes(sroot.get(), droot.get(), sname, dname, "/");
+}
+
 }  // namespace
 
 // ====================================================================== Recorder
@@ -617,35 +728,64 @@ struct Recorder::Impl {
     return static_cast<int>(series.size()) - 1;
   }
 
-  // Resume: the first write.  Reopens the file for writing, flags it
-  // incomplete again, cuts every series to the checkpoint's rows (what was
-  // written after the checkpoint is dropped) and writes the attributes set
-  // since the recorder was made.
+  // Resume: the first write.  The checkpointed rows of every series (verified
+  // by reopen_series) and everything else the working file holds are copied
+  // into a fresh file, FILE.partial.tmp, flagged incomplete again, with the
+  // attributes set since the recorder was made; that file replaces the working
+  // file (rename) and the run continues in it.  The killed file is only ever
+  // read: cutting it back in place (H5Dset_extent) frees the chunks past the
+  // checkpoint, and after a kill in the middle of a flush one of them can lie
+  // past the end of file HDF5 recorded (its index entry on disk, the new end
+  // not); HDF5 hands that freed space to a later chunk while the end of file
+  // grows over it, so metadata overwrote the chunk: stale rows (denormals and
+  // zeros) in a file the resume marked complete.  A fresh copy inherits no
+  // chunk index, free space or end of file from the killed run.  A failure
+  // here (a full disk) removes the copy and leaves the working file as it was.
   void commit_resume() {
     if (!resume_pending) return;
     resume_pending = false;
-    H5Fclose(file);
+    const hid_t src = file;
+    const std::string work = path, fresh = work + ".tmp";
+    haddr_t src_eoa = 0;
+    check(H5Fget_eoa(src, &src_eoa), work, "cannot read the end of file");
     file = -1;
-    file = make(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, path, "cannot open file to resume").release();
-    Handle root = make(H5Gopen2(file, "/", H5P_DEFAULT), H5Gclose, path, "cannot open root group");
-    write_int_attribute(root.get(), "complete", 0, path, "/");
-    write_string_attribute(root.get(), "status", "running", path, "/");
-    root.reset();
-    for (auto& s : series) {
-      const std::string what = "cannot resume series '" + s.path + "'";
-      Handle dapl = make(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose, path, what);
-      check(H5Pset_chunk_cache(dapl.get(), H5D_CHUNK_CACHE_NSLOTS_DEFAULT, 0, H5D_CHUNK_CACHE_W0_DEFAULT), path, what);
-      s.dset = make(H5Dopen2(file, s.path.c_str(), dapl.get()), H5Dclose, path, what).release();
-      hsize_t cut[2] = {static_cast<hsize_t>(resume_rows), static_cast<hsize_t>(s.width)};
-      check(H5Dset_extent(s.dset, cut), path, what + " (cut to the checkpoint)");
+    try {
+      ::unlink(fresh.c_str());
+      path = fresh;
+      file = create_file(fresh, H5F_ACC_TRUNC).release();
+      reserve(static_cast<hsize_t>(src_eoa), "cannot copy the checkpointed rows into a fresh working file");
+      copy_run_file(src, work, file, fresh, resume_rows);
+      Handle root = make(H5Gopen2(file, "/", H5P_DEFAULT), H5Gclose, path, "cannot open root group");
+      write_int_attribute(root.get(), "complete", 0, path, "/");
+      write_string_attribute(root.get(), "status", "running", path, "/");
+      root.reset();
+      for (auto& s : series) {
+        const std::string what = "cannot resume series '" + s.path + "'";
+        Handle dapl = make(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose, path, what);
+        check(H5Pset_chunk_cache(dapl.get(), H5D_CHUNK_CACHE_NSLOTS_DEFAULT, 0, H5D_CHUNK_CACHE_W0_DEFAULT), path, what);
+        s.dset = make(H5Dopen2(file, s.path.c_str(), dapl.get()), H5Dclose, path, what).release();
+      }
+      for (const auto& [obj, kv] : pending_string_attrs) set_attr(obj, kv.first, kv.second);
+      for (const auto& [obj, kv] : pending_double_attrs) set_attr(obj, kv.first, kv.second);
+      for (const auto& [obj, kv] : pending_array_attrs) set_attr(obj, kv.first, kv.second);
+      pending_string_attrs.clear();
+      pending_double_attrs.clear();
+      pending_array_attrs.clear();
+      flush_file();
+      H5Fclose(src);
+      sync_file(fresh);  // on disk before it replaces the working file
+      if (::rename(fresh.c_str(), work.c_str()) != 0) {
+        const int err = errno;
+        throw RunError(work + ": cannot replace it with its fresh copy " + fresh + " (" + std::strerror(err) + ")");
+      }
+      path = work;
+    } catch (...) {
+      if (H5Iis_valid(src) > 0) H5Fclose(src);
+      close_all();
+      ::unlink(fresh.c_str());
+      path = work;
+      throw;
     }
-    for (const auto& [obj, kv] : pending_string_attrs) set_attr(obj, kv.first, kv.second);
-    for (const auto& [obj, kv] : pending_double_attrs) set_attr(obj, kv.first, kv.second);
-    for (const auto& [obj, kv] : pending_array_attrs) set_attr(obj, kv.first, kv.second);
-    pending_string_attrs.clear();
-    pending_double_attrs.clear();
-    pending_array_attrs.clear();
-    flush_file();
   }
 
   template <class T>
@@ -1175,58 +1315,6 @@ void h5_write_number_attribute(const std::string& file, const std::string& objec
 namespace arisim {
 namespace {
 
-// Copies every attribute of `src` onto `dst` (any type, variable-length strings included).
-void copy_attributes(hid_t src, hid_t dst, const std::string& sname, const std::string& dname, const std::string& where) {
-  H5O_info_t info;
-  check(H5Oget_info2(src, &info, H5O_INFO_NUM_ATTRS), sname, "cannot read the attributes of '" + where + "'");
-  for (hsize_t i = 0; i < info.num_attrs; ++i) {
-    const std::string what = "cannot read an attribute of '" + where + "'";
-    Handle a = make(H5Aopen_by_idx(src, ".", H5_INDEX_CRT_ORDER, H5_ITER_NATIVE, i, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
-                    sname, what);
-    char name[1024] = {0};
-    if (H5Aget_name(a.get(), sizeof name, name) < 0) fail(sname, what);
-    Handle type = make(H5Aget_type(a.get()), H5Tclose, sname, what);
-    Handle space = make(H5Aget_space(a.get()), H5Sclose, sname, what);
-    const hssize_t n = std::max<hssize_t>(1, H5Sget_simple_extent_npoints(space.get()));
-    std::vector<unsigned char> buf(H5Tget_size(type.get()) * static_cast<size_t>(n) + 1);
-    check(H5Aread(a.get(), type.get(), buf.data()), sname, what);
-    delete_attribute_if_present(dst, name, dname, where);
-    Handle b = make(H5Acreate2(dst, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, dname,
-                    "cannot write attribute '" + std::string(name) + "' on '" + where + "'");
-    const herr_t w = H5Awrite(b.get(), type.get(), buf.data());
-    H5Dvlen_reclaim(type.get(), space.get(), H5P_DEFAULT, buf.data());
-    check(w, dname, "cannot write attribute '" + std::string(name) + "' on '" + where + "'");
-  }
-}
-
-// A scalar string attribute of an open object, "" when missing or not a string.
-std::string h5_attribute_or_empty(hid_t obj, const char* name) {
-  if (H5Aexists(obj, name) <= 0) return "";
-  Handle a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
-  if (a.get() < 0) return "";
-  Handle type(H5Aget_type(a.get()), H5Tclose);
-  if (type.get() < 0 || H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) <= 0) return "";
-  char* str = nullptr;
-  if (H5Aread(a.get(), type.get(), &str) < 0) return "";
-  std::string out = str ? str : "";
-  if (str) H5free_memory(str);
-  return out;
-}
-
-herr_t collect_object(hid_t, const char* name, const H5O_info_t* info, void* data) {
-  auto* out = static_cast<std::vector<std::pair<std::string, H5O_type_t>>*>(data);
-  if (std::strcmp(name, ".") != 0) out->push_back({std::string("/") + name, info->type});
-  return 0;
-}
-
-bool is_series(hid_t dset) {
-  Handle space(H5Dget_space(dset), H5Sclose);
-  hsize_t dims[2] = {0, 0}, maxdims[2] = {0, 0};
-  const int rank = H5Sget_simple_extent_ndims(space.get());
-  if (rank < 1 || rank > 2 || H5Sget_simple_extent_dims(space.get(), dims, maxdims) < 0) return false;
-  return maxdims[0] == H5S_UNLIMITED;
-}
-
 }  // namespace
 
 RepairResult repair_output(const std::string& file) {
@@ -1266,51 +1354,9 @@ RepairResult repair_output(const std::string& file) {
   ::unlink(tmp.c_str());
   try {
     Handle dst = create_file(tmp, H5F_ACC_TRUNC);
-    for (const auto& [p, type] : objects) {
-      if (type == H5O_TYPE_GROUP) {
-        Handle gcpl = group_create_plist(tmp);
-        Handle sg = make(H5Gopen2(src.get(), p.c_str(), H5P_DEFAULT), H5Gclose, file, "cannot open '" + p + "'");
-        Handle dg = make(H5Gcreate2(dst.get(), p.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose, tmp,
-                         "cannot create group '" + p + "'");
-        copy_attributes(sg.get(), dg.get(), file, tmp, p);
-        continue;
-      }
-      if (type != H5O_TYPE_DATASET) continue;
-      Handle sd = make(H5Dopen2(src.get(), p.c_str(), H5P_DEFAULT), H5Dclose, file, "cannot open '" + p + "'");
-      if (!is_series(sd.get())) {
-        check(H5Ocopy(src.get(), p.c_str(), dst.get(), p.c_str(), H5P_DEFAULT, H5P_DEFAULT), tmp,
-              "cannot copy '" + p + "'");
-        continue;
-      }
-      const std::string what = "cannot copy the valid rows of '" + p + "'";
-      Handle space = make(H5Dget_space(sd.get()), H5Sclose, file, what);
-      const int rank = H5Sget_simple_extent_ndims(space.get());
-      hsize_t dims[2] = {0, 1}, maxdims[2] = {0, 0};
-      H5Sget_simple_extent_dims(space.get(), dims, maxdims);
-      dims[0] = static_cast<hsize_t>(res.rows);
-      Handle nspace = make(H5Screate_simple(rank, dims, maxdims), H5Sclose, tmp, what);
-      Handle dcpl = make(H5Dget_create_plist(sd.get()), H5Pclose, file, what);
-      Handle ftype = make(H5Dget_type(sd.get()), H5Tclose, file, what);
-      Handle dd = make(H5Dcreate2(dst.get(), p.c_str(), ftype.get(), nspace.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-                       H5Dclose, tmp, what);
-      const hsize_t width = rank == 2 ? dims[1] : 1;
-      std::vector<double> buf;
-      for (hsize_t r0 = 0; r0 < dims[0]; r0 += 4096) {
-        hsize_t start[2] = {r0, 0}, count[2] = {std::min<hsize_t>(4096, dims[0] - r0), width};
-        buf.resize(static_cast<size_t>(count[0] * width));
-        Handle ms = make(H5Screate_simple(rank, count, nullptr), H5Sclose, tmp, what);
-        Handle fs = make(H5Dget_space(sd.get()), H5Sclose, file, what);
-        check(H5Sselect_hyperslab(fs.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), file, what);
-        check(H5Dread(sd.get(), H5T_NATIVE_DOUBLE, ms.get(), fs.get(), H5P_DEFAULT, buf.data()), file, what);
-        Handle ts = make(H5Dget_space(dd.get()), H5Sclose, tmp, what);
-        check(H5Sselect_hyperslab(ts.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), tmp, what);
-        check(H5Dwrite(dd.get(), H5T_NATIVE_DOUBLE, ms.get(), ts.get(), H5P_DEFAULT, buf.data()), tmp, what);
-      }
-      copy_attributes(sd.get(), dd.get(), file, tmp, p);
-    }
+    copy_run_file(src.get(), file, dst.get(), tmp, res.rows);
     Handle sroot = make(H5Gopen2(src.get(), "/", H5P_DEFAULT), H5Gclose, file, "cannot open root group");
     Handle droot = make(H5Gopen2(dst.get(), "/", H5P_DEFAULT), H5Gclose, tmp, "cannot open root group");
-    copy_attributes(sroot.get(), droot.get(), file, tmp, "/");
     const std::string old_status = h5_attribute_or_empty(sroot.get(), "status");
     res.status = "repaired: every series cut to the " + std::to_string(res.rows) + " rows all of them hold valid" +
                  (old_status.empty() ? std::string() : " (was: " + old_status + ")");

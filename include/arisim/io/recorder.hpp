@@ -66,12 +66,15 @@ class Recorder {
   // to continue from a checkpoint: each series then declared with add_series
   // must already exist with the same width and at least `rows` valid rows
   // (series_valid_rows in recorder.cpp: written chunks inside the file, finite
-  // values), and every root attribute must read.  The file is only read until
-  // the first write (append, flush, finish(true)); then every series is cut
-  // back to `rows` rows (what was written after the checkpoint is dropped),
-  // the root gets complete = 0 and status "running" again, and the
-  // attributes set meanwhile are written.  So a resume refused (RunError
-  // naming the file) before it wrote anything leaves the file as it was.
+  // values), and every root attribute must read.  The file is only read: at
+  // the first write (append, flush, finish(true)) its content, every series
+  // cut to `rows` rows (what was written after the checkpoint is dropped), is
+  // copied into a fresh file (FILE.partial.tmp) with complete = 0, status
+  // "running" and the attributes set meanwhile; that file is renamed onto
+  // FILE.partial and the run continues in it.  Nothing of the killed file's
+  // storage (chunk index, free space, end of file) is written to again.  So a
+  // resume refused (RunError naming the file) before it wrote anything, or
+  // failing while it makes the copy, leaves the file as it was.
   //
   // `checksums` (from the checkpoint): the first `rows` rows of each series
   // must also be the bytes the run wrote, by their checksum; a finite row that
