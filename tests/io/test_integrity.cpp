@@ -16,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <sstream>
 #include <string>
@@ -129,6 +130,36 @@ std::string pid_in(const std::string& lock) {
   std::string s = bytes_of(lock);
   while (!s.empty() && s.back() == '\n') s.pop_back();
   return s;
+}
+
+// Edits a series of a closed run file in place, as damage after the run would:
+// its row count set to `rows` (rows >= 0), and/or row `row` (>= 0) of its
+// `width` columns read, handed to `change`, and written back.
+void edit_series(const std::string& file, const std::string& dataset, long rows, long row = -1, int width = 1,
+                 const std::function<void(double*)>& change = nullptr) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0) << file;
+  const hid_t d = H5Dopen2(f, dataset.c_str(), H5P_DEFAULT);
+  ASSERT_GE(d, 0) << file << dataset;
+  if (rows >= 0) {
+    hsize_t dims[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(width)};
+    EXPECT_GE(H5Dset_extent(d, dims), 0) << dataset;
+  }
+  if (row >= 0) {
+    const int rank = width == 1 ? 1 : 2;
+    const hid_t fsp = H5Dget_space(d);
+    hsize_t start[2] = {static_cast<hsize_t>(row), 0}, count[2] = {1, static_cast<hsize_t>(width)};
+    H5Sselect_hyperslab(fsp, H5S_SELECT_SET, start, nullptr, count, nullptr);
+    const hid_t msp = H5Screate_simple(rank, count, nullptr);
+    std::vector<double> v(static_cast<size_t>(width));
+    EXPECT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, msp, fsp, H5P_DEFAULT, v.data()), 0) << dataset;
+    change(v.data());
+    EXPECT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, msp, fsp, H5P_DEFAULT, v.data()), 0) << dataset;
+    H5Sclose(msp);
+    H5Sclose(fsp);
+  }
+  H5Dclose(d);
+  H5Fclose(f);
 }
 
 }  // namespace
@@ -281,14 +312,7 @@ TEST(Repair, CutsEverySeriesToTheRowsAllOfThemHoldValid) {
   }  // destroyed unfinished: the working file stays
   const std::string work = arisim::working_path(out);
   ASSERT_FALSE(fs::exists(out));
-  {  // grow /time by 10 rows that are never written
-    hid_t f = H5Fopen(work.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    hid_t d = H5Dopen2(f, "/time", H5P_DEFAULT);
-    hsize_t dims[1] = {50};
-    ASSERT_GE(H5Dset_extent(d, dims), 0);
-    H5Dclose(d);
-    H5Fclose(f);
-  }
+  edit_series(work, "/time", 50);  // grow /time by 10 rows that are never written
   const arisim::RepairResult r = arisim::repair_output(work);
   EXPECT_EQ(r.rows, 37);
   ASSERT_EQ(r.series.size(), 2u);
@@ -328,29 +352,9 @@ TEST(Resume, RefusedResumeChangesNothing) {
   const std::string work = arisim::working_path(out);
   const arisim::Checkpoint ck = arisim::read_checkpoint(arisim::checkpoint_path(out));
   ASSERT_GT(ck.samples, 10);
-  {  // modify: /time cut to fewer rows than the checkpoint counts
-    hid_t f = H5Fopen(work.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    hid_t d = H5Dopen2(f, "/time", H5P_DEFAULT);
-    hsize_t dims[1] = {static_cast<hsize_t>(ck.samples - 5)};
-    ASSERT_GE(H5Dset_extent(d, dims), 0);
-    H5Dclose(d);
-    H5Fclose(f);
-  }
-  {  // and another series overwritten with NaN in its checkpointed rows (a torn chunk)
-    hid_t f = H5Fopen(work.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    hid_t d = H5Dopen2(f, "/station/position", H5P_DEFAULT);
-    ASSERT_GE(d, 0);
-    hid_t fsp = H5Dget_space(d);
-    hsize_t start[2] = {3, 0}, count[2] = {1, 3};
-    H5Sselect_hyperslab(fsp, H5S_SELECT_SET, start, nullptr, count, nullptr);
-    hid_t msp = H5Screate_simple(2, count, nullptr);
-    const double nan[3] = {NAN, NAN, NAN};
-    ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, msp, fsp, H5P_DEFAULT, nan), 0);
-    H5Sclose(msp);
-    H5Sclose(fsp);
-    H5Dclose(d);
-    H5Fclose(f);
-  }
+  edit_series(work, "/time", ck.samples - 5);  // modify: /time cut to fewer rows than the checkpoint counts
+  // and another series overwritten with NaN in its checkpointed rows (a torn chunk)
+  edit_series(work, "/station/position", -1, 3, 3, [](double* v) { v[0] = v[1] = v[2] = NAN; });
   const std::string before = bytes_of(work), ck_before = bytes_of(arisim::checkpoint_path(out));
   const CommandResult r = run_arisim_argv({"run", "--resume", out, "--no-progress"});
   EXPECT_EQ(r.status, 2) << r.output();
@@ -711,23 +715,8 @@ TEST(Resume, AFiniteButWrongCheckpointedRowIsRefusedByItsChecksum) {
   ASSERT_FALSE(ck.checksums.empty());
   for (const auto& d : ck.checksums) EXPECT_EQ(d.rows, ck.samples) << d.path;
   const std::string pristine = bytes_of(work);
-  {  // row 3 of /station/position: finite, and off by one unit in the last place
-    hid_t f = H5Fopen(work.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    hid_t d = H5Dopen2(f, "/station/position", H5P_DEFAULT);
-    ASSERT_GE(d, 0);
-    hid_t fsp = H5Dget_space(d);
-    hsize_t start[2] = {3, 0}, count[2] = {1, 3};
-    H5Sselect_hyperslab(fsp, H5S_SELECT_SET, start, nullptr, count, nullptr);
-    hid_t msp = H5Screate_simple(2, count, nullptr);
-    double row[3];
-    ASSERT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, msp, fsp, H5P_DEFAULT, row), 0);
-    row[1] = std::nextafter(row[1], 1e300);
-    ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, msp, fsp, H5P_DEFAULT, row), 0);
-    H5Sclose(msp);
-    H5Sclose(fsp);
-    H5Dclose(d);
-    H5Fclose(f);
-  }
+  // row 3 of /station/position: finite, and off by one unit in the last place
+  edit_series(work, "/station/position", -1, 3, 3, [](double* v) { v[1] = std::nextafter(v[1], 1e300); });
   const std::string before = bytes_of(work), ck_before = bytes_of(arisim::checkpoint_path(out));
   CommandResult r = run_arisim_argv({"run", "--resume", out, "--no-progress"});
   EXPECT_EQ(r.status, 2) << r.output();
