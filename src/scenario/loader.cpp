@@ -647,8 +647,19 @@ Scenario build_scenario(const Ctx& root) {
 
 }  // namespace scen
 
+// The largest scenario text read: yaml-cpp's node tree takes about 60 times
+// the text (an 89 MB file took 5 GB), so a bound on the text bounds the
+// memory of a load; long data belongs in a CSV file (disturbances.*.csv),
+// which is read without the tree.
+constexpr size_t kMaxScenarioBytes = size_t{8} << 20;
+
 Scenario load_scenario_text(const std::string& text, const std::string& name_for_messages,
                             const std::vector<std::string>& overrides) {
+  if (text.size() > kMaxScenarioBytes)
+    throw InputError(name_for_messages, 0, "",
+                     "a scenario of " + std::to_string(text.size()) + " bytes is larger than the " +
+                         std::to_string(kMaxScenarioBytes) + " bytes (8 MiB) a scenario may have (long data "
+                         "belongs in a CSV file, e.g. disturbances.station.csv)");
   scen::Source src;
   src.file = name_for_messages;
   const size_t slash = name_for_messages.find_last_of('/');

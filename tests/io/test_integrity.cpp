@@ -728,3 +728,57 @@ TEST(Resume, AFiniteButWrongCheckpointedRowIsRefusedByItsChecksum) {
   r = run_arisim_argv({"run", "--resume", out, "--no-progress"});
   EXPECT_EQ(r.status, 0) << r.output();
 }
+
+// A resume copies the checkpointed rows into a fresh working file before it
+// writes: on a disk without room for that copy it exits 2 naming the file,
+// with no signal, the working file and the checkpoint byte for byte as they
+// were and no FILE.partial.tmp left; with room again, the same resume completes.
+TEST(FullDisk, AResumeWithoutRoomForItsCopyChangesNothing) {
+  SmallDisk disk(32 * 1024);
+  if (disk.dir.empty()) GTEST_SKIP() << "cannot mount a tmpfs here (needs root and mount rights)";
+  const std::string out = disk.dir + "/resume.h5";
+  interrupted_run(out);
+  const std::string work = arisim::working_path(out), ck = arisim::checkpoint_path(out);
+  const std::string before = bytes_of(work), ck_before = bytes_of(ck);
+  disk.fill(16 * 1024);
+  // (--allow-large-output: past the pre-flight estimate of the whole run, to the copy)
+  CommandResult r = run_arisim_argv({"run", "--resume", out, "--no-progress", "--allow-large-output"});
+  EXPECT_EQ(r.status, 2) << r.output();
+  EXPECT_EQ(r.signal, 0) << r.output();
+  EXPECT_NE(r.output().find(work), std::string::npos) << r.output();
+  EXPECT_NE(r.output().find("no space"), std::string::npos) << r.output();
+  EXPECT_EQ(bytes_of(work), before);
+  EXPECT_EQ(bytes_of(ck), ck_before);
+  EXPECT_FALSE(fs::exists(work + ".tmp"));
+  EXPECT_FALSE(fs::exists(out));
+  fs::remove(disk.dir + "/filler");
+  r = run_arisim_argv({"run", "--resume", out, "--no-progress"});
+  ASSERT_EQ(r.status, 0) << r.output();
+  expect_complete_run(out, 40001);
+  EXPECT_FALSE(fs::exists(work));
+  EXPECT_FALSE(fs::exists(work + ".tmp"));
+}
+
+// A scenario text beyond 8 MiB is refused before yaml-cpp builds its tree
+// (about 60 times the text: an 89 MB file took 5 GB), by validate and run.
+TEST(BadInput, AScenarioTooLargeToParseInBoundedMemoryIsRefused) {
+  const std::string big = tmp("too_large.yaml");
+  {
+    std::ofstream o(big, std::ios::binary);
+    o << bytes_of(kPassive) << "\n";
+    const std::string line = "# " + std::string(98, 'x') + "\n";
+    for (int i = 0; i < 90000; ++i) o << line;  // 9 MB of comment lines
+  }
+  ASSERT_GT(fs::file_size(big), 8u << 20);
+  for (const std::string cmd : {"validate", "run"}) {
+    std::vector<std::string> args = {cmd, big};
+    if (cmd == "run") args.insert(args.end(), {"--no-progress", "-o", tmp("too_large.h5")});
+    const CommandResult r = run_arisim_argv(args);
+    EXPECT_EQ(r.status, 2) << cmd << r.output();
+    EXPECT_NE(r.output().find("too_large.yaml: a scenario of " + std::to_string(fs::file_size(big)) +
+                              " bytes is larger than the 8388608 bytes (8 MiB) a scenario may have"),
+              std::string::npos)
+        << r.output();
+  }
+  EXPECT_FALSE(fs::exists(tmp("too_large.h5")));
+}
