@@ -392,7 +392,7 @@ TEST(Resume, TruncatedCheckpointIsNamedSo) {
 // ------------------------------------------------------------------ signals
 
 TEST(Signals, HupPipeUsr1StopARunLikeTerm) {
-  for (int sig : {SIGHUP, SIGPIPE, SIGUSR1}) {
+  for (int sig : {SIGHUP, SIGPIPE, SIGUSR1, SIGALRM}) {
     const std::string out = tmp("sig" + std::to_string(sig) + ".h5");
     CommandOptions opt;
     opt.signal = sig;
@@ -781,4 +781,17 @@ TEST(BadInput, AScenarioTooLargeToParseInBoundedMemoryIsRefused) {
         << r.output();
   }
   EXPECT_FALSE(fs::exists(tmp("too_large.h5")));
+}
+
+// Numbers in messages round-trip: a duration of 4e-7 s is not "0", and
+// 0.0123456789 s is not rounded to 6 digits.
+TEST(BadInput, MessagesPrintNumbersThatRoundTrip) {
+  const std::pair<std::string, std::string> cases[] = {{"4e-7", "over 4e-07 s simulated"},
+                                                        {"0.0123456789", "over 0.0123456789 s simulated"}};
+  for (const auto& [d, want] : cases) {
+    const std::string out = tmp("digits.h5");
+    const CommandResult r = run_arisim_argv({"run", kPassive, "--duration", d, "--no-progress", "-o", out});
+    ASSERT_EQ(r.status, 0) << r.output();
+    EXPECT_NE(r.output().find(want), std::string::npos) << want << "\n" << r.output();
+  }
 }
