@@ -4,7 +4,9 @@
 #   scripts/kill_test.sh [KILLS [DURATION_S]]     (defaults 200 and 300)
 # Each kill: baseline_passive for DURATION_S s at 100 Hz, over an existing
 # complete target, with chunk 16 or the default 1024, with or without
-# checkpoints every 5 s; SIGKILL after a random 0.05-2.5 s.  Then:
+# checkpoints every 5 s; SIGKILL after a random 0.05 s to 1.1 x the wall time
+# of the same run uninterrupted (measured first, so the kills span the run on
+# an idle machine and on a loaded one alike).  Then:
 #  * the target must be the old file, byte for byte (or the new one, complete,
 #    if the run ended before the kill);
 #  * a copy of the working file FILE.partial is repaired (arisim repair) and
@@ -58,16 +60,19 @@ with h5py.File(a, "r") as fa:
         sys.exit(0 if ok else 1)
 PY
 
-declare -A REF
+declare -A REF WALL
 for chunk in 16 1024; do
   for ck in 0 5; do
     ref="$WORK/ref_${chunk}_${ck}.h5"
     args=(run "$SCEN" --duration "$DUR" --no-progress --set output.chunk=$chunk -o "$ref")
     [ "$ck" = 0 ] || args+=(--checkpoint-interval "$ck")
+    t0=$(date +%s.%N)
     "$BIN" "${args[@]}" >/dev/null
+    WALL[${chunk}_${ck}]=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.3f", b - a }')
     REF[${chunk}_${ck}]=$ref
   done
 done
+echo "uninterrupted wall times [s]: chunk 16 ${WALL[16_0]} / ${WALL[16_5]}, chunk 1024 ${WALL[1024_0]} / ${WALL[1024_5]} (checkpoints off / 5 s)"
 "$BIN" run "$SCEN" --duration 1 --no-progress -o "$WORK/old.h5" >/dev/null
 
 n_target_old=0 n_target_new=0 n_target_bad=0
@@ -75,7 +80,7 @@ n_work=0 n_repair_ok=0 n_repair_bad=0
 n_ckpt=0 n_resume_same=0 n_resume_refused=0 n_resume_bad=0
 for ((i = 1; i <= KILLS; i++)); do
   chunk=$(( RANDOM % 2 ? 16 : 1024 )); ck=$(( RANDOM % 2 ? 5 : 0 ))
-  delay=$(awk -v r=$RANDOM 'BEGIN { printf "%.3f", 0.05 + 2.45 * r / 32767 }')
+  delay=$(awk -v r=$RANDOM -v w="${WALL[${chunk}_${ck}]}" 'BEGIN { printf "%.3f", 0.05 + (1.1 * w - 0.05) * r / 32767 }')
   out="$WORK/out.h5"
   rm -f "$out" "$out".partial "$out".partial.tmp "$out".ckpt "$out".ckpt.tmp "$out".lock
   cp "$WORK/old.h5" "$out"
@@ -114,7 +119,7 @@ for ((i = 1; i <= KILLS; i++)); do
   elif cmp -s "$out.partial" "$WORK/before.partial"; then n_resume_refused=$((n_resume_refused + 1))
   else n_resume_bad=$((n_resume_bad + 1)); echo "kill $i: refused resume changed the working file"; fi
 done
-echo "kills: $KILLS (baseline_passive, $DUR s, chunk 16/1024, checkpoints off/5 s, SIGKILL after 0.05-2.5 s)"
+echo "kills: $KILLS (baseline_passive, $DUR s, chunk 16/1024, checkpoints off/5 s, SIGKILL after 0.05 s to 1.1 x the uninterrupted wall time)"
 echo "target: old $n_target_old, complete new $n_target_new, other $n_target_bad"
 echo "working files: $n_work; repaired and consistent $n_repair_ok, not $n_repair_bad"
 echo "with a checkpoint: $n_ckpt; resumed bit-identical $n_resume_same, refused unchanged $n_resume_refused, bad $n_resume_bad"
