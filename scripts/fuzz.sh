@@ -2,6 +2,9 @@
 # Builds the libFuzzer targets (clang, ASan + UBSan) in build-fuzz/ and runs them.
 #   scripts/fuzz.sh [SECONDS_SCENARIO [SECONDS_CSV]]    (defaults 300 and 300)
 #   FUZZ_CI=1 scripts/fuzz.sh 60 60    (what .ci/run does: no merge into the repo)
+#   FUZZ_TIMEOUT=S: libFuzzer's per-input timeout (default 10 s).  It counts
+#   wall time: on a loaded machine, under nice, a valid input can exceed 10 s
+#   with well under a second of CPU time.
 # Seeds: fuzz/corpus/<target>/ (kept in the repo, minimised) plus the shipped
 # scenarios and tests/bad_inputs.  New inputs go to build-fuzz/corpus/<target>;
 # at the end they are merged (-merge=1) back into fuzz/corpus/<target> (not
@@ -38,7 +41,7 @@ run_target() {  # target seconds seed-dirs...
   [ "$secs" -gt 0 ] || return 0  # 0: skip (libFuzzer would take 0 as "no limit")
   local work=build-fuzz/corpus/$t
   mkdir -p "$work" "fuzz/corpus/$t"
-  (cd build-fuzz && ./fuzz/$t "${SEED_OPT[@]}" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  (cd build-fuzz && ./fuzz/$t "${SEED_OPT[@]}" -max_total_time="$secs" -timeout="${FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 -print_final_stats=1 \
      -dict=../fuzz/$t.dict "../$work" "../fuzz/corpus/$t" "$@" 2>&1 | tee "fuzz_$t.log" | grep -E "^(#|stat::|==|SUMMARY|INFO: seed)" | grep -vE "^#[0-9]+\s+(NEW|REDUCE|pulse)" || true)
   grep -E "^(Done|stat::number_of_executed_units|INFO: -max_total_time)" "build-fuzz/fuzz_$t.log" | tail -3 || true
   [ "${FUZZ_CI:-0}" = 1 ] && return 0
