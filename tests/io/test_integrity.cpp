@@ -16,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <sstream>
 #include <string>
@@ -129,6 +130,36 @@ std::string pid_in(const std::string& lock) {
   std::string s = bytes_of(lock);
   while (!s.empty() && s.back() == '\n') s.pop_back();
   return s;
+}
+
+// Edits a series of a closed run file in place, as damage after the run would:
+// its row count set to `rows` (rows >= 0), and/or row `row` (>= 0) of its
+// `width` columns read, handed to `change`, and written back.
+void edit_series(const std::string& file, const std::string& dataset, long rows, long row = -1, int width = 1,
+                 const std::function<void(double*)>& change = nullptr) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0) << file;
+  const hid_t d = H5Dopen2(f, dataset.c_str(), H5P_DEFAULT);
+  ASSERT_GE(d, 0) << file << dataset;
+  if (rows >= 0) {
+    hsize_t dims[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(width)};
+    EXPECT_GE(H5Dset_extent(d, dims), 0) << dataset;
+  }
+  if (row >= 0) {
+    const int rank = width == 1 ? 1 : 2;
+    const hid_t fsp = H5Dget_space(d);
+    hsize_t start[2] = {static_cast<hsize_t>(row), 0}, count[2] = {1, static_cast<hsize_t>(width)};
+    H5Sselect_hyperslab(fsp, H5S_SELECT_SET, start, nullptr, count, nullptr);
+    const hid_t msp = H5Screate_simple(rank, count, nullptr);
+    std::vector<double> v(static_cast<size_t>(width));
+    EXPECT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, msp, fsp, H5P_DEFAULT, v.data()), 0) << dataset;
+    change(v.data());
+    EXPECT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, msp, fsp, H5P_DEFAULT, v.data()), 0) << dataset;
+    H5Sclose(msp);
+    H5Sclose(fsp);
+  }
+  H5Dclose(d);
+  H5Fclose(f);
 }
 
 }  // namespace
@@ -281,14 +312,7 @@ TEST(Repair, CutsEverySeriesToTheRowsAllOfThemHoldValid) {
   }  // destroyed unfinished: the working file stays
   const std::string work = arisim::working_path(out);
   ASSERT_FALSE(fs::exists(out));
-  {  // grow /time by 10 rows that are never written
-    hid_t f = H5Fopen(work.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    hid_t d = H5Dopen2(f, "/time", H5P_DEFAULT);
-    hsize_t dims[1] = {50};
-    ASSERT_GE(H5Dset_extent(d, dims), 0);
-    H5Dclose(d);
-    H5Fclose(f);
-  }
+  edit_series(work, "/time", 50);  // grow /time by 10 rows that are never written
   const arisim::RepairResult r = arisim::repair_output(work);
   EXPECT_EQ(r.rows, 37);
   ASSERT_EQ(r.series.size(), 2u);
@@ -328,29 +352,9 @@ TEST(Resume, RefusedResumeChangesNothing) {
   const std::string work = arisim::working_path(out);
   const arisim::Checkpoint ck = arisim::read_checkpoint(arisim::checkpoint_path(out));
   ASSERT_GT(ck.samples, 10);
-  {  // modify: /time cut to fewer rows than the checkpoint counts
-    hid_t f = H5Fopen(work.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    hid_t d = H5Dopen2(f, "/time", H5P_DEFAULT);
-    hsize_t dims[1] = {static_cast<hsize_t>(ck.samples - 5)};
-    ASSERT_GE(H5Dset_extent(d, dims), 0);
-    H5Dclose(d);
-    H5Fclose(f);
-  }
-  {  // and another series overwritten with NaN in its checkpointed rows (a torn chunk)
-    hid_t f = H5Fopen(work.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    hid_t d = H5Dopen2(f, "/station/position", H5P_DEFAULT);
-    ASSERT_GE(d, 0);
-    hid_t fsp = H5Dget_space(d);
-    hsize_t start[2] = {3, 0}, count[2] = {1, 3};
-    H5Sselect_hyperslab(fsp, H5S_SELECT_SET, start, nullptr, count, nullptr);
-    hid_t msp = H5Screate_simple(2, count, nullptr);
-    const double nan[3] = {NAN, NAN, NAN};
-    ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, msp, fsp, H5P_DEFAULT, nan), 0);
-    H5Sclose(msp);
-    H5Sclose(fsp);
-    H5Dclose(d);
-    H5Fclose(f);
-  }
+  edit_series(work, "/time", ck.samples - 5);  // modify: /time cut to fewer rows than the checkpoint counts
+  // and another series overwritten with NaN in its checkpointed rows (a torn chunk)
+  edit_series(work, "/station/position", -1, 3, 3, [](double* v) { v[0] = v[1] = v[2] = NAN; });
   const std::string before = bytes_of(work), ck_before = bytes_of(arisim::checkpoint_path(out));
   const CommandResult r = run_arisim_argv({"run", "--resume", out, "--no-progress"});
   EXPECT_EQ(r.status, 2) << r.output();
@@ -388,7 +392,7 @@ TEST(Resume, TruncatedCheckpointIsNamedSo) {
 // ------------------------------------------------------------------ signals
 
 TEST(Signals, HupPipeUsr1StopARunLikeTerm) {
-  for (int sig : {SIGHUP, SIGPIPE, SIGUSR1}) {
+  for (int sig : {SIGHUP, SIGPIPE, SIGUSR1, SIGALRM}) {
     const std::string out = tmp("sig" + std::to_string(sig) + ".h5");
     CommandOptions opt;
     opt.signal = sig;
@@ -711,23 +715,8 @@ TEST(Resume, AFiniteButWrongCheckpointedRowIsRefusedByItsChecksum) {
   ASSERT_FALSE(ck.checksums.empty());
   for (const auto& d : ck.checksums) EXPECT_EQ(d.rows, ck.samples) << d.path;
   const std::string pristine = bytes_of(work);
-  {  // row 3 of /station/position: finite, and off by one unit in the last place
-    hid_t f = H5Fopen(work.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    hid_t d = H5Dopen2(f, "/station/position", H5P_DEFAULT);
-    ASSERT_GE(d, 0);
-    hid_t fsp = H5Dget_space(d);
-    hsize_t start[2] = {3, 0}, count[2] = {1, 3};
-    H5Sselect_hyperslab(fsp, H5S_SELECT_SET, start, nullptr, count, nullptr);
-    hid_t msp = H5Screate_simple(2, count, nullptr);
-    double row[3];
-    ASSERT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, msp, fsp, H5P_DEFAULT, row), 0);
-    row[1] = std::nextafter(row[1], 1e300);
-    ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, msp, fsp, H5P_DEFAULT, row), 0);
-    H5Sclose(msp);
-    H5Sclose(fsp);
-    H5Dclose(d);
-    H5Fclose(f);
-  }
+  // row 3 of /station/position: finite, and off by one unit in the last place
+  edit_series(work, "/station/position", -1, 3, 3, [](double* v) { v[1] = std::nextafter(v[1], 1e300); });
   const std::string before = bytes_of(work), ck_before = bytes_of(arisim::checkpoint_path(out));
   CommandResult r = run_arisim_argv({"run", "--resume", out, "--no-progress"});
   EXPECT_EQ(r.status, 2) << r.output();
@@ -738,4 +727,71 @@ TEST(Resume, AFiniteButWrongCheckpointedRowIsRefusedByItsChecksum) {
   write_text(work, pristine);
   r = run_arisim_argv({"run", "--resume", out, "--no-progress"});
   EXPECT_EQ(r.status, 0) << r.output();
+}
+
+// A resume copies the checkpointed rows into a fresh working file before it
+// writes: on a disk without room for that copy it exits 2 naming the file,
+// with no signal, the working file and the checkpoint byte for byte as they
+// were and no FILE.partial.tmp left; with room again, the same resume completes.
+TEST(FullDisk, AResumeWithoutRoomForItsCopyChangesNothing) {
+  SmallDisk disk(32 * 1024);
+  if (disk.dir.empty()) GTEST_SKIP() << "cannot mount a tmpfs here (needs root and mount rights)";
+  const std::string out = disk.dir + "/resume.h5";
+  interrupted_run(out);
+  const std::string work = arisim::working_path(out), ck = arisim::checkpoint_path(out);
+  const std::string before = bytes_of(work), ck_before = bytes_of(ck);
+  disk.fill(16 * 1024);
+  // (--allow-large-output: past the pre-flight estimate of the whole run, to the copy)
+  CommandResult r = run_arisim_argv({"run", "--resume", out, "--no-progress", "--allow-large-output"});
+  EXPECT_EQ(r.status, 2) << r.output();
+  EXPECT_EQ(r.signal, 0) << r.output();
+  EXPECT_NE(r.output().find(work), std::string::npos) << r.output();
+  EXPECT_NE(r.output().find("no space"), std::string::npos) << r.output();
+  EXPECT_EQ(bytes_of(work), before);
+  EXPECT_EQ(bytes_of(ck), ck_before);
+  EXPECT_FALSE(fs::exists(work + ".tmp"));
+  EXPECT_FALSE(fs::exists(out));
+  fs::remove(disk.dir + "/filler");
+  r = run_arisim_argv({"run", "--resume", out, "--no-progress"});
+  ASSERT_EQ(r.status, 0) << r.output();
+  expect_complete_run(out, 40001);
+  EXPECT_FALSE(fs::exists(work));
+  EXPECT_FALSE(fs::exists(work + ".tmp"));
+}
+
+// A scenario text beyond 8 MiB is refused before yaml-cpp builds its tree
+// (about 60 times the text: an 89 MB file took 5 GB), by validate and run.
+TEST(BadInput, AScenarioTooLargeToParseInBoundedMemoryIsRefused) {
+  const std::string big = tmp("too_large.yaml");
+  {
+    std::ofstream o(big, std::ios::binary);
+    o << bytes_of(kPassive) << "\n";
+    const std::string line = "# " + std::string(98, 'x') + "\n";
+    for (int i = 0; i < 90000; ++i) o << line;  // 9 MB of comment lines
+  }
+  ASSERT_GT(fs::file_size(big), 8u << 20);
+  for (const std::string cmd : {"validate", "run"}) {
+    std::vector<std::string> args = {cmd, big};
+    if (cmd == "run") args.insert(args.end(), {"--no-progress", "-o", tmp("too_large.h5")});
+    const CommandResult r = run_arisim_argv(args);
+    EXPECT_EQ(r.status, 2) << cmd << r.output();
+    EXPECT_NE(r.output().find("too_large.yaml: a scenario of " + std::to_string(fs::file_size(big)) +
+                              " bytes is larger than the 8388608 bytes (8 MiB) a scenario may have"),
+              std::string::npos)
+        << r.output();
+  }
+  EXPECT_FALSE(fs::exists(tmp("too_large.h5")));
+}
+
+// Numbers in messages round-trip: a duration of 4e-7 s is not "0", and
+// 0.0123456789 s is not rounded to 6 digits.
+TEST(BadInput, MessagesPrintNumbersThatRoundTrip) {
+  const std::pair<std::string, std::string> cases[] = {{"4e-7", "over 4e-07 s simulated"},
+                                                        {"0.0123456789", "over 0.0123456789 s simulated"}};
+  for (const auto& [d, want] : cases) {
+    const std::string out = tmp("digits.h5");
+    const CommandResult r = run_arisim_argv({"run", kPassive, "--duration", d, "--no-progress", "-o", out});
+    ASSERT_EQ(r.status, 0) << r.output();
+    EXPECT_NE(r.output().find(want), std::string::npos) << want << "\n" << r.output();
+  }
 }
