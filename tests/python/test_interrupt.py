@@ -12,7 +12,8 @@ import warnings
 import arisim
 from common import scenario
 
-FULL = 200.0  # [s] long enough that an interrupt lands mid-run
+FULL = 5000.0  # [s] long enough that an interrupt lands mid-run (200 s of baseline_passive
+# takes about 0.3 s on an idle machine, less than the SIGINT timer below)
 
 
 class Interrupt(unittest.TestCase):
