@@ -87,6 +87,10 @@ struct Group {
 
 ForcingPeriod forcing_period(const Scenario& sc, double max_period, double constant_period) {
   ForcingPeriod fp;
+  if (sc.station.mode == StationMode::Flexible)
+    refuse(sc, "station.mode",
+           "the shooting's unknowns do not yet include a flexible station's modal coordinates (station.mode: "
+           "flexible)");
   if (sc.orbit.eccentricity > 0.0)
     refuse(sc, "orbit.eccentricity",
            "an eccentric orbit (e = " + num(sc.orbit.eccentricity) +

@@ -271,6 +271,12 @@ TEST(PeriodicSteadyState, RefusesForcingThatIsNotPeriodic) {
     EXPECT_TRUE(refused(s, "orbit.eccentricity"));
   }
   {
+    // a flexible station's modal coordinates are not among the unknowns: refused, not a wrong start
+    Scenario s = base;
+    s.station.mode = StationMode::Flexible;
+    EXPECT_TRUE(refused(s, "station.mode"));
+  }
+  {
     // and a run asked to start there is refused before anything is written
     Scenario s = base;
     s.station_motion.sines[0].start = 2.0;
