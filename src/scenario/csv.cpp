@@ -10,26 +10,28 @@
 #include "loader_parts.hpp"
 
 namespace arisim::scen {
-namespace {
 
-std::string trim(const std::string& s) {
+std::string csv_trim(const std::string& s) {
   const size_t a = s.find_first_not_of(" \t\r\"");
   if (a == std::string::npos) return "";
   const size_t b = s.find_last_not_of(" \t\r\"");
   return s.substr(a, b - a + 1);
 }
 
-std::vector<std::string> split(const std::string& line) {
+std::vector<std::string> csv_split(const std::string& line) {
   std::vector<std::string> out;
   std::stringstream ss(line);
   std::string f;
-  while (std::getline(ss, f, ',')) out.push_back(trim(f));
+  while (std::getline(ss, f, ',')) out.push_back(csv_trim(f));
   if (!line.empty() && line.back() == ',') out.push_back("");
   return out;
 }
 
+namespace {
+
+
 bool skippable(const std::string& line) {
-  const std::string t = trim(line);
+  const std::string t = csv_trim(line);
   return t.empty() || t[0] == '#';
 }
 
@@ -70,7 +72,7 @@ void load_csv(CsvSeriesSpec& spec, const Ctx& at) {
   while (header.empty() && std::getline(in, line)) {
     ++n;
     if (n == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);  // a UTF-8 byte order mark, as YAML allows
-    if (!skippable(line)) header = split(line);
+    if (!skippable(line)) header = csv_split(line);
   }
   if (header.empty()) rd.fail(0, "the file is empty (expected a header line and samples)");
   const int header_line = n;
@@ -80,7 +82,7 @@ void load_csv(CsvSeriesSpec& spec, const Ctx& at) {
   while (std::getline(in, line)) {
     ++n;
     if (skippable(line)) continue;
-    const auto f = split(line);
+    const auto f = csv_split(line);
     if (f.size() != header.size())
       rd.fail(n, "line has " + std::to_string(f.size()) + " fields, the header (line " + std::to_string(header_line) +
                      ") has " + std::to_string(header.size()));

@@ -19,6 +19,12 @@ void apply_overrides(YAML::Node root, const std::vector<std::string>& overrides,
 // spec.columns, spec.time_column and spec.scale set).  `at` locates the csv key.
 void load_csv(CsvSeriesSpec& spec, const Ctx& at);
 
+// CSV text (the measured-input CSV and the modal-file CSV): a field without
+// its surrounding blanks and quotes; a line split at commas, each field
+// trimmed (a trailing comma gives an empty last field).
+std::string csv_trim(const std::string& s);
+std::vector<std::string> csv_split(const std::string& line);
+
 // Build the Scenario from a validated-as-we-go tree.
 Scenario build_scenario(const Ctx& root);
 

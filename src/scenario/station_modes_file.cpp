@@ -18,6 +18,7 @@
 
 #include "arisim/error.hpp"
 #include "arisim/units/units.hpp"
+#include "loader_parts.hpp"
 
 namespace arisim {
 namespace {
@@ -300,21 +301,8 @@ void read_h5(const std::string& path, const Fail& fail, StationModalSpec& m) {
 
 // ---------------------------------------------------------------- CSV
 
-std::string trim(const std::string& s) {
-  const size_t a = s.find_first_not_of(" \t\r\"");
-  if (a == std::string::npos) return "";
-  const size_t b = s.find_last_not_of(" \t\r\"");
-  return s.substr(a, b - a + 1);
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string f;
-  while (std::getline(ss, f, ',')) out.push_back(trim(f));
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
+using scen::csv_split;
+using scen::csv_trim;
 
 // One header field "name [unit]".
 struct Column {
@@ -325,12 +313,12 @@ Column parse_column(const std::string& field) {
   Column c;
   const size_t a = field.find('[');
   if (a == std::string::npos) {
-    c.name = trim(field);
+    c.name = csv_trim(field);
     return c;
   }
-  c.name = trim(field.substr(0, a));
+  c.name = csv_trim(field.substr(0, a));
   const size_t b = field.find(']', a);
-  c.unit = trim(field.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1));
+  c.unit = csv_trim(field.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1));
   c.has_unit = true;
   return c;
 }
@@ -349,8 +337,8 @@ void read_csv(const std::string& path, const Fail& fail, StationModalSpec& m) {
   while (header.empty() && std::getline(in, line)) {
     ++n;
     if (n == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
-    const std::string t = trim(line);
-    if (!t.empty() && t[0] != '#') header = split(line);
+    const std::string t = csv_trim(line);
+    if (!t.empty() && t[0] != '#') header = csv_split(line);
   }
   if (header.empty()) fail("line " + std::to_string(n), "the file is empty (expected a header line and rows)");
   const std::string hl = "header (line " + std::to_string(n) + ")";
@@ -409,10 +397,10 @@ void read_csv(const std::string& path, const Fail& fail, StationModalSpec& m) {
   std::set<std::pair<long, size_t>> seen;
   while (std::getline(in, line)) {
     ++n;
-    const std::string t = trim(line);
+    const std::string t = csv_trim(line);
     if (t.empty() || t[0] == '#') continue;
     const std::string at = "line " + std::to_string(n);
-    const auto f = split(line);
+    const auto f = csv_split(line);
     if (f.size() != header.size())
       fail(at, "has " + std::to_string(f.size()) + " fields, the " + hl + " has " + std::to_string(header.size()));
     auto number = [&](const Want& w) {
