@@ -20,6 +20,8 @@
 #ifdef ARISIM_MPI
 #define OMPI_SKIP_MPICXX 1  // the C API only
 #include <mpi.h>
+
+#include "mpi_poll.hpp"
 #endif
 
 namespace arisim::study {
@@ -207,23 +209,13 @@ void master(const SweepSpec& sp, const SweepOptions& opt, Sink& sink, int size) 
   if (opt.jobs > 0) local = std::thread([&]() { run_local(sp, opt.jobs, q, sink, dir.path); });
   int active = size - 1;
   while (active > 0) {
-    int flag = 0;
-    MPI_Status st;
-    MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &flag, &st);
-    if (!flag) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      continue;
-    }
-    int count = 0;
-    MPI_Get_count(&st, MPI_BYTE, &count);
-    std::vector<char> buf(static_cast<size_t>(count));
-    MPI_Recv(buf.data(), count, MPI_BYTE, st.MPI_SOURCE, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    const CaseResult r = unpack(buf);
+    int source = 0;
+    const CaseResult r = unpack(mpi_receive_polling(kTagResult, &source));
     if (r.id >= 0 && !sink.put(r)) q.stop();
     if (g_stop_signal.load()) q.stop();
     const std::optional<size_t> next = q.next();
     const int64_t id = next ? static_cast<int64_t>(*next) : -1;
-    MPI_Send(&id, 1, MPI_INT64_T, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
+    MPI_Send(&id, 1, MPI_INT64_T, source, kTagWork, MPI_COMM_WORLD);
     if (id < 0) --active;
   }
   if (local.joinable()) local.join();

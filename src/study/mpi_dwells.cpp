@@ -14,6 +14,8 @@
 #ifdef ARISIM_MPI
 #define OMPI_SKIP_MPICXX 1  // the C API only
 #include <mpi.h>
+
+#include "mpi_poll.hpp"
 #endif
 
 namespace arisim::study {
@@ -88,17 +90,8 @@ void run_master(size_t n, int jobs, int size, const std::function<linear::SineDw
     });
   int active = size - 1;
   while (active > 0) {
-    int flag = 0;
-    MPI_Status st;
-    MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &flag, &st);
-    if (!flag) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      continue;
-    }
-    int count = 0;
-    MPI_Get_count(&st, MPI_BYTE, &count);
-    std::vector<char> b(static_cast<size_t>(count));
-    MPI_Recv(b.data(), count, MPI_BYTE, st.MPI_SOURCE, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    int source = 0;
+    const std::vector<char> b = mpi_receive_polling(kTagResult, &source);
     int64_t head[2];
     std::memcpy(head, b.data(), sizeof head);
     if (head[0] >= 0) {
@@ -112,7 +105,7 @@ void run_master(size_t n, int jobs, int size, const std::function<linear::SineDw
     }
     const std::optional<size_t> next = q.next();
     const int64_t id = next ? static_cast<int64_t>(*next) : -1;
-    MPI_Send(&id, 1, MPI_INT64_T, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
+    MPI_Send(&id, 1, MPI_INT64_T, source, kTagWork, MPI_COMM_WORLD);
     if (id < 0) --active;
   }
   if (local.joinable()) local.join();
