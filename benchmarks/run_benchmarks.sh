@@ -111,19 +111,9 @@ run_one() {
   R_OK=1
 }
 
-# max |diff| of /rack/specific_force_cm between two files, in micro-g
-maxdiff_ug() {
-  "$PY" - "$1" "$2" <<'EOF'
-import sys, h5py, numpy as np
-a, b = (h5py.File(f, "r") for f in sys.argv[1:3])
-ta, tb = a["/time"][:], b["/time"][:]
-n = min(len(ta), len(tb))
-if n == 0 or np.max(np.abs(ta[:n] - tb[:n])) > 1e-9:
-    print("time-mismatch"); sys.exit(0)
-fa, fb = a["/rack/specific_force_cm"][:n], b["/rack/specific_force_cm"][:n]
-print("%.3e" % (np.max(np.abs(fa - fb)) / 9.80665e-6))
-EOF
-}
+# max |diff| of the racks' specific force at the CM between two files, in micro-g
+# (maxdiff_racks_ug, defined with the one table below)
+maxdiff_ug() { maxdiff_racks_ug "$1" "$2"; }
 
 row_fmt="%-34s %9s %9s %9s %8s %9s %8s %9s\n"
 print_row() {  # TAG LABEL
