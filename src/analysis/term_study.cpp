@@ -107,7 +107,11 @@ const std::vector<std::string>& term_case_names() {
 Scenario term_case_scenario(const Scenario& base, const std::string& name) {
   Scenario s = base;
   if (name == "disturber_coupling") {
-    for (auto& d : s.disturbers) d.model = d.model == DisturberModel::Body ? DisturberModel::Force : DisturberModel::Body;
+    for (auto& d : s.disturbers) {
+      // a rotor body on a flexible station's node is not modelled: it stays the prescribed force
+      if (!d.node.empty()) continue;
+      d.model = d.model == DisturberModel::Body ? DisturberModel::Force : DisturberModel::Body;
+    }
     return s;
   }
   for (const auto& t : kTermTable)

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "arisim/analysis/term_study.hpp"
+#include "arisim/model/check_buildable.hpp"
 #include "arisim/scenario/loader.hpp"
 #include "common/fixtures.hpp"
 
@@ -141,4 +142,25 @@ TEST(StationTerms, MixedBaseReusesItOnceEach) {
   EXPECT_EQ(p.runs[lr->subtrahend].scenario.station.flexible.coupling, StationCoupling::OneWay);
   // the thesis's statements for the two entries (no number)
   EXPECT_EQ(analysis::station_term_names(), (std::vector<std::string>{"station_feedback", "station_local_rigidity"}));
+}
+
+// disturber_coupling swaps rotor bodies and prescribed forces; a disturber on a
+// flexible station's node cannot be a rotor body, so it stays a force there and
+// the case builds (it failed the whole study on the shipped flexible scenario).
+TEST(StationTerms, DisturberCouplingKeepsANodeDisturberAForce) {
+  const Scenario sc = load_scenario(std::string(ARISIM_SOURCE_DIR) + "/scenarios/flexible_station.yaml");
+  ASSERT_EQ(sc.station.mode, StationMode::Flexible);
+  const TermStudyPlan p = analysis::term_study_plan(sc);
+  const analysis::TermRun* dc = nullptr;
+  for (const auto& r : p.runs)
+    if (r.name == "disturber_coupling") dc = &r;
+  ASSERT_NE(dc, nullptr);
+  bool on_node = false;
+  for (size_t i = 0; i < sc.disturbers.size(); ++i)
+    if (!sc.disturbers[i].node.empty()) {
+      on_node = true;
+      EXPECT_EQ(dc->scenario.disturbers[i].model, sc.disturbers[i].model) << sc.disturbers[i].name;
+    }
+  EXPECT_TRUE(on_node) << "the shipped case has a disturber on a station node";
+  EXPECT_NO_THROW(check_buildable(dc->scenario));
 }
