@@ -257,9 +257,12 @@ TermStudy run_term_study(const Scenario& base, const TermStudyOptions& opt) {
       if (rec[i].size() == 0) rec[i] = h5_read_matrix(files[i], sig);
       return rec[i];
     };
-    for (const TermComparison& c : plan.rows)
+    for (const TermComparison& c : plan.rows) {
+      // the thesis model covers one rack: thesis_linear has no row for the others
+      if (!h5_exists(files[c.subtrahend], sig) || !h5_exists(files[c.minuend], sig)) continue;
       st.rows.push_back(compare_term_case(c.name, sig, record(c.subtrahend), record(c.minuend), fs_hz, first,
                                           opt.requirement));
+    }
   }
   if (own_dir) fs::remove_all(dir);
   return st;

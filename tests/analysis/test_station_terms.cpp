@@ -164,3 +164,31 @@ TEST(StationTerms, DisturberCouplingKeepsANodeDisturberAForce) {
   EXPECT_TRUE(on_node) << "the shipped case has a disturber on a station node";
   EXPECT_NO_THROW(check_buildable(dc->scenario));
 }
+
+// Two racks: the orbital terms get a row for each rack; the thesis model covers
+// one rack, so thesis_linear has a row for that one only (the study failed on
+// a second rack's missing dataset).
+TEST(StationTerms, TwoRacksEachGetTheirRowsAndThesisOnlyItsRack) {
+  Scenario s = test::baseline();
+  s.duration = 1.0;
+  RackSpec b = s.racks[0];
+  b.name = "rack_b";
+  b.position.y() = -b.position.y();
+  s.racks.push_back(b);
+  UmbilicalSpec u = s.umbilicals[0];
+  u.name = "umbilical_b";
+  u.rack = "rack_b";
+  s.umbilicals.push_back(u);
+  s.points.clear();
+  analysis::TermStudyOptions opt;
+  opt.jobs = 2;
+  const analysis::TermStudy st = analysis::run_term_study(s, opt);
+  auto rows_for = [&](const std::string& name, const std::string& sig) {
+    return std::count_if(st.rows.begin(), st.rows.end(),
+                         [&](const analysis::TermRow& r) { return r.name == name && r.signal == sig; });
+  };
+  EXPECT_EQ(rows_for("coriolis", "/" + s.racks[0].name + "/specific_force_cm"), 1);
+  EXPECT_EQ(rows_for("coriolis", "/rack_b/specific_force_cm"), 1);
+  EXPECT_EQ(rows_for("thesis_linear", "/" + s.racks[0].name + "/specific_force_cm"), 1);
+  EXPECT_EQ(rows_for("thesis_linear", "/rack_b/specific_force_cm"), 0);
+}
