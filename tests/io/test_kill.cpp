@@ -137,8 +137,10 @@ TEST(KillTest, SigkillAtRandomMomentsLosesNothingAndCorruptsNothing) {
     if (bytes_of(out) == old_bytes) {
       ++old_target;
     } else {
-      EXPECT_EQ(k.status, 0) << "the target changed although the run did not complete";
-      EXPECT_EQ(arisim::h5_read_number_attribute(out, "/", "complete").value_or(-1), 1.0);
+      // a changed target is a complete new run (a kill after the rename, while the
+      // process exits, leaves exactly that: exit by SIGKILL, target complete)
+      EXPECT_EQ(arisim::h5_read_number_attribute(out, "/", "complete").value_or(-1), 1.0)
+          << "the target changed although the run did not complete";
       EXPECT_TRUE(bit_identical(datasets(out), c.ref));
       ++new_target;
     }
