@@ -17,6 +17,7 @@
 #include "arisim/sim/outputs.hpp"
 #include "arisim/sim/simulation.hpp"
 #include "common/fixtures.hpp"
+#include "common/tidal_potential.hpp"
 
 using namespace arisim;
 
@@ -329,16 +330,7 @@ Scenario conservative_flexible(bool orbital_terms) {
   return s;
 }
 
-// Tidal potential of a point mass m at p, circular-orbit LVLH, second order exactly
-// (as tests/model/test_orbital_dynamics.cpp).
-double inv_sqrt_remainder(double e) {
-  return e * e * (3.0 / 8 + e * (-5.0 / 16 + e * (35.0 / 128 + e * (-63.0 / 256 + e * 231.0 / 1024))));
-}
-double tidal_potential(double m, const Vec3& p, const FrameState& fs) {
-  const double R = fs.r;
-  const double eps = (2.0 * fs.R0.dot(p) + p.squaredNorm()) / (R * R);
-  return -fs.mu * m / R * (inv_sqrt_remainder(eps) - p.squaredNorm() / (2.0 * R * R));
-}
+using test::tidal_potential;
 
 // Jacobi integral of the free bodies in the rotating frame plus the modes'
 // energy and the potential of the station's feed-forward torque.

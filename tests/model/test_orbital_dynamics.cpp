@@ -10,23 +10,13 @@
 #include "arisim/orbit/terms.hpp"
 #include "arisim/sim/simulation.hpp"
 #include "common/fixtures.hpp"
+#include "common/tidal_potential.hpp"
 
 using namespace arisim;
 
 namespace {
 
-// (1+e)^(-1/2) - 1 + e/2, by its series (e ~ 1e-6 here): no cancellation.
-double inv_sqrt_remainder(double e) {
-  return e * e * (3.0 / 8 + e * (-5.0 / 16 + e * (35.0 / 128 + e * (-63.0 / 256 + e * 231.0 / 1024))));
-}
-
-// Tidal potential of a point mass m at p in the circular-orbit LVLH frame:
-// V = -mu m [1/|R0+p| - 1/R0 + R0.p/R0^3], evaluated to second order exactly.
-double tidal_potential(double m, const Vec3& p, const FrameState& fs) {
-  const double R = fs.r;
-  const double eps = (2.0 * fs.R0.dot(p) + p.squaredNorm()) / (R * R);
-  return -fs.mu * m / R * (inv_sqrt_remainder(eps) - p.squaredNorm() / (2.0 * R * R));
-}
+using test::tidal_potential;
 
 // Jacobi integral of the free bodies in the rotating frame (circular orbit):
 // h = sum 1/2 m v^2 - 1/2 m |w x p|^2 + 1/2 w_b.I w_b - 1/2 w.I w + V_tidal + V_gg + V_springs.
