@@ -22,6 +22,9 @@
 #   REPEAT      repetitions of each timed whole run (best wall kept; default 3)
 #   WORK        folder for the HDF5 outputs (default: a new /tmp/arisim_bench.XXXX)
 #   PY          Python with h5py (default /usr/bin/python3; the pyenv python3 lacks h5py)
+#   REF_DIR     --table: keep the 1e-12 references there (REF_DIR/SCENARIO_ref.h5) and reuse
+#               them when present, so that they can be computed ahead of the timed runs; a
+#               reference is recomputed when its scenario file is newer than it
 #
 # Wall time is the one `arisim run` prints (model build + equilibrium solve +
 # integration + HDF5 output); CPU time (user+sys) and peak RSS come from
@@ -44,7 +47,7 @@ for a in "$@"; do
     --kernels) KERNELS=1 ;;
     --aris-only) ARIS_ONLY=1 ;;
     --table) TABLE_ONLY=1 ;;
-    -h|--help) sed -n '2,27p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,30p' "$0"; exit 0 ;;
     *) echo "unknown argument: $a" >&2; exit 2 ;;
   esac
 done
@@ -165,13 +168,21 @@ one_table() {
   echo "# cpu: user + system of that run (the steadier number on a loaded machine); / linear: wall/cpu ratios."
   local tfmt="%-24s %-11s %9s %9s %8s %9s %8s %9s %12s %9s\n"
   printf "$tfmt" "scenario" "model" "wall [s]" "RTF" "cpu [s]" "RTF cpu" "steps" "evals" "error [ug]" "/ linear"
-  local f s tag m ref_ok err rel nfail
+  local f s tag m ref ref_ok err rel nfail
   for f in "$SC"/*.yaml; do
     s=$(basename "$f" .yaml)
     grep -q '^name:' "$f" || continue   # a study file (base: ...), not a scenario
-    REPEAT=1 run_one "tab_${s}_ref" "$f" --integrator dopri5 --set integrator.accuracy=1e-12 \
-      --set output.accelerations=evaluated
-    ref_ok=$R_OK
+    ref="$WORK/tab_${s}_ref.h5"
+    if [[ -n "${REF_DIR:-}" && -s "$REF_DIR/${s}_ref.h5" && "$REF_DIR/${s}_ref.h5" -nt "$f" ]]; then
+      ref="$REF_DIR/${s}_ref.h5"; ref_ok=1
+    else
+      REPEAT=1 run_one "tab_${s}_ref" "$f" --integrator dopri5 --set integrator.accuracy=1e-12 \
+        --set output.accelerations=evaluated
+      ref_ok=$R_OK
+      if ((ref_ok)) && [[ -n "${REF_DIR:-}" ]]; then
+        mkdir -p "$REF_DIR" && cp "$ref" "$REF_DIR/${s}_ref.h5" && ref="$REF_DIR/${s}_ref.h5"
+      fi
+    fi
     for m in linearized full thesis; do
       tag="tab_${s}_$m"
       nfail=${#FAILURES[@]}
@@ -187,7 +198,7 @@ one_table() {
       fi
       WALL[$tag]=$R_WALL; CPU[$tag]=$R_CPU
       err="no ref"; rel=""
-      ((ref_ok)) && err=$(maxdiff_racks_ug "$WORK/tab_${s}_ref.h5" "$WORK/$tag.h5")
+      ((ref_ok)) && err=$(maxdiff_racks_ug "$ref" "$WORK/$tag.h5")
       if [[ $m == full && -n "${WALL[tab_${s}_linearized]:-}" ]]; then
         rel="$(ratio "$R_WALL" "${WALL[tab_${s}_linearized]}")/$(ratio "$R_CPU" "${CPU[tab_${s}_linearized]}")"
         FULL_OVER_LIN[$s]=$rel
