@@ -14,13 +14,20 @@
 //   BM_ArisRealizeVelocity a baseline_aris sample's motion from Simbody (realize
 //                          through Velocity, accelerations from a known udot)
 //   BM_ArisClosedFormSample the same in closed form (OrbitalModel::body_motions)
+//   BM_SineSumDirect/N     a sum of N sines line by line (x, v, a)
+//   BM_SineSumTable/N/E    the same from its table, E evaluations per cell
+//   BM_CsvRandomTime/U     a CSV record's value at random times (U: uniform grid)
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
+#include <random>
 #include <string>
 
+#include "arisim/disturbance/sine_sum.hpp"
+#include "arisim/disturbance/station_motion.hpp"
 #include "arisim/io/recorder.hpp"
 #include "arisim/aris/discretize.hpp"
 #include "arisim/linear/freqresp.hpp"
@@ -236,6 +243,70 @@ void BM_LinearizedZohStep(benchmark::State& state) {
   state.counters["states"] = static_cast<double>(x.size());
 }
 BENCHMARK(BM_LinearizedZohStep);
+
+// One evaluation (x, v, a) of a sum of N sines, 0.05-10 Hz, at times advancing
+// as an integrator's do: BM_SineSumDirect line by line (how every sum of sines
+// was evaluated before the table), BM_SineSumTable from the table
+// (disturbance/sine_sum.hpp), its second argument the evaluations per cell
+// (one period of the 10 Hz line): 60 is dopri5 on a 10 Hz input (about 9 steps
+// of 6 stages and 1 of output per period), 2 an output sample just above the
+// Nyquist rate (the least a scenario may ask). The block computations are in
+// the time per evaluation.
+std::vector<SineSum::Line> bench_lines(long n) {
+  std::vector<SineSum::Line> lines;
+  for (long k = 0; k < n; ++k) {
+    const double f = n == 1 ? 10.0 : 0.05 * std::pow(200.0, static_cast<double>(k) / static_cast<double>(n - 1));
+    lines.push_back({1.0, 1e-6, 2.0 * M_PI * f, 0.7 * static_cast<double>(k)});
+  }
+  return lines;
+}
+
+void BM_SineSumDirect(benchmark::State& state) {
+  const SineSum s(bench_lines(state.range(0)), SineSum::Mode::Direct);
+  const double dt = 0.1 / 60.0;
+  double t = 0.0;
+  for (auto _ : state) {
+    t += dt;
+    benchmark::DoNotOptimize(s.direct_sum(t));
+  }
+}
+BENCHMARK(BM_SineSumDirect)->RangeMultiplier(10)->Range(1, 10000);
+
+void BM_SineSumTable(benchmark::State& state) {
+  const SineSum s(bench_lines(state.range(0)), SineSum::Mode::Table);
+  const double dt = s.cell_width() / static_cast<double>(state.range(1));
+  double t = 0.0;
+  for (auto _ : state) {
+    t += dt;
+    benchmark::DoNotOptimize(s.at(t));
+  }
+  state.counters["blocks"] = s.blocks_computed();
+}
+BENCHMARK(BM_SineSumTable)->ArgsProduct({{1, 10, 100, 1000, 10000}, {60, 2}});
+
+// One station translation from a measured CSV record of 10^6 samples at 1 kHz,
+// at random times (a checkpoint resume, a sweep of sample times): the cell by
+// index arithmetic on the uniform grid (argument 1), or on a jittered grid by
+// the walk from the last cell and bisection (argument 0, what every record did
+// before).
+void BM_CsvRandomTime(benchmark::State& state) {
+  StationMotionSpec spec;
+  CsvSeriesSpec csv;
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  for (int i = 0; i < 1000000; ++i) {
+    csv.t.push_back(1e-3 * (i + (state.range(0) || i == 0 ? 0.0 : jitter(gen))));
+    csv.a.push_back(Vec3(1e-6, 0.0, 0.0) * std::sin(0.01 * i));
+  }
+  spec.csv = csv;
+  const StationMotion m(spec);
+  std::uniform_real_distribution<double> when(0.0, 999.0);
+  std::vector<double> times(4096);
+  for (double& t : times) t = when(gen);
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(m.translation(times[i++ & 4095]));
+}
+BENCHMARK(BM_CsvRandomTime)->Arg(0)->Arg(1);
 
 }  // namespace
 

@@ -77,4 +77,24 @@ double point_force_magnitude(const PointForceSpec& f, double t) {
   return e * f.amplitude * std::sin(kTwoPi * f.frequency * t + f.phase);  // sine
 }
 
+namespace {
+std::vector<SineSum::Line> harmonic_lines(const PointForceSpec& f) {
+  std::vector<SineSum::Line> lines;
+  if (f.shape != ForceShape::Harmonics) return lines;
+  for (size_t k = 0; k < f.harmonics.size(); ++k)  // omega as point_force_magnitude's product, bit for bit
+    lines.push_back({1.0, f.harmonics[k].amplitude, kTwoPi * static_cast<double>(k + 1) * f.frequency,
+                     f.harmonics[k].phase});
+  return lines;
+}
+}  // namespace
+
+PointForceMagnitude::PointForceMagnitude(const PointForceSpec& f) : spec_(f), harmonics_(harmonic_lines(f)) {}
+
+double PointForceMagnitude::at(double t) const {
+  if (spec_.shape != ForceShape::Harmonics) return point_force_magnitude(spec_, t);
+  const double e = Envelope{spec_.start, spec_.ramp}.value(t);
+  if (e == 0.0) return 0.0;  // as point_force_magnitude
+  return e * harmonics_.at(t).a;
+}
+
 }  // namespace arisim

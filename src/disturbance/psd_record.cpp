@@ -75,15 +75,8 @@ ScalarKinematics PsdRecord::at(double t) const {
   int g = static_cast<int>(u);
   if (g >= m_) g = m_ - 1;
   const double s = u - g - 0.5;  // in [-1/2, 1/2)
-  const cd* c = &table_[static_cast<size_t>(kTerms * g)];
-  // P(s) = sum c_d s^d and its first two derivatives (Horner)
-  cd p = c[kTerms - 1], p1(0.0, 0.0), p2(0.0, 0.0);
-  for (int d = kTerms - 2; d >= 0; --d) {
-    p2 = p2 * s + 2.0 * p1;
-    p1 = p1 * s + p;
-    p = p * s + c[d];
-  }
-  const cd q0 = p, q1 = p1 / h_, q2 = p2 / (h_ * h_);
+  const TaylorValue<cd> q = taylor_cell(&table_[static_cast<size_t>(kTerms * g)], kTerms, s);
+  const cd q0 = q.p, q1 = q.p1 / h_, q2 = q.p2 / (h_ * h_);
   const cd e = std::polar(1.0, omega_c_ * t);
   const cd iw(0.0, omega_c_);
   ScalarKinematics out;

@@ -7,28 +7,31 @@ namespace arisim {
 namespace {
 constexpr double kTwoPi = 6.283185307179586;
 
-// The periodic solution times the envelope E, and its exact derivatives.
-void add_sine(Kinematics3& k, const Vec3& axis, double amp, double omega, double phase, const Envelope& env,
-              double t) {
-  const double arg = omega * t + phase;
-  const double a = amp * std::sin(arg), v = -amp / omega * std::cos(arg), x = -amp / (omega * omega) * std::sin(arg);
-  if (env.always_on()) {
-    k.a += axis * a;
-    k.v += axis * v;
-    k.x += axis * x;
-    return;
-  }
-  const double e = env.value(t), e1 = env.rate(t), e2 = env.curvature(t);
-  k.a += axis * (e2 * x + 2.0 * e1 * v + e * a);
-  k.v += axis * (e1 * x + e * v);
-  k.x += axis * (e * x);
-}
+constexpr double kUniformTolerance = 1e-6;  // of a step: the CSV grid counts as uniform
 }  // namespace
 
 StationMotion::StationMotion(const StationMotionSpec& spec) {
-  for (const auto& s : spec.sines)
-    sines_.push_back({s.kind == MotionKind::Rotation, s.axis.normalized(), s.amplitude, kTwoPi * s.frequency, s.phase,
-                      Envelope{s.start, s.ramp}});
+  // The groups in the order of their first sine, each group's lines in the sines' order.
+  struct Group {
+    bool rotation;
+    int component;
+    Envelope envelope;
+    std::vector<SineSum::Line> lines;
+  };
+  std::vector<Group> groups;
+  for (const auto& s : spec.sines) {
+    const bool rotation = s.kind == MotionKind::Rotation;
+    const Vec3 axis = s.axis.normalized();
+    for (int j = 0; j < 3; ++j) {
+      if (axis(j) == 0.0) continue;
+      auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) {
+        return x.rotation == rotation && x.component == j && x.envelope.start == s.start && x.envelope.ramp == s.ramp;
+      });
+      if (g == groups.end()) g = groups.insert(groups.end(), Group{rotation, j, Envelope{s.start, s.ramp}, {}});
+      g->lines.push_back({axis(j), s.amplitude, kTwoPi * s.frequency, s.phase});
+    }
+  }
+  for (auto& g : groups) sines_.push_back({g.rotation, g.component, g.envelope, SineSum(std::move(g.lines))});
   for (const auto& r : spec.random) records_.push_back({r.kind == MotionKind::Rotation, r.axis.normalized(), PsdRecord(r)});
   if (spec.csv) add_csv(*spec.csv);
 }
@@ -47,13 +50,21 @@ void StationMotion::add_csv(const CsvSeriesSpec& csv) {
     csv_v_[k] = csv_v_[k - 1] + h * 0.5 * (a0 + a1);
     csv_x_[k] = csv_x_[k - 1] + h * csv_v_[k - 1] + h * h * (a0 / 3.0 + a1 / 6.0);
   }
+  if (n < 2) return;
+  const double step = (csv_t_[n - 1] - csv_t_[0]) / static_cast<double>(n - 1);
+  for (size_t k = 0; k < n; ++k)
+    if (!(std::abs(csv_t_[k] - (csv_t_[0] + static_cast<double>(k) * step)) <= kUniformTolerance * step)) return;
+  csv_step_ = step;
 }
 
-// The cell i with t_i <= t < t_{i+1} (t inside the record): integrators ask
-// for nearby times, so the search walks from the last cell and falls back to
-// bisection on a jump.
+// The cell i with t_i <= t < t_{i+1} (t inside the record).  On a uniform grid
+// it is floor((t - t_0) / step), give or take the rounding; otherwise
+// integrators ask for nearby times, so the search walks from the last cell.
+// A short walk confirms the guess; bisection after a jump.
 size_t StationMotion::csv_cell(double t) const {
   size_t i = csv_last_;
+  if (csv_step_ > 0.0)
+    i = std::min(static_cast<size_t>(std::max(0.0, (t - csv_t_[0]) / csv_step_)), csv_t_.size() - 2);
   for (int walk = 0; walk < 4; ++walk) {
     if (csv_t_[i] <= t && t < csv_t_[i + 1]) return csv_last_ = i;
     if (t < csv_t_[i]) {
@@ -92,7 +103,21 @@ Kinematics3 StationMotion::csv_at(double t) const {
 void StationMotion::evaluate(double t) const {
   if (cached_ && t == cached_t_) return;
   Kinematics3 x = csv_at(t), r;
-  for (const auto& s : sines_) add_sine(s.rotation ? r : x, s.axis, s.amplitude, s.omega, s.phase, s.envelope, t);
+  for (const auto& s : sines_) {
+    const ScalarKinematics p = s.sum.at(t);  // the periodic sum; then its envelope
+    Kinematics3& to = s.rotation ? r : x;
+    const int j = s.component;
+    if (s.envelope.always_on()) {
+      to.a(j) += p.a;
+      to.v(j) += p.v;
+      to.x(j) += p.x;
+      continue;
+    }
+    const double e = s.envelope.value(t), e1 = s.envelope.rate(t), e2 = s.envelope.curvature(t);
+    to.a(j) += e2 * p.x + 2.0 * e1 * p.v + e * p.a;
+    to.v(j) += e1 * p.x + e * p.v;
+    to.x(j) += e * p.x;
+  }
   for (const auto& p : records_) {
     const ScalarKinematics k = p.record.at(t);
     Kinematics3& to = p.rotation ? r : x;

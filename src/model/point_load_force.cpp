@@ -9,9 +9,14 @@
 
 namespace arisim {
 
+PointLoadForce::PointLoadForce(std::vector<PointLoad> loads, const LoadClock* clock)
+    : loads_(std::move(loads)), clock_(clock) {
+  for (const PointLoad& l : loads_) magnitudes_.emplace_back(l.spec);
+}
+
 Vec3 PointLoadForce::force_B(size_t i, double t) const {
   const PointForceSpec& f = loads_[i].spec;
-  const double mag = point_force_magnitude(f, t);
+  const double mag = magnitudes_[i].at(t);
   if (!std::isfinite(mag))
     throw RunError("NaN or Inf in load '" + f.name + "' on body '" + f.body + "' at t = " + std::to_string(t) + " s");
   return Vec3(mag * f.direction.normalized());

@@ -41,7 +41,9 @@ std::vector<OnboardForce> rack_forces(const Scenario& sc) {
   const std::string& rack = sc.racks[0].name;
   for (const auto& f : sc.forces) {
     if (f.body != rack) continue;
-    out.push_back({f.point, [f](double t) { return Vec3(point_force_magnitude(f, t) * f.direction.normalized()); }});
+    out.push_back({f.point, [m = PointForceMagnitude(f), dir = Vec3(f.direction.normalized())](double t) {
+                     return Vec3(m.at(t) * dir);
+                   }});
   }
   for (const auto& d : sc.disturbers) {
     if (d.body != rack) continue;

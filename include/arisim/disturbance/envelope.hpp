@@ -14,6 +14,7 @@
 
 #include <Eigen/Dense>
 
+#include "arisim/disturbance/sine_sum.hpp"
 #include "arisim/scenario/scenario.hpp"
 
 namespace arisim {
@@ -52,5 +53,20 @@ void rotor_axes(const Vec3& axis, Vec3& u1, Vec3& u2);
 // amplitude / duration), with its envelope for a sine, a step or harmonics
 // (sum over k of amplitude_k sin(2 pi (k+1) frequency t + phase_k)).
 double point_force_magnitude(const PointForceSpec& f, double t);
+
+// The same magnitude, prepared once for a run: a harmonics force's sum of
+// harmonics is a SineSum (disturbance/sine_sum.hpp), line by line (the same
+// values as point_force_magnitude, bit for bit) below SineSum::kTableFrom
+// harmonics and read from its table in O(1) from there on.  Keeps its table's
+// cache: not to be shared between threads.
+class PointForceMagnitude {
+ public:
+  explicit PointForceMagnitude(const PointForceSpec& f);
+  double at(double t) const;
+
+ private:
+  PointForceSpec spec_;
+  SineSum harmonics_;  // shape harmonics: its lines (else none)
+};
 
 }  // namespace arisim

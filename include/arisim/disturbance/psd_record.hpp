@@ -34,13 +34,10 @@
 #include <complex>
 #include <vector>
 
+#include "arisim/disturbance/taylor_cell.hpp"
 #include "arisim/scenario/scenario.hpp"
 
 namespace arisim {
-
-struct ScalarKinematics {
-  double x = 0.0, v = 0.0, a = 0.0;
-};
 
 class PsdRecord {
  public:

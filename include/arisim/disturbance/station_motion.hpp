@@ -11,18 +11,27 @@
 //         E(t) x_p(t), x_p the periodic one, and v, a its exact derivatives:
 //         v = E' x_p + E v_p,  a = E'' x_p + 2 E' v_p + E a_p; the station rests
 //         until start and moves as the periodic solution after the ramp.
+//         The sines are summed per (translation or rotation, station axis,
+//         envelope): each such group is one SineSum (disturbance/sine_sum.hpp),
+//         line by line below SineSum::kTableFrom lines and from a table in O(1)
+//         from there on; the group's envelope multiplies its sum.
 //   PSD   sum of N sines at f_k spread over [f_min, f_max] with amplitude
 //         sqrt(2 S(f_k) df_k) and phases drawn from std::mt19937(seed),
 //         evaluated in O(1) from a table (disturbance/psd_record.hpp)
 //   CSV   acceleration linear between samples (zero before the first and held
-//         after the last), integrated exactly from rest at t = 0; the cell
-//         search starts from the last one (O(1) for an integrator's times).
+//         after the last), integrated exactly from rest at t = 0.  The cell
+//         holding t comes, for a uniformly sampled record, from index
+//         arithmetic (O(1) for any t); otherwise the search starts from the
+//         last cell (O(1) for an integrator's nearby times).  Either way a
+//         short walk confirms t_i <= t < t_{i+1}, so the cell, and the value,
+//         do not depend on how it was found.
 #pragma once
 
 #include <vector>
 
 #include "arisim/disturbance/envelope.hpp"
 #include "arisim/disturbance/psd_record.hpp"
+#include "arisim/disturbance/sine_sum.hpp"
 #include "arisim/scenario/scenario.hpp"
 
 namespace arisim {
@@ -43,13 +52,14 @@ class StationMotion {
   bool empty() const { return sines_.empty() && records_.empty() && csv_t_.empty(); }
 
  private:
-  struct Sine {
+  // The sines of one (kind, station axis, envelope), weighted by their axes' component.
+  struct SineGroup {
     bool rotation;
-    Vec3 axis;
-    double amplitude, omega, phase;
+    int component;  // 0, 1, 2: the station axis
     Envelope envelope;
+    SineSum sum;
   };
-  std::vector<Sine> sines_;
+  std::vector<SineGroup> sines_;
   struct Record {
     bool rotation;
     Vec3 axis;
@@ -61,6 +71,7 @@ class StationMotion {
   void add_csv(const CsvSeriesSpec& csv);
   Kinematics3 csv_at(double t) const;
   size_t csv_cell(double t) const;
+  double csv_step_ = 0.0;  // > 0: the samples are uniform, t_i = t_0 + i csv_step_ to within 1e-6 of a step
   mutable size_t csv_last_ = 0;
   void evaluate(double t) const;  // fills the cache at t
   mutable double cached_t_ = 0.0;

@@ -1,7 +1,7 @@
 // The scenario's point forces (disturbances.forces) as one Simbody force
 // element: each force F(t) = magnitude(t) * direction (body axes, normalised)
-// at its point of its body, the magnitude from point_force_magnitude
-// (disturbance/envelope.hpp: sine, step or impulse, with the envelope's
+// at its point of its body, the magnitude from PointForceMagnitude
+// (disturbance/envelope.hpp: sine, step, impulse or harmonics, with the envelope's
 // start and ramp).  Evaluated at the LoadClock's load time; off while the
 // clock is quiet (the equilibrium solve).
 #pragma once
@@ -10,6 +10,7 @@
 
 #include <vector>
 
+#include "arisim/disturbance/envelope.hpp"
 #include "arisim/elements/station_node.hpp"
 #include "arisim/model/load_clock.hpp"
 #include "arisim/scenario/scenario.hpp"
@@ -27,7 +28,7 @@ struct PointLoad {
 
 class PointLoadForce : public SimTK::Force::Custom::Implementation {
  public:
-  PointLoadForce(std::vector<PointLoad> loads, const LoadClock* clock) : loads_(std::move(loads)), clock_(clock) {}
+  PointLoadForce(std::vector<PointLoad> loads, const LoadClock* clock);
   // Load i's force at the load time t [N], its body's axes; throws RunError when not finite.
   Vec3 force_B(size_t i, double t) const;
   const std::vector<PointLoad>& loads() const { return loads_; }
@@ -37,6 +38,7 @@ class PointLoadForce : public SimTK::Force::Custom::Implementation {
 
  private:
   std::vector<PointLoad> loads_;
+  std::vector<PointForceMagnitude> magnitudes_;  // one per load
   const LoadClock* clock_;
 };
 
