@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """Write a scenario with many station sines, for benchmarks/many_sines.sh.
 
-usage: make_many_sines.py N OUT.yaml [BASE.yaml]
+usage: make_many_sines.py [--fundamental F_HZ] N OUT.yaml [BASE.yaml]
 
 BASE (default scenarios/baseline_passive.yaml) with its disturbances.station.sines
 replaced by N translation sines: frequencies log-spaced over 0.05-10 Hz, axes
 x, y, z in turn, amplitude 0.1 ug / sqrt(N) each (so the total RMS does not grow
 with N), phases 2.4 k rad (deterministic: the same N gives the same file).
+With --fundamental F the frequencies are F, 2F, ..., N F instead (a periodic
+input of period 1/F, which `arisim run --steady` accepts).
 """
 import math
 import os
@@ -15,23 +17,31 @@ import sys
 import yaml
 
 def main():
-    if len(sys.argv) not in (3, 4):
+    args = sys.argv[1:]
+    fundamental = None
+    if args[:1] == ["--fundamental"] and len(args) >= 2:
+        fundamental, args = float(args[1]), args[2:]
+    if len(args) not in (2, 3):
         sys.exit(__doc__)
-    n, out = int(sys.argv[1]), sys.argv[2]
+    n, out = int(args[0]), args[1]
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    base = sys.argv[3] if len(sys.argv) == 4 else os.path.join(root, "scenarios", "baseline_passive.yaml")
+    base = args[2] if len(args) == 3 else os.path.join(root, "scenarios", "baseline_passive.yaml")
     with open(base) as f:
         sc = yaml.safe_load(f)
     amp = 0.1 / math.sqrt(n)
     sines = []
     for k in range(n):
-        f_hz = 10.0 if n == 1 else 0.05 * 200.0 ** (k / (n - 1))
+        if fundamental is not None:
+            f_hz = (k + 1) * fundamental
+        else:
+            f_hz = 10.0 if n == 1 else 0.05 * 200.0 ** (k / (n - 1))
         axis = [0, 0, 0]
         axis[k % 3] = 1
         sines.append({"kind": "translation", "axis": axis, "amplitude": f"{amp:.17g} ug",
                       "frequency": f"{f_hz:.17g} Hz", "phase": f"{(2.4 * k) % (2 * math.pi):.17g} rad"})
     sc["name"] = f"many_sines_{n}"
-    sc["description"] = f"{os.path.basename(base)} driven by {n} station sines, 0.05-10 Hz (benchmarks/make_many_sines.py)"
+    band = f"harmonics of {fundamental:g} Hz" if fundamental is not None else "0.05-10 Hz"
+    sc["description"] = f"{os.path.basename(base)} driven by {n} station sines, {band} (benchmarks/make_many_sines.py)"
     sc.setdefault("disturbances", {}).setdefault("station", {})["sines"] = sines
     # relative paths in BASE (CSV, modal files) stay relative to BASE's folder
     with open(out, "w") as f:
