@@ -66,14 +66,20 @@ void SineSum::fill(Block& blk, long long b) const {
     for (long j = 0; j < m; ++j) {
       const Line& l = lines_[k0 + j];
       const double arg = l.omega * tau0 + l.phase;
-      double s = std::sin(arg), c = std::cos(arg);
-      const double rc = rot_cos_[k0 + j], rs = rot_sin_[k0 + j];
-      for (int g = 0; g < kCellsPerBlock; ++g) {
-        sn(j, g) = s;
-        cs(j, g) = c;
-        const double s1 = s * rc + c * rs;
-        c = c * rc - s * rs;
-        s = s1;
+      sn(j, 0) = std::sin(arg);
+      cs(j, 0) = std::cos(arg);
+    }
+    // cell by cell, every line at once (contiguous columns: the loop vectorises)
+    const double* rc = &rot_cos_[k0];
+    const double* rs = &rot_sin_[k0];
+    for (int g = 1; g < kCellsPerBlock; ++g) {
+      const double* s0 = &sn(0, g - 1);
+      const double* c0 = &cs(0, g - 1);
+      double* s1 = &sn(0, g);
+      double* c1 = &cs(0, g);
+      for (long j = 0; j < m; ++j) {
+        s1[j] = s0[j] * rc[j] + c0[j] * rs[j];
+        c1[j] = c0[j] * rc[j] - s0[j] * rs[j];
       }
     }
     even.noalias() += even_.middleCols(k0, m) * sn.topRows(m);
