@@ -40,10 +40,11 @@ struct Kinematics3 {
   Vec3 x = Vec3::Zero(), v = Vec3::Zero(), a = Vec3::Zero();
 };
 
-// One evaluation sums every listed sine and reads each PSD record's table, and
+// One evaluation sums the sine groups (each from its table from
+// SineSum::kTableFrom lines on) and reads each PSD record's table, and
 // Simbody asks for the motion several times per state (q, q', q''): the last
-// time's result is kept (and the CSV's last cell), so an object must not be
-// shared between threads.
+// time's result is kept (and the CSV's last cell and the sine tables' recent
+// blocks), so an object must not be shared between threads.
 class StationMotion {
  public:
   explicit StationMotion(const StationMotionSpec& spec);
