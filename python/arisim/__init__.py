@@ -332,7 +332,9 @@ def modes(scenario, model="thesis", rack="", thesis_terms="off", open_loop=False
     model "thesis" | "full" (or "linearized"), rack (default: the first), thesis_terms "off" |
     "scenario", open_loop (leave the rack's ARIS out).  Returns a dict: undamped_hz, damped_hz,
     damping_ratio (arrays), shapes (modes x dofs), dofs, participation (closed loop), model,
-    loop, rack: the command's JSON; and notes (what the command prints as "note:" lines)."""
+    loop, rack, and on a flexible station with model "full" dominant ("station" | "rack" | "controller"
+    per mode) and share ({"station", "rack", "controller"}: arrays): the command's JSON; and notes (what
+    the command prints as "note:" lines)."""
     return _study(_arisim.modes(_core(scenario), model, rack, _thesis_terms(thesis_terms), bool(open_loop), None))
 
 
@@ -342,7 +344,9 @@ def freqresp(scenario, input, output, fmin=1e-3, fmax=10.0, points=None, frequen
     """Frequency response H(j 2 pi f) from input to output, as `arisim freqresp --json`.
 
     input: station.accel.x|y|z, station.angaccel.x|y|z, rack.force.x|y|z; output: rack.accel.x|y|z,
-    rack.angaccel.x|y|z, rack.pos.x|y|z, rack.rot.x|y|z.  fmin/fmax [Hz] and points (log-spaced;
+    rack.angaccel.x|y|z, rack.pos.x|y|z, rack.rot.x|y|z; on a flexible station with model "full" also
+    input station.node.NAME.force.x|y|z [N, the node's axes] and output station.node.NAME.accel.x|y|z
+    (specific force at the node, its axes).  fmin/fmax [Hz] and points (log-spaced;
     default 200, 8 with method "sine"), or frequencies [Hz]; units "si" | "thesis" (ft, lbf); model
     "thesis" (default for method "linear") | "full" (or "linearized"; the only model of "sine"), rack,
     thesis_terms, open_loop, closed_loop as the command; at: the rack.force point [m], rack axes from the CM.

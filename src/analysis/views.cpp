@@ -48,6 +48,14 @@ linear::ThesisOptions thesis_options_for(const Scenario& sc, bool terms_from_sce
   return o;
 }
 
+int view_input_index(const Scenario& sc, ViewModel model, const std::string& name, const std::string& key) {
+  return model == ViewModel::Thesis ? linear::parse_input_name(name, key) : linear::full_input_index(sc, name, key);
+}
+
+int view_output_index(const Scenario& sc, ViewModel model, const std::string& name, const std::string& key) {
+  return model == ViewModel::Thesis ? linear::parse_output_name(name, key) : linear::full_output_index(sc, name, key);
+}
+
 LinearView linear_view(const Scenario& sc, const ViewOptions& opt) {
   LinearView v;
   v.rack_index = rack_index_of(sc, opt.rack);
@@ -125,6 +133,13 @@ LinearView linear_view(const Scenario& sc, const ViewOptions& opt) {
     for (int i = 0; i < m.n_mech; ++i)
       if (m.dofs[i] == v.rack + ".x") v.rack_dof = i;
     if (m.station_states) v.input_integrators = range(2 * m.n_mech, 12);
+    if (m.modal_states) {  // a flexible station: label the coupled system's modes by part
+      std::vector<int> station = range(m.modal_start, m.modal_states), racks;
+      for (int i = 0; i < m.n_mech; ++i)
+        for (int j : {i, m.n_mech + i}) (m.dofs[i].rfind("station.", 0) == 0 ? station : racks).push_back(j);
+      v.parts = {{"station", station}, {"rack", racks},
+                 {"controller", range(m.controller_start, m.controller_states)}};
+    }
     v.description = "full Simbody model linearised about its equilibrium (" + std::to_string(m.ss.A.rows()) +
                     " states" + (m.controller_states ? ", " + std::to_string(m.controller_states) + " of the controller" : "") +
                     ")";
@@ -144,7 +159,7 @@ ViewModes view_modes(const LinearView& v, double min_participation) {
   r.model = v.model;
   r.loop = v.loop;
   r.rack = v.rack;
-  if (v.controller_states == 0) {
+  if (v.controller_states == 0 && v.parts.empty()) {
     if (v.thesis) {
       const linear::ModalResult m = linear::modes(*v.thesis);
       r.undamped_hz = m.undamped_hz;
@@ -172,14 +187,26 @@ ViewModes view_modes(const LinearView& v, double min_participation) {
       keep.push_back(i);
   std::vector<int> group = range(v.rack_dof, 6), shape = group;
   for (int k = 0; k < 6; ++k) group.push_back(v.n_mech + v.rack_dof + k);
-  const linear::LoopModalResult m = linear::loop_modes(v.ss, keep, group, shape);
+  std::vector<std::vector<int>> parts;
+  for (const auto& p : v.parts) {
+    r.part_names.push_back(p.first);
+    parts.push_back(p.second);
+  }
+  r.shares.resize(parts.size());
+  const linear::LoopModalResult m = linear::loop_modes(v.ss, keep, group, shape, parts);
   for (size_t j = 0; j < m.poles.size(); ++j) {
-    if (m.participation[j] < min_participation) continue;
+    if (parts.empty() && m.participation[j] < min_participation) continue;  // a flexible station: every mode
     r.undamped_hz.push_back(m.natural_hz[j]);
     r.damped_hz.push_back(m.damped_hz[j]);
     r.damping_ratio.push_back(m.damping_ratio[j]);
     r.participation.push_back(m.participation[j]);
     r.shapes.push_back(m.shapes[j]);
+    size_t top = 0;
+    for (size_t p = 0; p < parts.size(); ++p) {
+      r.shares[p].push_back(m.shares[p][j]);
+      if (m.shares[p][j] > m.shares[top][j]) top = p;
+    }
+    if (!parts.empty()) r.dominant.push_back(r.part_names[top]);
   }
   for (int k = 0; k < 6; ++k) r.dofs.push_back(v.dofs[v.rack_dof + k]);
   return r;

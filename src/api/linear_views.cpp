@@ -105,8 +105,6 @@ linear::SineDwellResult sine_response(const arisim::Scenario& sc, int in, int ou
 FrequencyResponse freqresp(const Scenario& scenario, const std::string& input, const std::string& output,
                            const FrequencyOptions& fo, const LinearOptions& options) {
   return guarded([&] {
-    const int in = linear::parse_input_name(input, "--input");
-    const int out = linear::parse_output_name(output, "--output");
     if (fo.method != "linear" && fo.method != "sine")
       throw InputError("", 0, "--method", "expected linear or sine, got '" + fo.method + "'");
     const bool sine = fo.method == "sine";
@@ -119,6 +117,11 @@ FrequencyResponse freqresp(const Scenario& scenario, const std::string& input, c
       f = linear::logspace_hz(fo.fmin_hz, fo.fmax_hz, fo.points > 0 ? fo.points : (sine ? 8 : 200));
     }
     const arisim::Scenario& sc = scenario.impl().sc;
+    // the thesis model's names, or the full model's (with a flexible station's node channels)
+    const analysis::ViewModel view_model =
+        options.model == LinearModel::Thesis ? analysis::ViewModel::Thesis : analysis::ViewModel::Full;
+    const int in = analysis::view_input_index(sc, view_model, input, "--input");
+    const int out = analysis::view_output_index(sc, view_model, output, "--output");
     const int ri = linear::rack_index_named(sc, options.rack);
     FrequencyResponse fr;
     fr.method = fo.method;

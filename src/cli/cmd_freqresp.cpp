@@ -143,7 +143,10 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
       "phase (deg, unwrapped).  Inputs: station.accel.x|y|z [m/s^2, station axes], station.angaccel.x|y|z\n"
       "[rad/s^2, about the rack's umbilical centroid], rack.force.x|y|z [N, rack axes, at --at].  Outputs:\n"
       "rack.accel.x|y|z (specific force at the rack CM, rack axes), rack.angaccel.x|y|z, rack.pos.x|y|z,\n"
-      "rack.rot.x|y|z (relative to the station).\n"
+      "rack.rot.x|y|z (relative to the station).  A flexible station (station.mode: flexible, --model full):\n"
+      "input station.node.NAME.force.x|y|z [N, at node NAME along the node's axes: the station axes moved with\n"
+      "the node, as a point force with body: station, node: NAME], output station.node.NAME.accel.x|y|z\n"
+      "(specific force at node NAME, the node's axes [m/s^2]: what an accelerometer there reads).\n"
       "--model thesis (default): the thesis's rigid-rack model (Eq. 73).  --model full (or linearized): the\n"
       "Simbody model linearised about its equilibrium (a free station is held for the analysis).  If the\n"
       "rack has an enabled ARIS, every model includes its controller (the loop is closed; for the thesis\n"
@@ -153,7 +156,7 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
       "the scenario (starts on the linearised steady state, fits whole periods; slow: few --points).");
   app.add_option("scenario", a->scenario, "scenario YAML file")->required();
   app.add_option("--set", a->sets, "override a scenario value: key.path=value")->take_all();
-  app.add_option("--input", a->input, "input name, e.g. station.accel.x")->required();
+  app.add_option("--input", a->input, "input name, e.g. station.accel.x, station.node.NAME.force.x")->required();
   app.add_option("--output", a->output,
                  "output signal name, e.g. rack.accel.x (not a file: the file option is -o/--output-file,\n"
                  "unlike `run -o/--output FILE`)")
@@ -194,8 +197,6 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
                "print {\"frequency_hz\", \"magnitude\", \"magnitude_db\", \"phase_deg\", \"units\", \"input\", "
                "\"output\", \"model\", \"loop\", \"rack\"}");
   return [a]() {
-    const int in = linear::parse_input_name(a->input, "--input");
-    const int out = linear::parse_output_name(a->output, "--output");
     if (!(a->fmin > 0.0) || !(a->fmax >= a->fmin))
       throw InputError("", 0, "--fmin/--fmax", "need 0 < fmin <= fmax");
     const bool sine = a->method == "sine";
@@ -203,6 +204,11 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
       throw InputError("", 0, "--model", "--method sine runs the full nonlinear model; give --model full (or none)");
     const int npts = a->points > 0 ? a->points : (sine ? 8 : 200);
     const Scenario sc = load_scenario(a->scenario, a->sets);
+    // the thesis model's names, or the full model's (with a flexible station's node channels)
+    const analysis::ViewModel view_model =
+        sine || a->model == "full" || a->model == "linearized" ? analysis::ViewModel::Full : analysis::ViewModel::Thesis;
+    const int in = analysis::view_input_index(sc, view_model, a->input, "--input");
+    const int out = analysis::view_output_index(sc, view_model, a->output, "--output");
     const int ri = cli_rack_index(sc, a->rack);
     std::optional<Vec3> at;
     if (!a->at.empty()) at = parse_point(a->at);
@@ -227,7 +233,7 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
     }
     if (!sine) {
       analysis::ViewOptions vo;
-      vo.model = model_name == "thesis" ? analysis::ViewModel::Thesis : analysis::ViewModel::Full;
+      vo.model = view_model;
       vo.loop = a->open_loop ? analysis::ViewLoop::Open : analysis::ViewLoop::Default;
       vo.rack = sc.racks[ri].name;
       vo.thesis_terms = a->thesis_terms == "scenario";

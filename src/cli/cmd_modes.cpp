@@ -45,6 +45,10 @@ Registrar modes_cmd("modes", 40, [](CLI::App& app) -> std::function<int()> {
       "undamped_hz = |lambda|/2pi, damped_hz = |Im lambda|/2pi, damping_ratio = -Re lambda/|lambda|, one\n"
       "order; --open-loop leaves the rack's ARIS out (the rack on its umbilicals alone).  Without a closed\n"
       "loop: undamped modes of M^-1 K and, sorted on their own, the damped frequencies and ratios.\n"
+      "A flexible station (station.mode: flexible) with --model full: every pole of the coupled system\n"
+      "(station modes, rack modes, controller modes; none left out), each labelled by the part that dominates\n"
+      "it: its share of participation (|l_jk r_kj| summed over the part's states, over all states) in the\n"
+      "station (rigid-body DOFs and modal coordinates), the racks and the ARIS controllers.\n"
       "Shapes are [dx, dy, dz, rx, ry, rz] per body (m, rad), unit largest component.");
   app.add_option("scenario", a->scenario, "scenario YAML file")->required();
   app.add_option("--set", a->sets, "override a scenario value: key.path=value")->take_all();
@@ -58,7 +62,8 @@ Registrar modes_cmd("modes", 40, [](CLI::App& app) -> std::function<int()> {
                "accepted for old scripts and ignored: an enabled ARIS is always closed unless --open-loop");
   app.add_flag("--json", a->json,
                "print {\"model\", \"loop\", \"rack\", \"undamped_hz\", \"damped_hz\", \"damping_ratio\", \"shapes\", "
-               "\"dofs\"[, \"participation\"]}");
+               "\"dofs\"[, \"participation\"][, \"dominant\", \"share\": {\"station\", \"rack\", \"controller\"}]}\n"
+               "(dominant and share: a flexible station)");
   return [a]() {
     if (a->open_loop && a->closed_loop)
       throw InputError("", 0, "--open-loop", "--open-loop and --closed-loop contradict each other");
@@ -79,7 +84,12 @@ Registrar modes_cmd("modes", 40, [](CLI::App& app) -> std::function<int()> {
     }
     std::printf("modes of '%s', model %s, %s loop (%zu DOF): %s\n", r.rack.c_str(), model.c_str(), r.loop.c_str(),
                 r.dofs.size(), v.description.c_str());
-    std::printf("%3s %14s %14s %10s%s   shape [", "j", "undamped_hz", "damped_hz", "zeta", r.poles ? "  particip." : "");
+    std::printf("%3s %14s %14s %10s%s", "j", "undamped_hz", "damped_hz", "zeta", r.poles ? "  particip." : "");
+    if (!r.dominant.empty()) {
+      std::printf(" %10s", "dominant");
+      for (const auto& p : r.part_names) std::printf(" %10s", p.c_str());
+    }
+    std::printf("   shape [");
     for (size_t k = 0; k < r.dofs.size(); ++k) std::printf("%s%s", k ? ", " : "", r.dofs[k].c_str());
     std::printf("]\n");
     for (size_t j = 0; j < r.undamped_hz.size(); ++j) {
@@ -87,11 +97,19 @@ Registrar modes_cmd("modes", 40, [](CLI::App& app) -> std::function<int()> {
       if (j < r.damped_hz.size()) std::printf("%14.9f %10.6f", r.damped_hz[j], r.damping_ratio[j]);
       else std::printf("%14s %10s", "", "");
       if (r.poles) std::printf(" %11.4f", r.participation[j]);
+      if (!r.dominant.empty()) {
+        std::printf(" %10s", r.dominant[j].c_str());
+        for (const auto& sh : r.shares) std::printf(" %10.4f", sh[j]);
+      }
       std::printf("   [");
       for (Eigen::Index k = 0; k < r.shapes[j].size(); ++k) std::printf("%s%+.4f", k ? ", " : "", r.shapes[j][k]);
       std::printf("]\n");
     }
-    if (r.poles)
+    if (!r.dominant.empty())
+      std::printf("(every pole of the coupled system with the flexible station, by natural frequency; undamped_hz = "
+                  "|lambda|/2pi; particip.: the rack's; station/rack/controller: each part's share of participation, "
+                  "dominant: the largest)\n");
+    else if (r.poles)
       std::printf("(closed-loop poles with the rack's participation >= 0.05, by natural frequency; undamped_hz = "
                   "|lambda|/2pi)\n");
     else

@@ -79,6 +79,12 @@ void StationSide::apply(const SimTK::State& s, const SimTK::Vec3& p_G, const Sim
   station_.applyForceToBodyPoint(s, station_.findStationAtGroundPoint(s, p_G), f_G, bf);
   station_.applyBodyTorque(s, t_G, bf);
   if (!node_ || !drives_) return;
+  modes_->add_generalized_force(s, modal_force(s, p_G, f_G, t_G));
+}
+
+Eigen::VectorXd StationSide::modal_force(const SimTK::State& s, const SimTK::Vec3& p_G, const SimTK::Vec3& f_G,
+                                         const SimTK::Vec3& t_G) const {
+  if (!node_ || !drives_) return Eigen::VectorXd();
   const NodeDeflection d = deflection(s);
   const Mat3 R_S = to_eigen(station_.getBodyRotation(s).asMat33());
   const Vec3 p_n = to_eigen(station_.getBodyOriginLocation(s)) + R_S * (node_->r + d.u);
@@ -86,8 +92,7 @@ void StationSide::apply(const SimTK::State& s, const SimTK::Vec3& p_G, const Sim
   const Vec3 T = to_eigen(t_G) + (to_eigen(p_G) - p_n).cross(f);
   const Vec3 f_S = R_S.transpose() * f;
   const Vec3 T_S = so3_left_jacobian(d.theta).transpose() * (R_S.transpose() * T);
-  const Eigen::VectorXd Q = node_->phi.transpose() * f_S + node_->psi.transpose() * T_S;
-  modes_->add_generalized_force(s, Q);
+  return node_->phi.transpose() * f_S + node_->psi.transpose() * T_S;
 }
 
 }  // namespace arisim

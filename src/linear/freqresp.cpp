@@ -159,6 +159,12 @@ std::string si_unit(const std::string& name) {
       {"station.accel", "m/s^2"}, {"station.angaccel", "rad/s^2"}, {"rack.force", "N"},
       {"rack.accel", "m/s^2"},    {"rack.angaccel", "rad/s^2"},    {"rack.pos", "m"},
       {"rack.rot", "rad"}};
+  // a flexible station's node channels: station.node.NAME.force|accel.AXIS
+  if (name.rfind("station.node.", 0) == 0) {
+    const std::string kind = prefix(name).substr(prefix(prefix(name)).size());
+    if (kind == ".force") return "N";
+    if (kind == ".accel") return "m/s^2";
+  }
   const auto it = u.find(prefix(name));
   if (it == u.end()) throw InputError("", 0, "name", "no unit known for '" + name + "'");
   return it->second;

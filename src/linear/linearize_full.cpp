@@ -7,6 +7,7 @@
 #include "arisim/elements/umbilical.hpp"
 #include "arisim/error.hpp"
 #include "arisim/model/aris_force.hpp"
+#include "arisim/model/orbital_force.hpp"
 #include "arisim/model/station_modes.hpp"
 #include "arisim/elements/convert.hpp"
 #include "arisim/orbit/terms.hpp"
@@ -59,6 +60,75 @@ void normalise(const Eigen::VectorXd& v, Eigen::VectorXd& out) {
 
 }  // namespace
 
+// --- a flexible station's node channels
+namespace {
+const char* kAxis[3] = {"x", "y", "z"};
+constexpr const char* kNodePrefix = "station.node.";
+
+std::vector<std::string> node_names(const Scenario& sc) {
+  std::vector<std::string> n;
+  if (sc.station.mode == StationMode::Flexible)
+    for (const auto& nd : sc.station.flexible.nodes) n.push_back(nd.name);
+  return n;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+// fixed: input_names() / output_names(); kind: "force" / "accel"
+std::vector<std::string> with_node_channels(const Scenario& sc, const std::vector<std::string>& fixed,
+                                            const char* kind) {
+  std::vector<std::string> r = fixed;
+  for (const auto& n : node_names(sc))
+    for (const char* a : kAxis) r.push_back(std::string(kNodePrefix) + n + "." + kind + "." + a);
+  return r;
+}
+
+int channel_index(const Scenario& sc, const std::vector<std::string>& names, const std::string& name,
+                  const std::string& key, const char* what, const char* kind) {
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return static_cast<int>(i);
+  const std::string pattern = std::string(kNodePrefix) + "NAME." + kind + ".x|y|z";
+  if (name.rfind(kNodePrefix, 0) == 0) {
+    if (sc.station.mode != StationMode::Flexible)
+      throw InputError(sc.source_file, 0, key,
+                       std::string(what) + " '" + name + "': the scenario's station is rigid (station.mode: " +
+                           to_string(sc.station.mode) + "), so it has no nodes; station nodes and their channels " +
+                           pattern + " exist with station.mode: flexible and station.nodes");
+    const std::string rest = name.substr(std::string(kNodePrefix).size());
+    const std::string tail = std::string(".") + kind + ".";
+    const auto p = rest.rfind(tail);
+    const std::string node = p == std::string::npos ? rest : rest.substr(0, p);
+    const std::vector<std::string> known = node_names(sc);
+    if (std::find(known.begin(), known.end(), node) == known.end())
+      throw InputError(sc.source_file, 0, key,
+                       std::string(what) + " '" + name + "': no station node named '" + node + "'; known nodes: " +
+                           joined(known));
+    throw InputError(sc.source_file, 0, key,
+                     std::string(what) + " '" + name + "': a node " + what + " is " + pattern);
+  }
+  std::vector<std::string> fixed(names.begin(), names.end() - 3 * node_names(sc).size());
+  std::string valid = joined(fixed);
+  if (sc.station.mode == StationMode::Flexible)
+    valid += ", " + pattern + " (NAME: " + joined(node_names(sc)) + ")";
+  throw InputError(sc.source_file, 0, key, "unknown " + std::string(what) + " '" + name + "'; valid: " + valid);
+}
+}  // namespace
+
+std::vector<std::string> full_input_names(const Scenario& sc) { return with_node_channels(sc, input_names(), "force"); }
+std::vector<std::string> full_output_names(const Scenario& sc) {
+  return with_node_channels(sc, output_names(), "accel");
+}
+int full_input_index(const Scenario& sc, const std::string& name, const std::string& key) {
+  return channel_index(sc, full_input_names(sc), name, key, "input", "force");
+}
+int full_output_index(const Scenario& sc, const std::string& name, const std::string& key) {
+  return channel_index(sc, full_output_names(sc), name, key, "output", "accel");
+}
+
 Scenario linearization_scenario(const Scenario& sc, bool prescribe_free_station, std::vector<std::string>* notes) {
   Scenario r = sc;
   auto note = [&](const std::string& s) {
@@ -96,7 +166,9 @@ Scenario linearization_scenario(const Scenario& sc, bool prescribe_free_station,
 Eigen::VectorXd full_outputs(const OrbitalModel& m, int rack_body, const Sample& smp) {
   const TermBody& b = m.bodies()[rack_body].term;
   const FrameState fs = m.orbit().at(smp.time());
-  Eigen::VectorXd out(12);
+  const StationModesForce* modes = m.station_modes();
+  const int nodes = modes ? static_cast<int>(modes->nodes().size()) : 0;
+  Eigen::VectorXd out(12 + 3 * nodes);
   // --- specific force and angular acceleration, as every recorded run has them
   const BodyMotion& mr = smp.motion(b.mobod);
   const CmAcceleration acc = cm_acceleration(b, mr, fs, specific_force_terms(m.scenario()));
@@ -110,6 +182,14 @@ Eigen::VectorXd full_outputs(const OrbitalModel& m, int rack_body, const Sample&
   const SimTK::Transform X_rel = ~X_GRref * mr.X_GB;
   out.segment<3>(6) = to_eigen(X_rel.p());
   out.segment<3>(9) = rotation_vector(to_eigen(X_rel.R().asMat33()));
+  // --- a flexible station's nodes: the specific force at each node, its axes,
+  // as a science point on the node records it (sim/outputs.cpp)
+  if (nodes && !smp.ydot())
+    throw RunError("station node outputs need the modal accelerations (Y') of the sample");
+  for (int j = 0; j < nodes; ++j)
+    out.segment<3>(12 + 3 * j) = point_specific_force(m.bodies()[0].term, modes->nodes()[j].r,
+                                                      side_motion(modes->side(j, false), smp), fs,
+                                                      specific_force_terms(m.scenario()));
   return out;
 }
 
@@ -172,7 +252,9 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
   out.modal_start = c0 + nc;
   out.modal_states = nmod;
   const int ns = c0 + nc + nmod;
-  const int nu_in = 9, ny = 12;
+  const int nm = nmod / 2;
+  const int nodes = modes ? static_cast<int>(modes->nodes().size()) : 0;
+  const int nu_in = 9 + 3 * nodes, ny = 12 + 3 * nodes;  // the node channels after the fixed ones
   for (int i = 0; i < nb; ++i)
     for (int k = 0; k < 6; ++k) out.dofs.push_back(bodies[fb[i]].name + "." + kDofSuffix[k]);
 
@@ -341,7 +423,6 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
   // largest shape), eta' likewise with the velocity step; Richardson as above
   if (modes) {
     const Eigen::VectorXd g = modes->shape_scale();
-    const int nm = modes->modes();
     for (int i = 0; i < nmod; ++i) {
       const double gi = g[i % nm] > 0.0 ? g[i % nm] : 1.0;
       const double h = sc_h * (i < nm ? opt.length_step : opt.velocity_step) / gi;
@@ -390,11 +471,30 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
     const Mat3 R_GRe = to_eigen(R_GR.asMat33());
     // the direct input dependence of each controller's rack's CM specific
     // force and angular acceleration (the controller's a6), rack axes
-    std::vector<Eigen::Matrix<double, 6, 9>> D_aris(elements.size(), Eigen::Matrix<double, 6, 9>::Zero());
-    auto column = [&](int input, const SimTK::Vector_<SimTK::SpatialVec>& bf) {
+    std::vector<Eigen::MatrixXd> D_aris(elements.size(), Eigen::MatrixXd::Zero(6, nu_in));
+    // the node outputs' direct dependence: full_outputs with the accelerations
+    // udot and the modal accelerations eta'' (0: none) at s0 (affine in them)
+    auto node_outputs = [&](const SimTK::Vector& udot, const Eigen::VectorXd& eta_ddot) {
+      std::vector<BodyMotion> motion;
+      simbody_motions(matter, s0, &udot, motion);
+      SimTK::Vector ydot = s0.getYDot();
+      for (int i = 0; i < nu_sys; ++i) ydot[s0.getNQ() + i] = udot[i];
+      for (int i = 0; i < nm; ++i) ydot[my0 + nm + i] += eta_ddot[i];
+      SimTK::State s = s0;
+      const Sample smp(model, s, motion, true, &ydot[0]);
+      return Eigen::VectorXd(full_outputs(model, out.rack_body, smp).tail(3 * nodes));
+    };
+    const Eigen::VectorXd no_modal_force = Eigen::VectorXd::Zero(nm);
+    const Eigen::VectorXd y_node0 = nodes ? node_outputs(udot0, no_modal_force) : Eigen::VectorXd();
+    // one input's columns of B and D: the accelerations the body forces bf and
+    // the modal forces Q (a node force) give
+    auto column = [&](int input, const SimTK::Vector_<SimTK::SpatialVec>& bf,
+                      const Eigen::VectorXd& Q) {
       SimTK::Vector udot;
       SimTK::Vector_<SimTK::SpatialVec> Agb;
       matter.calcAcceleration(s0, mob, bf, udot, Agb);
+      if (nm) ss.B.block(c0 + nc + nm, input, nm, 1) = Q;  // eta'' = Q + ...
+      if (nodes) ss.D.block(12, input, 3 * nodes, 1) = node_outputs(udot, Q) - y_node0;
       for (int i = 0; i < nb; ++i) {
         const auto& mb = bodies[fb[i]].term.mobod;
         const int u0 = mb.getFirstUIndex(s0);
@@ -416,7 +516,7 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
     for (int k = 0; k < 3; ++k) {
       SimTK::Vector_<SimTK::SpatialVec> bf = zero_bf;
       rmb.applyForceToBodyPoint(s0, to_simtk(out.force_point), R_GR * to_simtk(Vec3(Vec3::Unit(k))), bf);
-      column(6 + k, bf);
+      column(6 + k, bf, no_modal_force);
     }
     if (!station_prescribed) {
       // free station: the interface motion is applied as m a and I alpha (the model's Control)
@@ -426,10 +526,24 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
         SimTK::Vector_<SimTK::SpatialVec> bf = zero_bf;
         stb.term.mobod.applyForceToBodyPoint(s0, SimTK::Vec3(0), R_GS * to_simtk(Vec3(stb.term.mass * Vec3::Unit(k))),
                                              bf);
-        column(k, bf);
+        column(k, bf, no_modal_force);
         bf = zero_bf;
         stb.term.mobod.applyBodyTorque(s0, R_GS * to_simtk(Vec3(stb.term.inertia_B * Vec3::Unit(k))), bf);
-        column(3 + k, bf);
+        column(3 + k, bf, no_modal_force);
+      }
+    }
+    // a flexible station's node forces: at the node, in its axes, as a point
+    // force on the node applies them (model/point_load_force.cpp): the rigid
+    // station at the node, the modes through the node's shapes
+    for (int j = 0; j < nodes; ++j) {
+      const StationSide rigid = modes->side(j, false), driving = modes->side(j, true);
+      const BodyMotion bm = rigid.motion(s0);
+      const SimTK::Vec3 p_G = bm.station_location(to_simtk(modes->nodes()[j].r));
+      for (int k = 0; k < 3; ++k) {
+        const SimTK::Vec3 f_G = bm.R() * to_simtk(Vec3(Vec3::Unit(k)));
+        SimTK::Vector_<SimTK::SpatialVec> bf = zero_bf;
+        rigid.apply(s0, p_G, f_G, SimTK::Vec3(0), bf);
+        column(9 + 3 * j + k, bf, driving.modal_force(s0, p_G, f_G, SimTK::Vec3(0)));
       }
     }
     // the controllers' inputs: a6 of their racks (the same terms), whose direct
@@ -439,8 +553,23 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
           elements[k]->setup().controller.ss.B.leftCols(6) * D_aris[k];
   }
 
-  ss.input_names = input_names();
-  ss.output_names = output_names();
+  ss.input_names = full_input_names(out.scenario);
+  ss.output_names = full_output_names(out.scenario);
+  // where each state lives in Simbody's Y (a free station: every state is one)
+  if (!station_prescribed) {
+    out.equilibrium_y = Eigen::Map<const Eigen::VectorXd>(&s0.getY()[0], s0.getNY());
+    out.y_index.assign(ns, -1);
+    for (int i = 0; i < nb; ++i) {
+      const auto& mb = bodies[fb[i]].term.mobod;
+      for (int k = 0; k < 6; ++k) {
+        out.y_index[6 * i + k] = mb.getFirstQIndex(s0) + mob_index(k);
+        out.y_index[n + 6 * i + k] = s0.getNQ() + mb.getFirstUIndex(s0) + mob_index(k);
+      }
+    }
+    for (size_t k = 0; k < elements.size(); ++k)
+      for (int i = 0; i < out.controllers[k].states; ++i) out.y_index[out.controllers[k].start + i] = zy0[k] + i;
+    for (int i = 0; i < nmod; ++i) out.y_index[c0 + nc + i] = my0 + i;
+  }
   const std::string zx = station_prescribed ? "z." : "x.", zv = station_prescribed ? "zdot." : "xdot.";
   for (int i = 0; i < nb; ++i)
     for (int k = 0; k < 6; ++k) ss.state_names.push_back(zx + out.dofs[6 * i + k]);
@@ -556,8 +685,10 @@ SineFit fit_sine(const std::vector<double>& t, const std::vector<double>& y, dou
 
 SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std::vector<double>& freqs,
                            const FullLinearOptions& lo, const SineOptions& so, const SimRunner& run) {
-  if (input < 0 || input >= 9) throw InputError("", 0, "input", "input index out of range");
-  if (output < 0 || output >= 12) throw InputError("", 0, "output", "output index out of range");
+  const std::vector<std::string> inputs = full_input_names(sc), outputs = full_output_names(sc);
+  if (input < 0 || input >= static_cast<int>(inputs.size())) throw InputError("", 0, "input", "input index out of range");
+  if (output < 0 || output >= static_cast<int>(outputs.size()))
+    throw InputError("", 0, "output", "output index out of range");
   SineDwellResult res;
   // the linearisation gives the steady start, the centroid and the force point;
   // a station translation started by so.start needs none of them (and then
@@ -587,7 +718,8 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
     if (!(amp > 0.0)) {
       if (input < 3) amp = w * w * 1e-4;
       else if (input < 6) amp = w * w * 1e-5;
-      else amp = std::max(0.01, rack.mass * w * w * 1e-5);
+      else if (input < 9) amp = std::max(0.01, rack.mass * w * w * 1e-5);
+      else amp = std::max(0.01, base.station.mass * w * w * 1e-5);  // a node force: ~1e-5 m of the rigid station
     }
     Scenario rs = base;
     ModelStart start;  // the controllers' states at t = 0 (steady start)
@@ -615,6 +747,12 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
       pf.name = "sine_dwell";
       pf.body = rack.name;
       pf.point = lin.force_point;
+      if (input >= 9) {  // a node force (station.node.NAME.force): the point force a scenario puts on the node
+        const StationNodeSpec& nd = base.station.flexible.nodes.at((input - 9) / 3);
+        pf.body = "station";
+        pf.node = nd.name;
+        pf.point = nd.position;
+      }
       pf.direction = e;
       pf.shape = ForceShape::Sine;
       pf.amplitude = amp;
@@ -629,6 +767,12 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
       Mj.diagonal().array() += std::complex<double>(0.0, w);
       const Eigen::VectorXcd X = Mj.partialPivLu().solve(lin.ss.B.col(input).cast<std::complex<double>>());
       const Eigen::VectorXd s0 = amp * X.imag();
+      if (!lin.y_index.empty()) {  // a free station: every state of the linearisation is one of Y
+        Eigen::VectorXd y = lin.equilibrium_y;
+        for (Eigen::Index i = 0; i < s0.size(); ++i)
+          if (lin.y_index[i] >= 0) y[lin.y_index[i]] += s0[i];
+        start.y.assign(y.data(), y.data() + y.size());
+      }
       // absolute rack state x = z + T y (y: the station's [y; y'] states)
       Eigen::VectorXd x = s0.head(n), xd = s0.segment(n, n);
       if (lin.station_states) {
@@ -694,7 +838,7 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
   }
   std::vector<std::complex<double>> hs;
   for (const auto& p : res.points) hs.push_back(p.h);
-  res.resp = make_freqresp(input_names()[input], output_names()[output], freqs, hs);
+  res.resp = make_freqresp(inputs[input], outputs[output], freqs, hs);
   return res;
 }
 

@@ -93,7 +93,7 @@ ModalResult modes(const ThesisModel& m) {
 }
 
 LoopModalResult loop_modes(const aris::Lti& ss, const std::vector<int>& keep, const std::vector<int>& group,
-                           const std::vector<int>& shape) {
+                           const std::vector<int>& shape, const std::vector<std::vector<int>>& parts) {
   const int n = static_cast<int>(keep.size());
   std::vector<int> pos(ss.A.rows(), -1);  // full state index -> position in keep
   for (int i = 0; i < n; ++i) pos[keep[i]] = i;
@@ -112,14 +112,21 @@ LoopModalResult loop_modes(const aris::Lti& ss, const std::vector<int>& keep, co
     std::complex<double> lambda;
     double participation;
     Eigen::VectorXd shape;
+    std::vector<double> shares;
   };
   std::vector<Mode> modes;
   for (int j = 0; j < n; ++j) {
     const std::complex<double> l = es.eigenvalues()(j);
     if (l.imag() < -1e-12 * std::max(std::abs(l), 1e-300)) continue;  // the conjugate of another
-    double total = 0.0, in_group = 0.0;
+    double total = 0.0;
     for (int k = 0; k < n; ++k) total += std::abs(L(j, k) * R(k, j));
-    for (int k : group) in_group += std::abs(L(j, pos[k]) * R(pos[k], j));
+    auto share = [&](const std::vector<int>& states) {
+      double in = 0.0;
+      for (int k : states) in += std::abs(L(j, pos[k]) * R(pos[k], j));
+      return total > 0 ? in / total : 0.0;
+    };
+    std::vector<double> shares;
+    for (const auto& p : parts) shares.push_back(share(p));
     const std::complex<double> mu = l * (1.0 + 1e-9) + std::complex<double>(0.0, 1e-12);
     const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(Ac - mu * Eigen::MatrixXcd::Identity(n, n));
     Eigen::VectorXcd x = Eigen::VectorXcd::Ones(n);
@@ -133,11 +140,13 @@ LoopModalResult loop_modes(const aris::Lti& ss, const std::vector<int>& keep, co
     v.cwiseAbs().maxCoeff(&imax);
     const std::complex<double> ref = v(imax);
     Eigen::VectorXd sh = ref != 0.0 ? Eigen::VectorXd((v / ref).real()) : Eigen::VectorXd(v.real());
-    modes.push_back({l, total > 0 ? in_group / total : 0.0, sh});
+    modes.push_back({l, share(group), sh, shares});
   }
   std::sort(modes.begin(), modes.end(), [](const Mode& a, const Mode& b) { return std::abs(a.lambda) < std::abs(b.lambda); });
   LoopModalResult r;
+  r.shares.resize(parts.size());
   for (const Mode& m : modes) {
+    for (size_t p = 0; p < parts.size(); ++p) r.shares[p].push_back(m.shares[p]);
     const double w = std::abs(m.lambda);
     r.poles.push_back(m.lambda);
     r.natural_hz.push_back(w / kTwoPi);
@@ -177,6 +186,12 @@ void write_mode_table_json(std::ostream& os, const ModeTable& t) {
   for (const auto& [key, value] : modal.items()) j[key] = value;
   j["dofs"] = t.dofs;
   if (t.poles) j["participation"] = json::array(t.participation);
+  if (!t.dominant.empty()) {
+    j["dominant"] = t.dominant;
+    json::Json share;
+    for (size_t p = 0; p < t.part_names.size(); ++p) share[t.part_names[p]] = json::array(t.shares[p]);
+    j["share"] = share;
+  }
   os << json::line(j) << "\n";
 }
 

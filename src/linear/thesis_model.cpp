@@ -52,10 +52,22 @@ const std::vector<std::string>& output_names() {
   return n;
 }
 
+namespace {
+// A flexible station's node channel (linearize_full.hpp full_input_names) named
+// where only the fixed names exist.
+void refuse_node_channel(const std::string& name, const std::string& key, const char* what) {
+  if (name.rfind("station.node.", 0) == 0)
+    throw InputError("", 0, key,
+                     std::string(what) + " '" + name + "' is a station node's channel: the thesis model's station is "
+                     "rigid and has no nodes; use --model full on a scenario with station.mode: flexible");
+}
+}  // namespace
+
 int parse_input_name(const std::string& name, const std::string& key) {
   const auto& n = input_names();
   for (size_t i = 0; i < n.size(); ++i)
     if (n[i] == name) return static_cast<int>(i);
+  refuse_node_channel(name, key, "input");
   throw InputError("", 0, key, "unknown input '" + name + "'; valid: " + join(n));
 }
 
@@ -63,6 +75,7 @@ int parse_output_name(const std::string& name, const std::string& key) {
   const auto& n = output_names();
   for (size_t i = 0; i < n.size(); ++i)
     if (n[i] == name) return static_cast<int>(i);
+  refuse_node_channel(name, key, "output");
   throw InputError("", 0, key, "unknown output '" + name + "'; valid: " + join(n));
 }
 

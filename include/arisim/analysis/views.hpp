@@ -61,10 +61,25 @@ struct LinearView {
   int rack_dof = 0;
   std::vector<std::string> dofs;       // n_mech names, "RACK.x" ... "RACK.rz"
   std::vector<int> input_integrators;
+  // A flexible station (full model): the states of each part of the system a
+  // mode is labelled by, {"station": its rigid-body DOFs and modal coordinates
+  // [eta; eta'], "rack": every rack's, "controller": every ARIS controller's};
+  // empty otherwise.
+  std::vector<std::pair<std::string, std::vector<int>>> parts;
   std::string description;             // one line: what was computed
   std::vector<std::string> notes;      // what was changed or assumed for the analysis
   std::optional<linear::ThesisModel> thesis;  // the open thesis model (its M, K, C), thesis view only
 };
+
+// The index of a named input / output in the system of a view of `model` (and
+// in a sine dwell's, which runs the full model): the thesis model has the fixed
+// names (linear::input_names(), output_names()), the full model those and a
+// flexible station's node channels (linear::full_input_names).  Throws
+// InputError(key) saying why a name is not there (linear::parse_input_name,
+// linear::full_input_index).
+int view_input_index(const Scenario& sc, ViewModel model, const std::string& name, const std::string& key = "input");
+int view_output_index(const Scenario& sc, ViewModel model, const std::string& name,
+                      const std::string& key = "output");
 
 // The system every linear view uses.  Throws InputError (rack unknown, a part
 // of the scenario the chosen model cannot honour, see above).
@@ -86,6 +101,10 @@ linear::ThesisOptions thesis_options_for(const Scenario& sc, bool terms_from_sce
 //   damped_hz = |Im lambda| / 2 pi, damping_ratio = -Re lambda / |lambda|, all
 //   in one order (by undamped_hz); shapes are the rack's 6 displacement
 //   components of the eigenvector (linear/modes.hpp loop_modes).
+//   A flexible station (v.parts set), with or without a closed loop: every pole
+//   of the coupled system as above (station, rack and controller modes, none
+//   left out), each with its share of participation in each part and the
+//   dominant part (ModeTable::part_names, shares, dominant).
 using ViewModes = linear::ModeTable;
 ViewModes view_modes(const LinearView& v, double min_participation = 0.05);
 

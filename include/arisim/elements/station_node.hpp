@@ -91,6 +91,11 @@ class StationSide {
   // side of the attachment (and to the modes when it drives them).
   void apply(const SimTK::State& s, const SimTK::Vec3& p_G, const SimTK::Vec3& f_G, const SimTK::Vec3& t_G,
              SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
+  // The modal part of apply: the generalised forces Q (one per mode) that f_G
+  // at p_G and t_G give the modes; empty when the side does not drive them.
+  // (The linearisation's node-force inputs, linear/linearize_full.hpp.)
+  Eigen::VectorXd modal_force(const SimTK::State& s, const SimTK::Vec3& p_G, const SimTK::Vec3& f_G,
+                              const SimTK::Vec3& t_G) const;
 
  private:
   SimTK::MobilizedBody station_;

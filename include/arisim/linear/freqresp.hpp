@@ -71,11 +71,13 @@ FreqResp make_freqresp(const std::string& input, const std::string& output,
                        const std::vector<double>& freqs_hz,
                        const std::vector<std::complex<double>>& h);
 
-// SI unit of a named input / output ("m/s^2", "rad/s^2", "N", "m", "rad") and of
+// SI unit of a named input / output ("m/s^2", "rad/s^2", "N", "m", "rad"; the
+// node channels station.node.NAME.force.* "N", station.node.NAME.accel.* "m/s^2") and of
 // the pair ("(m/s^2)/N"; "1" when both are the same).
 std::string si_unit(const std::string& name);
-// The dimension of input `input` (parse_input_name's index): acceleration,
-// angular acceleration or force (a sine amplitude's unit is checked against it).
+// The dimension of input `input` (parse_input_name's or full_input_index's
+// index): acceleration, angular acceleration or force (rack and node forces;
+// a sine amplitude's unit is checked against it).
 units::Dimension input_dimension(int input);
 std::string pair_units(const std::string& input, const std::string& output);
 

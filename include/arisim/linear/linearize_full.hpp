@@ -60,6 +60,13 @@
 //                           the CM); B and D from SimbodyMatterSubsystem::
 //                           calcAcceleration with that body force alone (exact:
 //                           the accelerations are linear in applied forces).
+//   station.node.NAME.force.x|y|z  (flexible station, 3 per node of station.nodes,
+//                           in their order, after the 9 above) force [N] at node
+//                           NAME along the node's axes (the station axes moved
+//                           with the node): what a point force with body: station,
+//                           node: NAME applies.  B: the rigid station's
+//                           accelerations (calcAcceleration, as above) and the
+//                           modes' eta'' = Phi_n^T f (StationSide::modal_force).
 // Outputs (output_names(), SI), computed by full_outputs()
 //   rack.accel.x|y|z     specific force at the rack CM, rack axes (the formula
 //                        of sim/outputs.hpp sample_body, with
@@ -68,6 +75,11 @@
 //   rack.pos.x|y|z       rack CM relative to the station-fixed point that
 //                        coincides with it at equilibrium, rack axes [m]
 //   rack.rot.x|y|z       rotation vector of the rack relative to the station [rad]
+//   station.node.NAME.accel.x|y|z  (flexible station, 3 per node, after the 12)
+//                        specific force at node NAME, the node's axes [m/s^2]:
+//                        what an accelerometer there reads (a science point on
+//                        the node records the same); its D from the rigid
+//                        station's and the modes' direct accelerations
 #pragma once
 
 #include <Simbody.h>
@@ -134,7 +146,24 @@ struct FullLinearModel {
   // a flexible station's modes: states [modal_start, modal_start + modal_states)
   // are [eta; eta'] (after the controllers' states)
   int modal_start = 0, modal_states = 0;
+  // A free station (no [y; y'] states): state i of ss is Y[y_index[i]] -
+  // equilibrium_y[y_index[i]] of the model's Simbody state Y = [q; u; z]
+  // (a sine dwell's steady start); both empty with a prescribed station.
+  Eigen::VectorXd equilibrium_y;
+  std::vector<int> y_index;
 };
+
+// The input and output names of the full linearisation of sc, in its order:
+// input_names() and output_names(), then on a flexible station 3 per node
+// (station.nodes order): station.node.NAME.force.x|y|z and
+// station.node.NAME.accel.x|y|z (above).
+std::vector<std::string> full_input_names(const Scenario& sc);
+std::vector<std::string> full_output_names(const Scenario& sc);
+// The index of a name in them.  Throws InputError(key) that says why a name is
+// not there: a node channel on a rigid station, a node the station does not
+// have (the known nodes listed), or an unknown name (the valid ones listed).
+int full_input_index(const Scenario& sc, const std::string& name, const std::string& key = "input");
+int full_output_index(const Scenario& sc, const std::string& name, const std::string& key = "output");
 
 // The time-invariant plant of a scenario (see the header comment); `notes`
 // receives one line per change.
@@ -145,7 +174,8 @@ Scenario linearization_scenario(const Scenario& sc, bool prescribe_free_station,
 // Throws InputError on a bad rack index.
 FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt = {});
 
-// The 12 outputs (output_names() order) of a sample (model/sample.hpp).
+// The outputs (full_output_names() order: the 12 of output_names(), then a
+// flexible station's node channels) of a sample (model/sample.hpp).
 // rack_body indexes m.bodies(); the reference pose is the mobilizers' inboard
 // frames (the equilibrium), so initial offsets do not shift it.
 Eigen::VectorXd full_outputs(const OrbitalModel& m, int rack_body, const Sample& s);
@@ -198,16 +228,21 @@ void write_full_modes_json(std::ostream& os, const FullModalResult& r);
 // For each frequency f: a copy of linearization_scenario(sc) driven by one sine
 // (station.accel: a station translation sine; station.angaccel: a rotation sine
 // plus the translation sine [r_c x] alpha that makes it a rotation about the
-// centroid; rack.force: a sine point force in rack axes at the force point) of
-// amplitude A.  With steady_start (default) every rack starts on the
-// steady-state response of the linearised full model at t = 0 (racks[i].
-// initial_offset / rotation / velocity / angular_velocity), so the run starts
+// centroid; rack.force: a sine point force in rack axes at the force point;
+// station.node.NAME.force: a sine point force on the station node NAME, as a
+// scenario's forces[i] with body: station, node: NAME) of amplitude A; the
+// input and output indices are those of full_input_names / full_output_names.
+// With steady_start (default) every rack starts on the steady-state response
+// of the linearised full model at t = 0 (racks[i].initial_offset / rotation /
+// velocity / angular_velocity; a free station: the whole state, the station's
+// and its modes' too, ModelStart::y), so the run starts
 // on its periodic orbit up to the linearisation error; settle_time seconds
 // (rounded up to whole periods) are then discarded and out(t) is fitted by least
 // squares with c0 + a sin(wt) + b cos(wt) over fit_periods whole periods
 // (samples_per_period samples each).  H = (a + j b) / A.
 //   amplitude 0 (default): per frequency, A = w^2 * 1e-4 m (station.accel),
-//   w^2 * 1e-5 rad (station.angaccel), max(0.01 N, m w^2 * 1e-5 m) (rack.force):
+//   w^2 * 1e-5 rad (station.angaccel), max(0.01 N, m w^2 * 1e-5 m) (rack.force;
+//   a node force: the same with m the station's mass):
 //   small motions, well above the integrator's absolute tolerance.
 // The integration is left to `run` (the sim module's Simulator; this library
 // sits below it): run(model, t_end, dt, on_sample) must call on_sample at

@@ -52,15 +52,18 @@ void damped_modes(const std::vector<std::complex<double>>& eigenvalues, std::vec
 //     (r_j the right eigenvector, l_j the left one with l_j r_j = 1: the share
 //     of the group's states in the mode, independent of the states' units),
 //   shapes = the `shape` components of r_j over its largest-magnitude one
-//     (real part: for a lightly damped mode the shape, unit max abs).
-// `group` and `shape` index the full state vector and must lie in `keep`.
+//     (real part: for a lightly damped mode the shape, unit max abs),
+//   shares[p] = the participation of parts[p] (as participation, for each
+//     group of states in `parts`).
+// `group`, `shape` and `parts` index the full state vector and must lie in `keep`.
 struct LoopModalResult {
   std::vector<std::complex<double>> poles;
   std::vector<double> natural_hz, damped_hz, damping_ratio, participation;
   std::vector<Eigen::VectorXd> shapes;
+  std::vector<std::vector<double>> shares;  // [part][mode]
 };
 LoopModalResult loop_modes(const aris::Lti& ss, const std::vector<int>& keep, const std::vector<int>& group,
-                           const std::vector<int>& shape);
+                           const std::vector<int>& shape, const std::vector<std::vector<int>>& parts = {});
 
 // Modes as the `modes` command reports them (analysis/views.hpp view_modes):
 // either the undamped list (shapes belong to it) and the damped list, each in
@@ -72,9 +75,15 @@ struct ModeTable {
   std::vector<Eigen::VectorXd> shapes;
   std::vector<std::string> dofs;          // the components of each shape
   bool poles = false;
+  // A flexible station (poles true): each mode's share of participation in
+  // each part of the system (part_names: "station", "rack", "controller";
+  // shares[part][mode]) and the part with the largest share (dominant[mode]).
+  std::vector<std::string> part_names, dominant;
+  std::vector<std::vector<double>> shares;
 };
 // {"model", "loop", "rack", "undamped_hz", "damped_hz", "damping_ratio", "shapes", "dofs"
-//  [, "participation"]}
+//  [, "participation"][, "dominant": ["station" | "rack" | "controller", ...],
+//  "share": {"station": [...], "rack": [...], "controller": [...]}]}
 void write_mode_table_json(std::ostream& os, const ModeTable& t);
 
 // The four keys both modal JSON outputs share: "undamped_hz", "damped_hz",

@@ -179,7 +179,9 @@ aris::Lti make_state_space(const ThesisModel& m);
 const std::vector<std::string>& input_names();
 const std::vector<std::string>& output_names();
 
-// Index of a name; throws InputError("", 0, key, "unknown input 'NAME'; valid: ...").
+// Index of a name; throws InputError("", 0, key, "unknown input 'NAME'; valid: ..."),
+// and for a flexible station's node channel (station.node.*) says that only the
+// full model has it (linear/linearize_full.hpp full_input_index).
 int parse_input_name(const std::string& name, const std::string& key = "input");
 int parse_output_name(const std::string& name, const std::string& key = "output");
 
