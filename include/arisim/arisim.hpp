@@ -214,7 +214,8 @@ struct Modes {
   Eigen::MatrixXd shapes;          // dofs x modes; column j belongs to undamped_hz[j] (m, rad; unit max)
   Eigen::VectorXd participation;   // closed loop: each pole's share in the rack's motion; else empty
   std::vector<std::string> notes;  // what the analysis changed (the command's "note:" lines)
-  std::string json;                // what `arisim modes --json` prints
+  std::string json;                // what `arisim modes --json` prints (a flexible station, model Full:
+                                   // with "dominant" and "share" per mode, docs/linear-model.md §7.8)
 };
 Modes modes(const Scenario& scenario, const LinearOptions& options = {});
 
@@ -251,7 +252,9 @@ struct FrequencyResponse {
 };
 // Inputs: station.accel.x|y|z, station.angaccel.x|y|z, rack.force.x|y|z;
 // outputs: rack.accel.x|y|z (specific force at the CM), rack.angaccel.x|y|z,
-// rack.pos.x|y|z, rack.rot.x|y|z (arisim freqresp --help).
+// rack.pos.x|y|z, rack.rot.x|y|z; a flexible station, model Full: also input
+// station.node.NAME.force.x|y|z [N] and output station.node.NAME.accel.x|y|z
+// (arisim freqresp --help).
 FrequencyResponse freqresp(const Scenario& scenario, const std::string& input, const std::string& output,
                            const FrequencyOptions& frequencies = {}, const LinearOptions& options = {});
 

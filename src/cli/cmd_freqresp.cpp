@@ -148,12 +148,13 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
       "the node, as a point force with body: station, node: NAME], output station.node.NAME.accel.x|y|z\n"
       "(specific force at node NAME, the node's axes [m/s^2]: what an accelerometer there reads).\n"
       "--model thesis (default): the thesis's rigid-rack model (Eq. 73).  --model full (or linearized): the\n"
-      "Simbody model linearised about its equilibrium (a free station is held for the analysis).  If the\n"
-      "rack has an enabled ARIS, every model includes its controller (the loop is closed; for the thesis\n"
-      "model the linear ARIS controller of Figs. 18-22); --open-loop leaves the rack's ARIS out (the rack on\n"
-      "its umbilicals alone).  The header (stderr with --json) and the JSON's \"model\" and \"loop\" say\n"
-      "which system answered.  --method sine: sine dwell on the nonlinear full model, ARIS included as in\n"
-      "the scenario (starts on the linearised steady state, fits whole periods; slow: few --points).");
+      "Simbody model linearised about its equilibrium (a free station is held for the analysis; a flexible\n"
+      "one stays free, its modes included).  If the rack has an enabled ARIS, every model includes its\n"
+      "controller (the loop is closed; for the thesis model the linear ARIS controller of Figs. 18-22);\n"
+      "--open-loop leaves the rack's ARIS out (the rack on its umbilicals alone).  The header (stderr with\n"
+      "--json) and the JSON's \"model\" and \"loop\" say which system answered.  --method sine: sine dwell on\n"
+      "the nonlinear full model, ARIS included as in the scenario (starts on the linearised steady state,\n"
+      "fits whole periods; slow: few --points).");
   app.add_option("scenario", a->scenario, "scenario YAML file")->required();
   app.add_option("--set", a->sets, "override a scenario value: key.path=value")->take_all();
   app.add_option("--input", a->input, "input name, e.g. station.accel.x, station.node.NAME.force.x")->required();

@@ -17,6 +17,7 @@
 #include "arisim/sim/outputs.hpp"
 #include "arisim/sim/simulation.hpp"
 #include "common/fixtures.hpp"
+#include "common/flexible_cases.hpp"
 #include "common/tidal_potential.hpp"
 
 using namespace arisim;
@@ -35,38 +36,9 @@ TermSwitches all_terms(bool on) {
 // A free station of mass Ms with one node at its CM and the given modes
 // (frequency [Hz], mass-normalised z translation shape [kg^-1/2]); one rack
 // of mass m at the station CM on a diagonal umbilical at its CM; no orbital
-// terms, no attitude control.
+// terms, no attitude control (tests/common/flexible_cases.hpp).
 Scenario one_axis(double Ms, double m, double k, const std::vector<std::pair<double, double>>& modes) {
-  Scenario s;
-  s.name = "flex_one_axis";
-  s.orbit = test::baseline_orbit();
-  s.terms = all_terms(false);
-  s.station.mode = StationMode::Flexible;
-  s.station.mass = Ms;
-  s.station.inertia = Vec3(1e7, 1e7, 1e7).asDiagonal();
-  s.station.flexible.nodes.push_back({"site", Vec3::Zero()});
-  for (const auto& [f, phi] : modes) {
-    StationModeSpec md;
-    md.frequency = f;
-    md.shape.assign(1, Vec6::Zero());
-    md.shape[0][2] = phi;
-    s.station.flexible.modes.push_back(md);
-  }
-  RackSpec r;
-  r.name = "rack";
-  r.mass = m;
-  r.inertia = Vec3(200, 200, 100).asDiagonal();
-  s.racks.push_back(r);
-  UmbilicalSpec u;
-  u.rack = "rack";
-  u.stiffness = Mat6::Zero();
-  u.stiffness.diagonal() << k, k, k, 100.0, 100.0, 100.0;
-  u.preload = PreloadMode::None;
-  s.umbilicals.push_back(u);
-  s.integrator.accuracy = 1e-12;
-  s.integrator.max_step = 0.05;
-  s.output.rate = 20.0;
-  return s;
+  return test::one_node_station(Ms, m, k, modes, 2);
 }
 
 // z displacement of the rack from its equilibrium (Free mobilizer: q[5]).

@@ -231,7 +231,7 @@ struct Yamls {
 }  // namespace
 
 // The node names where they do not exist: each refused with the name, the
-// reason and what to do; and accepted where they do.
+// reason and what to do; accepted where they do; --help names them.
 TEST(FlexibleViews, CliRefusesNodeChannelsWhereThereAreNone) {
   const Yamls y;
   struct Case {
@@ -269,6 +269,11 @@ TEST(FlexibleViews, CliRefusesNodeChannelsWhereThereAreNone) {
   EXPECT_EQ(modes.status, 0) << modes.output();
   EXPECT_NE(modes.out.find("\"dominant\""), std::string::npos) << modes.out;
   EXPECT_NE(modes.out.find("\"station\""), std::string::npos) << modes.out;
+  // --help says so
+  const test::CommandResult hf = test::run_arisim("freqresp --help"), hm = test::run_arisim("modes --help");
+  EXPECT_NE(hf.out.find("station.node.NAME.force.x|y|z"), std::string::npos) << hf.out;
+  EXPECT_NE(hf.out.find("station.node.NAME.accel.x|y|z"), std::string::npos) << hf.out;
+  EXPECT_NE(hm.out.find("\"dominant\""), std::string::npos) << hm.out;
   const test::CommandResult rigid = test::run_arisim("modes " + y.rigid + " --model full --json");
   EXPECT_EQ(rigid.status, 0) << rigid.output();
   EXPECT_EQ(rigid.out.find("\"dominant\""), std::string::npos) << rigid.out;
