@@ -98,17 +98,22 @@ int channel_index(const Scenario& sc, const std::vector<std::string>& names, con
                        std::string(what) + " '" + name + "': the scenario's station is rigid (station.mode: " +
                            to_string(sc.station.mode) + "), so it has no nodes; station nodes and their channels " +
                            pattern + " exist with station.mode: flexible and station.nodes");
+    // NAME.KIND.AXIS: the node is all but the last two parts
     const std::string rest = name.substr(std::string(kNodePrefix).size());
-    const std::string tail = std::string(".") + kind + ".";
-    const auto p = rest.rfind(tail);
-    const std::string node = p == std::string::npos ? rest : rest.substr(0, p);
+    const auto p2 = rest.rfind('.');
+    const auto p1 = p2 == std::string::npos || p2 == 0 ? std::string::npos : rest.rfind('.', p2 - 1);
+    const std::string node = p1 == std::string::npos ? rest : rest.substr(0, p1);
     const std::vector<std::string> known = node_names(sc);
     if (std::find(known.begin(), known.end(), node) == known.end())
       throw InputError(sc.source_file, 0, key,
                        std::string(what) + " '" + name + "': no station node named '" + node + "'; known nodes: " +
                            joined(known));
+    const bool other_kind = p1 != std::string::npos && rest.substr(p1 + 1, p2 - p1 - 1) != kind;
     throw InputError(sc.source_file, 0, key,
-                     std::string(what) + " '" + name + "': a node " + what + " is " + pattern);
+                     std::string(what) + " '" + name + "': a node " + what + " is " + pattern +
+                         (other_kind ? std::string(" (station.node.NAME.") + (std::string(kind) == "force" ? "accel" : "force") +
+                                           " is an " + (std::string(kind) == "force" ? "output" : "input") + ")"
+                                     : ""));
   }
   std::vector<std::string> fixed(names.begin(), names.end() - 3 * node_names(sc).size());
   std::string valid = joined(fixed);

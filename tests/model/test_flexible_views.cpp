@@ -252,6 +252,8 @@ TEST(FlexibleViews, CliRefusesNodeChannelsWhereThereAreNone) {
        "no station node named 'nope'", "known nodes: site"},
       {"freqresp " + y.flexible + " --model full --input station.node.site.force.w --output rack.accel.x",
        "station.node.NAME.force.x|y|z", "input 'station.node.site.force.w'"},
+      {"freqresp " + y.flexible + " --model full --input station.node.site.accel.x --output rack.accel.x",
+       "a node input is station.node.NAME.force.x|y|z", "(station.node.NAME.accel is an output)"},
   };
   for (const Case& c : cases) {
     const test::CommandResult r = test::run_arisim(c.args);
