@@ -3,6 +3,7 @@
 
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -53,6 +54,50 @@ HoldStep hold(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double dt, int
 
 HoldStep zoh(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double dt) { return hold(A, B, dt, 0); }
 HoldStep foh(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double dt) { return hold(A, B, dt, 1); }
+
+void phi_functions(const Eigen::MatrixXd& A, double h, int kmax, std::vector<Eigen::MatrixXd>& phi,
+                   std::vector<Eigen::MatrixXd>* half) {
+  const Eigen::Index n = A.rows();
+  if (A.cols() != n) throw std::invalid_argument("phi_functions: A must be square");
+  if (!(h > 0.0) || !std::isfinite(h)) throw std::invalid_argument("phi_functions: the step must be finite and > 0");
+  if (kmax < 0) throw std::invalid_argument("phi_functions: kmax must be >= 0");
+  const Eigen::VectorXd d = n > 0 ? balance_scaling(A) : Eigen::VectorXd();
+  Eigen::MatrixXd Z = d.cwiseInverse().asDiagonal() * A * d.asDiagonal() * h;
+  const double norm = n > 0 ? Z.cwiseAbs().colwise().sum().maxCoeff() : 0.0;
+  // at least one doubling, so that the half step comes out of the last one
+  const int s = std::max(1, norm > 0.5 ? static_cast<int>(std::ceil(std::log2(norm / 0.5))) : 0);
+  Z /= std::exp2(s);
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+  auto factorial = [](int k) {
+    double f = 1.0;
+    for (int i = 2; i <= k; ++i) f *= i;
+    return f;
+  };
+  // phi_kmax by Horner on its series, then phi_k = I / k! + Z phi_{k+1}
+  constexpr int kDegree = 14;
+  std::vector<Eigen::MatrixXd> p(kmax + 1);
+  Eigen::MatrixXd acc = I / factorial(kDegree + kmax);
+  for (int j = kDegree - 1; j >= 0; --j) acc = I / factorial(j + kmax) + Z * acc;
+  p[kmax] = acc;
+  for (int k = kmax - 1; k >= 0; --k) p[k] = I / factorial(k) + Z * p[k + 1];
+  for (int i = 0; i < s; ++i) {
+    if (i == s - 1 && half) *half = p;
+    std::vector<Eigen::MatrixXd> q(kmax + 1);
+    q[0] = p[0] * p[0];
+    for (int k = 1; k <= kmax; ++k) {
+      q[k] = p[0] * p[k];
+      for (int j = 1; j <= k; ++j) q[k] += p[j] / factorial(k - j);
+      q[k] /= std::exp2(k);
+    }
+    p = std::move(q);
+  }
+  const auto D = d.asDiagonal();
+  const auto Di = d.cwiseInverse().asDiagonal();
+  phi.resize(kmax + 1);
+  for (int k = 0; k <= kmax; ++k) phi[k] = D * p[k] * Di;
+  if (half)
+    for (auto& m : *half) m = D * m * Di;
+}
 
 Lti zoh(const Lti& g, double T) {
   g.check();

@@ -218,6 +218,15 @@ std::unique_ptr<Stepper> make_stepper(const OrbitalModel& m, Evaluator& ev, cons
   p.rtol = spec.accuracy;
   p.max_step = spec.max_step;
   if (spec.method == IntegratorMethod::Dopri5) return make_dopri5_stepper(p);
+  if (spec.method == IntegratorMethod::Etdrk4) {
+    // steps of the output interval (or the whole fraction of it within max_step),
+    // linear part about the model's initial state
+    const double dt = 1.0 / m.scenario().output.rate;
+    p.max_step = dt / std::ceil(dt / spec.max_step - 1e-9);
+    const SimTK::Vector& y0 = m.initial_state().getY();
+    p.y_linear.assign(&y0[0], &y0[0] + y0.size());
+    return make_etdrk4_stepper(p);
+  }
   p.constant_jacobian_columns = controller_state_indices(m);
   try {
     return make_sundials_stepper(method, p);  // CVODE / ARKODE, isolated in libarisim_sundials
@@ -282,7 +291,7 @@ void Simulator::refuse_what_needs_restarts(const Stepper& stepper, bool sampled_
                      "or a SUNDIALS method");
   if (checkpoint_interval_ > 0.0)
     throw InputError(sc.source_file, 0, "output.checkpoint_interval",
-                     "checkpoints need integrator.method dopri5 or a SUNDIALS method (cvode_*, arkode_*), not " +
+                     "checkpoints need integrator.method dopri5, etdrk4 or a SUNDIALS method (cvode_*, arkode_*), not " +
                          to_string(sc.integrator.method));
   if (resume_) throw RunError("cannot resume a run of integrator.method " + to_string(sc.integrator.method));
 }
@@ -297,7 +306,11 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
   // a sampled controller restarts the integrator at every sample instant (1 ms
   // apart at 1 kHz): CVODE's interpolant never leaves first order there, so its
   // slope is no u' to record (measured: docs/performance.md); evaluate instead
-  const bool interpolated = m_.scenario().output.accelerations == AccelerationSource::Interpolated && !controller_sampled(m_);
+  // etdrk4 ends a step at every output time, where its derivative is f evaluated
+  // there: the evaluated sample without evaluating again (the same bits)
+  const bool etd = m_.scenario().integrator.method == IntegratorMethod::Etdrk4;
+  const bool interpolated =
+      (m_.scenario().output.accelerations == AccelerationSource::Interpolated || etd) && !controller_sampled(m_);
   Evaluator ev(m_, interpolated);
   std::unique_ptr<Stepper> stepper = make_stepper(m_, ev, atol_);
   ControllerSamples controller(m_, t_end);

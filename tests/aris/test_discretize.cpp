@@ -16,6 +16,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <vector>
 
 using namespace arisim;
 
@@ -230,4 +231,72 @@ TEST(Discretize, ArisClosedLoopSemigroup) {
   // spectral radius < 1: the discretised loop is stable like the continuous one
   Eigen::EigenSolver<Eigen::MatrixXd> es(d1.Ad, false);
   EXPECT_LT(es.eigenvalues().cwiseAbs().maxCoeff(), 1.0);
+}
+
+// ---------------------------------------------------------------- phi functions
+
+// Scalar: phi_1(z) = (e^z - 1) / z, phi_2 = (e^z - 1 - z) / z^2, phi_3 = (e^z - 1 - z - z^2/2) / z^3,
+// for a slow, a stiff (-400) and a growing entry, and the half-step values.
+TEST(PhiFunctions, ScalarIsAnalytic) {
+  for (double a : {-0.3, -400.0, 2.0}) {
+    const double h = 0.05;
+    Eigen::MatrixXd A(1, 1);
+    A << a;
+    std::vector<Eigen::MatrixXd> phi, half;
+    aris::phi_functions(A, h, 3, phi, &half);
+    auto exact = [](double z, int k) {
+      if (std::abs(z) < 1.0) {  // the series (the closed forms cancel there)
+        double sum = 0.0, term = 1.0;
+        for (int i = 2; i <= k; ++i) term /= i;
+        for (int j = 0; j < 40; ++j) {
+          sum += term;
+          term *= z / (j + k + 1);
+        }
+        return sum;
+      }
+      if (k == 0) return std::exp(z);
+      if (k == 1) return std::expm1(z) / z;
+      if (k == 2) return (std::expm1(z) - z) / (z * z);
+      return (std::expm1(z) - z - 0.5 * z * z) / (z * z * z);
+    };
+    for (int k = 0; k <= 3; ++k) {
+      EXPECT_NEAR(phi[k](0, 0), exact(a * h, k), 1e-13 * std::abs(exact(a * h, k))) << "a " << a << " k " << k;
+      EXPECT_NEAR(half[k](0, 0), exact(a * h / 2, k), 1e-13 * std::abs(exact(a * h / 2, k))) << "a " << a << " k " << k;
+    }
+  }
+}
+
+// On the stiff, badly scaled ARIS closed loop: h phi_1 and h phi_2 equal the
+// first-order hold's integrals with B = I (foh: Bd + Bd1 = h phi_1, Bd1 = h phi_2),
+// computed by the augmented exponential; and the step-doubling identity
+// e^{2hA} = (e^{hA})^2 holds between two calls.
+TEST(PhiFunctions, MatchTheFirstOrderHoldOnTheArisLoop) {
+  const Mat6 M = rigid_body_mass_matrix(test::kMassSlug * test::kSlug, test::baseline_inertia_si());
+  Mat6 K6 = Mat6::Zero();
+  K6.diagonal() << test::baseline_ktr_si(), test::baseline_ktor_si();
+  const Mat6 K_umb = transfer_to_origin(K6, test::baseline_d_si());
+  const aris::ArisClosedLoop cl = aris::build_closed_loop(M, K_umb, 0.015, Vec3::Zero());
+  const Eigen::MatrixXd& A = cl.loop.A;
+  const int n = static_cast<int>(A.rows());
+  const double h = 0.05;
+  std::vector<Eigen::MatrixXd> phi, half;
+  aris::phi_functions(A, h, 3, phi, &half);
+  const aris::HoldStep f = aris::foh(A, Eigen::MatrixXd::Identity(n, n), h);
+  const Eigen::VectorXd s = aris::balance_scaling(A);
+  const auto Si = s.cwiseInverse().asDiagonal();
+  const auto S = s.asDiagonal();
+  auto rel = [&](const Eigen::MatrixXd& x, const Eigen::MatrixXd& ref) {
+    return (Si * (x - ref) * S).cwiseAbs().maxCoeff() / (Si * ref * S).cwiseAbs().maxCoeff();
+  };
+  const double e0 = rel(phi[0], f.Ad), e1 = rel(h * phi[1], f.Bd + f.Bd1), e2 = rel(h * phi[2], f.Bd1);
+  const double eh = rel(half[0] * half[0], phi[0]);
+  std::printf("phi functions on the ARIS loop (%d states, h = 50 ms): vs foh %.2e %.2e %.2e, half-step %.2e\n", n,
+              e0, e1, e2, eh);
+  EXPECT_LT(e0, 1e-10);
+  EXPECT_LT(e1, 1e-10);
+  EXPECT_LT(e2, 1e-10);
+  EXPECT_LT(eh, 1e-10);
+  // phi_3 from its definition: phi_2(Z) = I / 2 + Z phi_3(Z)
+  const Eigen::MatrixXd r3 = 0.5 * Eigen::MatrixXd::Identity(n, n) + h * A * phi[3];
+  EXPECT_LT(rel(r3, phi[2]), 1e-9);
 }

@@ -5,7 +5,12 @@
 
 #include <Simbody.h>
 
+#include <Eigen/Dense>
+#include <unsupported/Eigen/MatrixFunctions>
+
 #include <cmath>
+#include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,6 +48,11 @@ class StepperFamily : public ::testing::TestWithParam<std::string> {
   std::unique_ptr<arisim::Stepper> make(double rtol) {
     const std::string m = GetParam();
     if (m == "dopri5") return arisim::make_dopri5_stepper(oscillator(rtol));
+    if (m == "etdrk4") {  // linear: its linear part is the whole problem
+      arisim::StepperProblem p = oscillator(rtol);
+      p.y_linear = {0.0, 0.0};
+      return arisim::make_etdrk4_stepper(p);
+    }
     return arisim::make_sundials_stepper(m, oscillator(rtol));
   }
 };
@@ -117,7 +127,113 @@ TEST_P(StepperFamily, DerivativeIsTheSlopeOfTheInterpolant) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, StepperFamily,
-                         ::testing::Values("dopri5", "cvode_bdf", "cvode_adams", "arkode_erk"));
+                         ::testing::Values("dopri5", "cvode_bdf", "cvode_adams", "arkode_erk", "etdrk4"));
+
+// ---------------------------------------------------------------- etdrk4
+
+// A stiff, forced, nonlinear problem in the shape of the rack and its
+// controller: x'' + 2 zeta w x' + w^2 x + eps x^3 = F cos(W t) + g z with a
+// stiff filter state z' = -lam (z - x) (lam = 2e4 1/s, far beyond an explicit
+// method's step of 0.1 s), from rest.
+struct StiffForced {
+  double w = 2.0, zeta = 0.05, eps = 0.5, F = 1.0, W = 3.0, g = -0.5, lam = 2e4;
+  arisim::StepperProblem problem(double rtol) const {
+    arisim::StepperProblem p;
+    p.n = 3;
+    p.rhs = [c = *this](double t, const double* y, double* dy) {
+      dy[0] = y[1];
+      dy[1] = -2 * c.zeta * c.w * y[1] - c.w * c.w * y[0] - c.eps * y[0] * y[0] * y[0] + c.F * std::cos(c.W * t) +
+              c.g * y[2];
+      dy[2] = -c.lam * (y[2] - y[0]);
+    };
+    p.atol = {rtol, rtol, rtol};
+    p.rtol = rtol;
+    p.y_linear = {0.0, 0.0, 0.0};
+    return p;
+  }
+};
+
+// y(t_end) with fixed steps h (etdrk4) or dopri5 at 1e-12 (h = 0)
+std::vector<double> stiff_forced_end(double h, double t_end) {
+  StiffForced c;
+  arisim::StepperProblem p = c.problem(1e-12);
+  std::unique_ptr<arisim::Stepper> st;
+  if (h > 0) {
+    p.max_step = h;
+    st = arisim::make_etdrk4_stepper(p);
+  } else {
+    p.max_step = 0.01;
+    st = arisim::make_dopri5_stepper(p);
+  }
+  st->restart(0.0, {0.0, 0.0, 0.0});
+  st->set_stop_time(t_end);
+  return st->finish();
+}
+
+// Fourth order in the step (Cox & Matthews' ETDRK4 on a problem whose N
+// depends on y through eps x^3 and the forcing): the error against dopri5 at
+// 1e-12 falls by >= 2^3.5 per halving from h = 0.1 s, with the stiff filter
+// at lam h = 2000; a wrong weight of N_c (F3 = 0) gives first order, and
+// the test fails.
+TEST(Etdrk4Stepper, FourthOrderOnAStiffForcedNonlinearProblem) {
+  const double t_end = 10.0;
+  const std::vector<double> ref = stiff_forced_end(0.0, t_end);
+  std::vector<double> err;
+  for (double h : {0.1, 0.05, 0.025, 0.0125}) {
+    const std::vector<double> y = stiff_forced_end(h, t_end);
+    err.push_back(std::max(std::abs(y[0] - ref[0]), std::abs(y[1] - ref[1])));
+  }
+  for (size_t i = 0; i + 1 < err.size(); ++i) {
+    const double order = std::log2(err[i] / err[i + 1]);
+    std::printf("etdrk4 h = %.4f s: error %.3e, observed order %.2f\n", 0.1 / std::exp2(i), err[i], order);
+    EXPECT_GT(order, 3.5) << "halving " << i;
+  }
+  EXPECT_LT(err.back(), 1e-8);
+}
+
+// Exact (to rounding) when N does not depend on y and is a quadratic in t:
+// x' = A x + b (1 + t + t^2) with A stiff (eigenvalues -1, -3e4) and steps
+// of 1 s, against the closed form by the matrix exponential.
+TEST(Etdrk4Stepper, ExactForAQuadraticInputOnAStiffLinearSystem) {
+  arisim::StepperProblem p;
+  p.n = 2;
+  p.rhs = [](double t, const double* y, double* dy) {
+    const double u = 1 + t + t * t;
+    dy[0] = -y[0] + y[1] + u;
+    dy[1] = -3e4 * y[1] + 2 * u;
+  };
+  p.atol = {1e-9, 1e-9};
+  p.rtol = 1e-9;
+  p.max_step = 1.0;
+  p.y_linear = {0.0, 0.0};
+  auto st = arisim::make_etdrk4_stepper(p);
+  st->restart(0.0, {1.0, -1.0});
+  st->set_stop_time(5.0);
+  const std::vector<double> y = st->finish();
+  EXPECT_EQ(st->counters().steps, 5);
+  // x' = A x + b u(t), u = 1 + t + t^2: x(T) by the augmented exponential of
+  // [A b 0 0; 0 0 1 0; 0 0 0 2; 0 0 0 0] acting on [x0; u(0); u'(0); u''(0)/2 ... ]
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(5, 5);
+  M(0, 0) = -1, M(0, 1) = 1, M(1, 1) = -3e4;
+  M(0, 2) = 1, M(1, 2) = 2;            // b times the input state w0 = u
+  M(2, 3) = 1;                          // w0' = w1 (= u')
+  M(3, 4) = 2;                          // w1' = 2 w2 (u'' = 2)
+  Eigen::VectorXd x0(5);
+  x0 << 1, -1, 1, 1, 1;                 // u(0) = 1, u'(0) = 1, w2 = 1
+  const Eigen::VectorXd x5 = (M * 5.0).exp() * x0;
+  EXPECT_NEAR(y[0], x5[0], 1e-11 * std::abs(x5[0]));
+  EXPECT_NEAR(y[1], x5[1], 1e-11 * std::abs(x5[1]));
+}
+
+TEST(Etdrk4Stepper, NeedsAStepAndALinearisationPoint) {
+  arisim::StepperProblem p = oscillator(1e-6);
+  p.y_linear = {0.0, 0.0};
+  p.max_step = 0.0;
+  EXPECT_THROW(arisim::make_etdrk4_stepper(p), std::invalid_argument);
+  p.max_step = 0.1;
+  p.y_linear = {0.0};
+  EXPECT_THROW(arisim::make_etdrk4_stepper(p), std::invalid_argument);
+}
 
 TEST(SundialsStepper, UnknownMethodIsRejected) {
   EXPECT_THROW(arisim::make_sundials_stepper("euler", oscillator(1e-6)), std::invalid_argument);

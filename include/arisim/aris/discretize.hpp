@@ -23,6 +23,8 @@
 
 #include <Eigen/Dense>
 
+#include <vector>
+
 namespace arisim::aris {
 
 // One step of a hold: x_{k+1} = Ad x_k + Bd u_k (+ Bd1 u_{k+1}: first-order hold).
@@ -42,6 +44,19 @@ HoldStep zoh(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double dt);
 // Both holds are second order in dt for a smooth input (measured:
 // docs/linear-model.md).
 HoldStep foh(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double dt);
+
+// The phi functions of h A (exponential integrators, sim/stepper.hpp etdrk4):
+// phi_0(Z) = e^Z, phi_k(Z) = sum_j Z^j / (j + k)!, so that
+//   int_0^h e^{A (h - s)} s^(k-1) / (k-1)! ds = h^k phi_k(h A).
+// phi[k] = phi_k(h A) for k = 0..kmax; half (when given) gets phi_k(h A / 2).
+// Scaling and squaring of the balanced matrix (the balancing of zoh/foh): a
+// Taylor series of degree 14 at h A / 2^s with |h A / 2^s|_1 <= 1/2, then s
+// doublings phi_k(2Z) = 2^-k [e^Z phi_k(Z) + sum_{j=1..k} phi_j(Z) / (k-j)!]
+// (Skaflestad & Wright 2009).  n x n products only: (18 + 4 s) of them for
+// kmax = 3, where the augmented exponential of foh would be (4n)^3 sized.
+// Throws std::invalid_argument for a non-square A, h <= 0 or kmax < 0.
+void phi_functions(const Eigen::MatrixXd& A, double h, int kmax, std::vector<Eigen::MatrixXd>& phi,
+                   std::vector<Eigen::MatrixXd>* half = nullptr);
 
 // The block in discrete time at period T under a zero-order hold: x[k+1] =
 // Ad x[k] + Bd u[k], y[k] = C x[k] + D u[k], returned as {Ad, Bd, C, D} with

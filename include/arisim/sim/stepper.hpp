@@ -14,6 +14,9 @@
 //   DOPRI5    arisim's Dormand-Prince 5(4) (integrate/dopri5.hpp)
 //   SUNDIALS  CVODE (BDF, Adams), ARKODE (ERK, DIRK, IMEX) through
 //             libarisim_sundials (integrate/ode_solver.hpp)
+//   ETDRK4    exponential time differencing about the model's linearisation:
+//             the linear part exact, the rest sampled at four stages; fixed
+//             steps of max_step, every output time a step end (stepper_etdrk4.cpp)
 //   Simbody   RKM, CPodes through SimTK::TimeStepper; they run from the
 //             start of the run to its end in one piece (restartable() false:
 //             one restart, at the start; no stops but the output times)
@@ -72,12 +75,18 @@ struct StepperProblem {
   std::function<void(double t, const double* y, double* dy)> rhs;
   std::vector<double> atol;  // n values
   double rtol = 1e-6;
-  double max_step = 0.0;  // largest step
+  double max_step = 0.0;  // largest step (etdrk4: its step)
   // CVODE: Jacobian columns that do not depend on the state (OdeProblem).
   std::vector<int> constant_jacobian_columns;
+  // etdrk4: where its linear part A = df/dy is taken (n values; the model's
+  // initial state at t = 0 in every run, resumed or not, so that A is the same)
+  double t_linear = 0.0;
+  std::vector<double> y_linear;
 };
 
 std::unique_ptr<Stepper> make_dopri5_stepper(const StepperProblem& p);
+// std::invalid_argument when max_step is not > 0 or y_linear has not n values.
+std::unique_ptr<Stepper> make_etdrk4_stepper(const StepperProblem& p);
 // method: one of ode_method_names() ("cvode_bdf", ...); std::invalid_argument
 // for an unknown name.
 std::unique_ptr<Stepper> make_sundials_stepper(const std::string& method, const StepperProblem& p);
