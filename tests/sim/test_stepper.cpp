@@ -173,8 +173,8 @@ std::vector<double> stiff_forced_end(double h, double t_end) {
 // Fourth order in the step (Cox & Matthews' ETDRK4 on a problem whose N
 // depends on y through eps x^3 and the forcing): the error against dopri5 at
 // 1e-12 falls by >= 2^3.5 per halving from h = 0.1 s, with the stiff filter
-// at lam h = 2000; a wrong weight of N_c (F3 = 0) gives first order, and
-// the test fails.
+// at lam h = 2000.  With a wrong weight of N_c (F3 = 0) the method is
+// inconsistent (measured: error 0.11 at every h, order 0) and the test fails.
 TEST(Etdrk4Stepper, FourthOrderOnAStiffForcedNonlinearProblem) {
   const double t_end = 10.0;
   const std::vector<double> ref = stiff_forced_end(0.0, t_end);
