@@ -54,7 +54,8 @@ RunResult run_scenario(const Scenario& sc, const ScenarioRun& how, const RunOpti
       if (!fs.stable) notice("warning: " + fs.message + " (running: --allow-unstable)");
     }
     const IntegratorMethod m = sc.integrator.method;
-    if (how.model == RunModel::Full && sampled && m != IntegratorMethod::Dopri5 && m != IntegratorMethod::ArkodeErk)
+    if (how.model == RunModel::Full && sampled && m != IntegratorMethod::Dopri5 && m != IntegratorMethod::ArkodeErk &&
+        m != IntegratorMethod::Etdrk4)
       notice("note: a sampled ARIS controller (or held sensor noise) restarts the integrator at every sample "
              "instant, and each restart of " + to_string(m) + " recomputes its Jacobian; dopri5 is much faster here "
              "(--integrator dopri5; docs/aris.md)");

@@ -135,7 +135,8 @@ class Etdrk4Stepper final : public Stepper {
     Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(y0.data(), n_), fp(n_), fm(n_);
     for (int j = 0; j < n_; ++j) {
       const double scale = rtol > 0.0 ? atol[j] / rtol : atol[j];
-      const double d = std::max(1e-4 * scale, 1e-8 * std::abs(y[j]));
+      double d = std::max(1e-4 * scale, 1e-8 * std::abs(y[j]));
+      if (!(d > 0.0)) d = 1e-8;  // a state without a tolerance scale, at zero
       const double yj = y[j];
       y[j] = yj + d;
       eval(t, y, fp);
