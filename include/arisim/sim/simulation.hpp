@@ -54,8 +54,8 @@ class Simulator {
   // Checkpoints: the integrator stops and restarts at interval, 2 interval, ...
   // (< t_end) in every run given the same interval, so that a run resumed from
   // one matches a run that was never interrupted; on_checkpoint gets the state
-  // there, after the samples up to it were delivered.  dopri5 and the SUNDIALS
-  // methods only (InputError otherwise).
+  // there, after the samples up to it were delivered.  dopri5, etdrk4 and the
+  // SUNDIALS methods only (InputError otherwise).
   void set_checkpoints(double interval, std::function<void(const RestartPoint&)> on_checkpoint);
   // Starts run() from a checkpoint instead of the model's initial state.
   void resume_from(RestartPoint p) { resume_ = std::move(p); }
