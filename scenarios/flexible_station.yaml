@@ -1,4 +1,4 @@
-# A flexible station: the free rigid station with all orbital terms plus 20
+# A flexible station: the free rigid station with all orbital terms plus 24
 # structural modes (0.13-3.4 Hz, damping 0.5-2 %), two racks on it (rack_a with
 # the ARIS controller as in baseline_aris.yaml, rack_b passive on its
 # umbilical), an exercise-like periodic force on the exercise-device node and a
@@ -6,21 +6,30 @@
 # (two-way minus one-way coupling: the thesis's Sec. 7.1 assumption (a), the
 # station's local motion unaffected by the rack) and station_local_rigidity
 # (per-node minus rigid-patch interface: assumption (b), the station locally
-# rigid at the connection points).
+# rigid at the connection points).  Each rack's umbilical and each of rack_a's
+# eight ARIS actuators attach at their own node on the rack's bay, so the two
+# interfaces differ: per_node moves each attachment with its node, rigid_patch
+# moves all of a rack's attachments with its bay centre (racks[].station_node).
 #
 # The modal set (station_modes.h5, or station_modes.csv with the nodes below) is
 # ILLUSTRATIVE, NOT ISS DATA.  scripts/make_station_modes.py built it: a free-free
 # finite-element frame (a 100 m truss of beam elements along y with a solar-array
 # wing at each end, crossed by a 70 m chain of module beam elements along x;
-# lumped masses and rotary inertias, 344 t), solved for its modes, the six
-# rigid-body modes removed, the first 20 elastic modes kept and mass-normalised
-# (orthonormal in the model's mass matrix to 1e-15), damping 0.5 % rising to 2 %
-# with frequency; shapes at two rack sites, an exercise-device site and a pump
-# site (docs/station-modes-format.md).  station.mass and station.inertia are the
-# same model's, about its centre of mass.
+# lumped masses and rotary inertias, 345 t), with a rack bay at each rack site: a
+# 1 m x 2 m grid of 3 x 3 nodes (light aluminium tube beams, 40 kg per node) on
+# four standoffs to the module, deliberately soft so that its first local modes
+# (2.5 and 2.9 Hz) lie in the band and the station's motion differs across a
+# rack's footprint.  Solved for its modes, the six rigid-body modes removed, the
+# first 24 elastic modes kept (the 20 global modes and two local modes of each
+# bay) and mass-normalised (orthonormal in the model's mass matrix to 3e-15),
+# damping 0.5 % rising to 2 % with frequency; shapes at each rack's bay centre,
+# its umbilical's attachment and rack_a's eight actuator lower ends (the pushrod
+# ends of the SIM_BSLN ARIS geometry), an exercise-device site and a pump site
+# (docs/station-modes-format.md).  station.mass and station.inertia are the same
+# model's, about its centre of mass.
 name: flexible_station
 description: >-
-  Illustrative flexible station (20 modes, 0.13-3.4 Hz) carrying the SIM_BSLN heavy
+  Illustrative flexible station (24 modes, 0.13-3.4 Hz, with soft rack bays) carrying the SIM_BSLN heavy
   rack with ARIS (rack_a) and a passive SIM_BSLN rack (rack_b), driven by an
   exercise-like 1.2 Hz periodic force with three harmonics and a 40 Hz pump imbalance.
 duration: 100 s             # ~100 s window of interest for vibration (Sec. 5.2, 7.1: 0.01 Hz)
@@ -40,12 +49,12 @@ station:
   mode: flexible            # the free rigid station (all orbital terms, attitude control) plus the modes
   coupling: two_way         # the racks' reaction drives the modes
   interface: per_node       # each attachment moves with its own node
-  mass: 344000 kg           # the finite-element model's mass (scripts/make_station_modes.py)
+  mass: 344720 kg           # the finite-element model's mass (scripts/make_station_modes.py)
   inertia:                  # the same model's inertia about its CM, station axes
     value:
-      - [2.76899e8, 0, -1.1407e6]
-      - [0, 8.68221e7, 0]
-      - [-1.1407e6, 0, 3.50333e8]
+      - [2.76904e8, -3957.74, -1.16242e6]
+      - [-3957.74, 8.69664e7, 0.403125]
+      - [-1.16242e6, 0.403125, 3.50474e8]
     unit: kg*m^2
   attitude: [-2 deg, -3 deg, 1 deg]   # illustrative TEA (body 1-2-3 angles LVLH->station) within 3.5 deg (Sec. 4.1)
   attitude_control:         # a slow PD attitude hold (as two_aris_racks.yaml), far below the first mode
@@ -63,14 +72,16 @@ racks:
         - [0.11565,    -7.1478,     81.279]
       unit: slug*ft^2
     # rack CM from the station CM, station axes: the umbilical centroid (point
-    # below) sits at node rack_site_a [7.907 m, -1.1 m, 1.584 m]
-    position: [8.018 m, -0.996 m, 2.322 m]
-    station_node: rack_site_a         # its umbilical and ARIS actuators attach at this node
+    # below) sits at node umbilical_a [7.880 m, -1.100 m, 1.580 m]
+    position: [7.99079 m, -0.996 m, 2.31745 m]
+    station_node: rack_site_a         # the bay centre: rigid_patch moves every attachment of the rack with it
     aris:
       enabled: true         # the ARIS controller (docs/aris.md, thesis Sec. 8.3), as in baseline_aris.yaml
       loop_gain: 1          # production/robust loop gain [-] (App. F)
       target_frequency: 1.4 rad/s   # stiffness-compensation target omega (App. F)
       passive_stiffness: true       # actuator flex-joint stiffness K_act at the CM (App. F)
+      # the lower (pushrod) end of actuator j sits on node aris_a_j of the bay (per_node)
+      actuator_nodes: [aris_a_1, aris_a_2, aris_a_3, aris_a_4, aris_a_5, aris_a_6, aris_a_7, aris_a_8]
   - name: rack_b
     mass: 54.916 slug       # the same rack, passive (Appendix B / F)
     inertia:
@@ -79,9 +90,9 @@ racks:
         - [-0.0076831, 194.99,     -7.1478]
         - [0.11565,    -7.1478,     81.279]
       unit: slug*ft^2
-    # the umbilical centroid at node rack_site_b [17.907 m, 1.1 m, 1.584 m]
-    position: [18.018 m, 1.204 m, 2.322 m]
-    station_node: rack_site_b
+    # the umbilical centroid at node umbilical_b [17.880 m, 1.100 m, 1.580 m]
+    position: [17.9908 m, 1.204 m, 2.31745 m]
+    station_node: rack_site_b         # the bay centre
 
 umbilicals:
   - name: umbilical_a
@@ -91,6 +102,7 @@ umbilicals:
     point: [-0.363 ft, -0.342 ft, -2.42 ft]                             # centroid d from the rack CM (Appendix B)
     damping_ratio: 0.015    # zeta for every mode [-] (Appendix D)
     preload: spring         # springs pre-stretched against the quasi-steady loads (Sec. 4.1)
+    station_node: umbilical_a   # its station side: the bay's utility panel (per_node)
   - name: umbilical_b
     rack: rack_b
     k_translation: [86.4 lbf/ft, 104.4 lbf/ft, 104.4 lbf/ft]            # the same umbilical set
@@ -98,6 +110,7 @@ umbilicals:
     point: [-0.363 ft, -0.342 ft, -2.42 ft]
     damping_ratio: 0.015    # [-]
     preload: spring
+    station_node: umbilical_b
 
 disturbers:
   - name: pump              # illustrative coolant pump on the starboard truss: a rotating imbalance
@@ -132,6 +145,6 @@ points:
   - name: experiment_b      # the same corner of the passive rack
     body: rack_b
     position: [1.75 ft, 1.59 ft, 3.17 ft]
-  - name: site_a            # the station structure at rack_a's interface (what the rack is mounted on)
+  - name: site_a            # the station structure at rack_a's bay centre (what the rack is mounted on)
     body: station
     node: rack_site_a

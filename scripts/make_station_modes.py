@@ -11,23 +11,45 @@ How it is built:
     Euler-Bernoulli 3-D beam elements (10 m each) from y = -50 m to +50 m, with a
     solar-array mass and rotary inertia at each end, crossed at its centre by a
     chain of 7 module beam elements (10 m each) from x = -30 m to +40 m;
-  * lumped masses and rotary inertias at the 18 finite-element nodes (modules
+  * lumped masses and rotary inertias at the finite-element nodes (modules
     ~18 t, truss segments ~14 t, each array 30 t; about 340 t in all);
+  * at each of the two rack sites, the rack bay: the secondary structure the
+    rack's station-side attachments sit on (its pivots and knee braces, the
+    utility panel the umbilical plugs into, the lower ends of the ARIS
+    actuators).  Each bay is a 1 m wide, 2 m tall grid of 3 x 3 nodes in the
+    rack's back plane (12 aluminium tube beam elements, 40 mm diameter, 2 mm
+    wall; 40 kg and 2 kg m^2 lumped at each node: the bay frame and its share of
+    the module wall), held off the module's beam node by four standoff tubes
+    (80 mm, 3 mm wall) from its corners.  The bay is deliberately soft, so that
+    its first local modes (about 2.5 and 2.9 Hz) fall inside the set's band and
+    the station's motion differs across a rack's footprint (a real rack bay is
+    stiffer; the point is to measure the thesis's local-rigidity assumption, not
+    to predict it).  Without the bays every attachment of a rack would sit on
+    one beam node and move rigidly with it;
   * the generalised eigenproblem K v = w^2 M v solved by scipy.linalg.eigh,
     which returns M-orthonormal vectors (v^T M v = 1: mass-normalised);
   * the six rigid-body modes (w ~ 0) removed, checked against the exact rigid
-    fields; the first 20 elastic modes kept (all between 0.1 and 5 Hz);
+    fields; the first 24 elastic modes kept (0.13-3.4 Hz: the 20 global modes
+    of the station and the first two local modes of each rack bay);
   * modal damping 0.5 % at the lowest kept mode rising linearly to 2 % at the
     highest;
-  * shapes output at four sites rigidly attached to finite-element nodes (a
-    site at offset r from its node moves with u + theta x r, turns with theta):
-    two rack sites, an exercise-device site and a pump site; positions from the
-    station's centre of mass.
+  * shapes output at sites rigidly attached to finite-element nodes (a site at
+    offset r from its node moves with u + theta x r, turns with theta): at each
+    rack bay its centre (rack_site_a, rack_site_b: the rack's own node) and its
+    umbilical's attachment (umbilical_a, umbilical_b, at the umbilical centroid
+    of scenarios/flexible_station.yaml); at rack_a's bay the lower ends of its 8
+    ARIS actuators (aris_a_1 .. aris_a_8, at the pushrod ends of the thesis's
+    actuator geometry, on the nearest bay node); an exercise-device site and a
+    pump site; positions from the station's centre of mass.  The rack sites
+    assume the racks of scenarios/flexible_station.yaml (SIM_BSLN geometry,
+    rack axes = station axes).
 
 Writes scenarios/station_modes.h5 and scenarios/station_modes.csv in the formats
 of docs/station-modes-format.md, and prints the station's mass and inertia about
-its CM (station.mass, station.inertia of scenarios/flexible_station.yaml) and the
-checks (orthonormality in the FE mass matrix, rigid modes removed).
+its CM (station.mass, station.inertia of scenarios/flexible_station.yaml), the
+racks' positions for that file, the checks (orthonormality in the FE mass
+matrix, rigid modes removed) and how far each kept mode is from rigid over each
+rack's attachments.
 
 Run: /usr/bin/python3 scripts/make_station_modes.py [OUTPUT_DIR]   (numpy, scipy, h5py)
 """
@@ -38,9 +60,37 @@ import h5py
 import numpy as np
 import scipy.linalg
 
-N_KEEP = 20          # elastic modes kept
+N_KEEP = 24          # elastic modes kept
 F_MIN, F_MAX = 0.1, 5.0  # [Hz] band the kept modes must lie in
 ZETA_LOW, ZETA_HIGH = 0.005, 0.02
+
+
+FT, IN = 0.3048, 0.0254
+# The racks of scenarios/flexible_station.yaml: CM in the finite-element model's
+# coordinates [m] (rack axes = station axes), and the module beam node each
+# rack's bay hangs off.
+RACKS = [("a", np.array([10.111, -0.996, 3.238]), 10), ("b", np.array([20.111, 1.204, 3.238]), 20)]
+# The umbilical centroid from the rack CM (umbilicals[].point, SIM_BSLN, Appendix B) [m].
+UMBILICAL_POINT = np.array([-0.363, -0.342, -2.42]) * FT
+# The lower (pushrod) end of each ARIS actuator from the rack CM [m]: the thesis's
+# rend less its modtocg offset (src/aris/geometry.cpp, thesis_geometry_spec).
+_MODTOCG_IN = np.array([0.14, 57.142, 0.278])
+ARIS_LOWER_ENDS = (np.array([[-17.8, 67.5, -42.6], [-18.6, 48.4, -42.4], [17.8, 67.5, -42.6], [18.6, 48.4, -42.4],
+                             [0.9, 59.6, -40.2], [-0.9, 59.6, -40.2], [10.7, 72.4, 39.3], [-10.7, 72.4, 39.3]])
+                   - _MODTOCG_IN) * IN
+BAY_COLUMNS = (-0.5, 0.0, 0.5)   # bay grid across the rack (x) from its CM [m]: 1 m wide
+BAY_ROWS = (-1.0, 0.0, 1.0)      # bay grid along the rack's height (z) [m]: 2 m tall
+BAY_NODE_MASS, BAY_NODE_INERTIA = 40.0, 2.0   # [kg], [kg m^2] per bay node
+
+
+def tube(r, t, E=70e9, G=27e9):
+    """Section of a thin-walled aluminium tube of mean radius r and wall t [m]."""
+    I = np.pi * r**3 * t
+    return dict(E=E, G=G, A=2 * np.pi * r * t, Iy=I, Iz=I, J=2 * I)
+
+
+BAY_FRAME = tube(0.02, 0.002)
+BAY_STANDOFF = tube(0.04, 0.003)
 
 
 def frame_element(E, G, A, Iy, Iz, J, L):
@@ -111,6 +161,24 @@ def build():
     for a, b in zip(chain[:-1], chain[1:]):
         elements.append((a, b, module))
 
+    # a rack bay at each rack site: a 3 x 3 grid in the plane of the rack's
+    # umbilical centroid (y), centred on the rack CM in x and z; beams along its
+    # rows and columns; four standoffs from its corners to the module node
+    bays = {}
+    for name, cm, module_x in RACKS:
+        y = cm[1] + UMBILICAL_POINT[1]
+        grid = {}
+        for i, dx in enumerate(BAY_COLUMNS):
+            for j, dz in enumerate(BAY_ROWS):
+                grid[(i, j)] = add([cm[0] + dx, y, cm[2] + dz], BAY_NODE_MASS, [BAY_NODE_INERTIA] * 3)
+        for i in range(3):
+            for j in range(2):
+                elements.append((grid[(i, j)], grid[(i, j + 1)], BAY_FRAME))
+                elements.append((grid[(j, i)], grid[(j + 1, i)], BAY_FRAME))
+        for corner in [(0, 0), (2, 0), (0, 2), (2, 2)]:
+            elements.append((grid[corner], module_ids[module_x], BAY_STANDOFF))
+        bays[name] = grid
+
     n = len(nodes)
     K = np.zeros((6 * n, 6 * n))
     M = np.zeros((6 * n, 6 * n))
@@ -125,16 +193,59 @@ def build():
     for i in range(n):
         M[6 * i:6 * i + 3, 6 * i:6 * i + 3] = mass[i] * np.eye(3)
         M[6 * i + 3:6 * i + 6, 6 * i + 3:6 * i + 6] = np.diag(inertia[i])
-    return np.array(nodes), np.array(mass), np.array(inertia), K, M, truss_ids, module_ids
+    return np.array(nodes), np.array(mass), np.array(inertia), K, M, truss_ids, module_ids, bays
+
+
+def nearest(nodes, ids, p):
+    """The finite-element node of `ids` nearest to the point p."""
+    return min(ids, key=lambda i: np.linalg.norm(nodes[i] - p))
+
+
+def output_sites(nodes, truss_ids, module_ids, bays):
+    """(name, FE node, offset from it [m]) of every output site."""
+    sites = []
+    for name, cm, _ in RACKS:
+        grid = bays[name]
+        sites.append(("rack_site_" + name, grid[(1, 1)], np.zeros(3)))   # the bay centre: the rack's node
+    sites += [
+        ("exercise", module_ids[-20], np.array([0.0, 0.0, 1.0])),      # an exercise device on the deck, aft module
+        ("pump", truss_ids[8], np.array([0.0, 0.0, -1.0])),            # a coolant pump on the starboard truss
+    ]
+    for name, cm, _ in RACKS:   # the umbilical's utility panel, on the bay's bottom-centre node
+        p = cm + UMBILICAL_POINT
+        i = bays[name][(1, 0)]
+        sites.append(("umbilical_" + name, i, p - nodes[i]))
+    name, cm, _ = RACKS[0]      # rack_a's ARIS actuators: each lower end on its nearest bay node
+    for j, end in enumerate(ARIS_LOWER_ENDS):
+        p = cm + end
+        i = nearest(nodes, bays[name].values(), p)
+        sites.append(("aris_%s_%d" % (name, j + 1), i, p - nodes[i]))
+    return sites
 
 
 def skew(r):
     return np.array([[0, -r[2], r[1]], [r[2], 0, -r[0]], [-r[1], r[0], 0]])
 
 
+def non_rigid_fraction(names, positions, shapes, rack):
+    """Per kept mode: how far the motion of a rack's attachments is from rigid.
+    The largest |u_s - (u_c + theta_c x (r_s - r_c))| over the rack's umbilical
+    and actuator sites s, c its own node (rack_site_X, what rigid_patch moves
+    them with), over the largest translation among those sites."""
+    c = names.index("rack_site_" + rack)
+    own = [i for i, n in enumerate(names) if n == "umbilical_" + rack or n.startswith("aris_%s_" % rack)]
+    out = []
+    for k in range(shapes.shape[0]):
+        uc, tc = shapes[k, c, 0:3], shapes[k, c, 3:6]
+        dev = max(np.linalg.norm(shapes[k, i, 0:3] - uc - np.cross(tc, positions[i] - positions[c])) for i in own)
+        scale = max(np.linalg.norm(shapes[k, i, 0:3]) for i in own + [c])
+        out.append(dev / scale if scale > 0 else 0.0)
+    return np.array(out)
+
+
 def main():
     out_dir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scenarios")
-    nodes, mass, inertia, K, M, truss_ids, module_ids = build()
+    nodes, mass, inertia, K, M, truss_ids, module_ids, bays = build()
     n = len(nodes)
     total = mass.sum()
     cm = (mass[:, None] * nodes).sum(axis=0) / total
@@ -173,13 +284,7 @@ def main():
     assert ortho < 1e-9 and rig < 1e-9 and kdiag < 1e-9
     zeta = ZETA_LOW + (ZETA_HIGH - ZETA_LOW) * (fk - fk[0]) / (fk[-1] - fk[0])
 
-    # output sites: (name, FE node, offset from it [m])
-    sites = [
-        ("rack_site_a", module_ids[10], np.array([0.0, -1.1, 0.0])),   # a rack on the port wall, first lab bay
-        ("rack_site_b", module_ids[20], np.array([0.0, 1.1, 0.0])),    # a rack on the starboard wall, next module
-        ("exercise", module_ids[-20], np.array([0.0, 0.0, 1.0])),      # an exercise device on the deck, aft module
-        ("pump", truss_ids[8], np.array([0.0, 0.0, -1.0])),            # a coolant pump on the starboard truss
-    ]
+    sites = output_sites(nodes, truss_ids, module_ids, bays)
     names = [s[0] for s in sites]
     positions = np.array([nodes[i] + off - cm for _, i, off in sites])
     shapes = np.zeros((N_KEEP, len(sites), 6))
@@ -192,7 +297,8 @@ def main():
     J[np.abs(J) < 1e-9 * np.abs(J).max()] = 0.0
 
     note = ("Illustrative modal set, not data of any real station (not ISS data): free-free finite-element frame "
-            "(truss and module beam elements, lumped masses and rotary inertias, %.0f kg), rigid-body modes removed, "
+            "(truss and module beam elements, two soft rack bays of tube beams on standoffs, lumped masses and "
+            "rotary inertias, %.0f kg), rigid-body modes removed, "
             "first %d elastic modes, mass-normalised, damping %.1f-%.1f %%; scripts/make_station_modes.py"
             % (total, N_KEEP, 100 * ZETA_LOW, 100 * ZETA_HIGH))
     h5 = os.path.join(out_dir, "station_modes.h5")
@@ -228,6 +334,14 @@ def main():
         print("  [" + ", ".join("%.6g" % x for x in row) + "]")
     for nm, p in zip(names, positions):
         print(f"node {nm}: position [{p[0]:.6g}, {p[1]:.6g}, {p[2]:.6g}] m")
+    for name, rack_cm, _ in RACKS:
+        p = rack_cm - cm
+        print(f"rack_{name} CM (racks[].position): [{p[0]:.4f} m, {p[1]:.4f} m, {p[2]:.4f} m]")
+    nr = {name: non_rigid_fraction(names, positions, shapes, name) for name, _, _ in RACKS}
+    print("non-rigid motion over each rack's attachments (max |u - rigid transport from rack_site| / max |u|):")
+    for k in range(N_KEEP):
+        print("  mode %2d  %6.3f Hz  zeta %.4f  " % (k + 1, fk[k], zeta[k]) +
+              "  ".join("rack_%s %.3f" % (name, nr[name][k]) for name, _, _ in RACKS))
     print(f"wrote {h5} and {csv}")
 
 

@@ -456,17 +456,20 @@ TEST(StationModesFileCsv, Refusals) {
 // ------------------------------------------------------------ the shipped set
 
 // scenarios/station_modes.h5 and .csv (scripts/make_station_modes.py) hold the
-// same set: 20 elastic modes in 0.1-5 Hz, damping 0.5-2 %, four nodes.
+// same set: 24 elastic modes in 0.1-5 Hz, damping 0.5-2 %, 14 nodes (two rack
+// bay centres, an exercise device, a pump, two umbilicals, eight actuators).
 TEST(StationModesFileShipped, HdfAndCsvHoldTheSameSet) {
   const std::string dir = std::string(ARISIM_SOURCE_DIR) + "/scenarios/";
   StationModalSpec h;
   read_station_modes_file(dir + "station_modes.h5", "flexible_station.yaml", 1, h);
-  ASSERT_EQ(h.modes.size(), 20u);
-  ASSERT_EQ(h.nodes.size(), 4u);
+  ASSERT_EQ(h.modes.size(), 24u);
+  ASSERT_EQ(h.nodes.size(), 14u);
   EXPECT_EQ(h.nodes[0].name, "rack_site_a");
   EXPECT_EQ(h.nodes[1].name, "rack_site_b");
   EXPECT_EQ(h.nodes[2].name, "exercise");
   EXPECT_EQ(h.nodes[3].name, "pump");
+  EXPECT_EQ(h.nodes[4].name, "umbilical_a");
+  EXPECT_EQ(h.nodes[13].name, "aris_a_8");
   for (size_t k = 0; k < h.modes.size(); ++k) {
     EXPECT_GE(h.modes[k].frequency, 0.1);
     EXPECT_LE(h.modes[k].frequency, 5.0);
