@@ -79,7 +79,9 @@ def rigid_station_yaml(path, out):
     return out
 
 
-def run(arisim, scenario, sets, out, log):
+def run(arisim, scenario, sets, out, log, reuse=False):
+    if reuse and os.path.exists(out):
+        return out
     cmd = ["nice", arisim, "run", scenario, "-o", out, "--no-progress"]
     for s in sets:
         cmd += ["--set", s]
@@ -105,9 +107,11 @@ def window(h5, signal, t_from):
     return t[t >= t_from], x[t >= t_from]
 
 
-def stepped(lo, hi, v):
+def stepped(centres, v):
+    """x, y flat over each 1/3-octave band (centres 10^(n/10) Hz, edges 10^((n -+ 1/2)/10) Hz)."""
     xs, ys = [], []
-    for a, b, y in zip(lo, hi, v):
+    for c, y in zip(centres, v):
+        a, b = c * 10 ** -0.05, c * 10 ** 0.05
         xs += [a, b, np.nan]
         ys += [y, y, np.nan]
     return xs, ys
@@ -123,6 +127,7 @@ def main():
     ap.add_argument("--jobs", type=int, default=2, help="runs at once")
     ap.add_argument("--set", dest="sets", action="append", default=[], help="KEY=VALUE for every run")
     ap.add_argument("--title", default="")
+    ap.add_argument("--reuse", action="store_true", help="keep run files already in --work (same options!)")
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
     base = ["duration=%g s" % a.duration] + a.sets
@@ -137,49 +142,76 @@ def main():
     files = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as ex:
         futs = {ex.submit(run, a.arisim, sc, base + extra, os.path.join(a.work, stem + ".h5"),
-                          os.path.join(a.work, stem + ".log")): stem for _, sc, extra, stem, _ in variants}
+                          os.path.join(a.work, stem + ".log"), a.reuse): stem for _, sc, extra, stem, _ in variants}
         for f in concurrent.futures.as_completed(futs):
             files[futs[f]] = f.result()
             print("done:", futs[f], flush=True)
     res = {stem: analyse(a.arisim, files[stem], a.t_from) for _, _, _, stem, _ in variants}
 
     # differences from the shipped case (as the terms rows), vibratory RMS
-    print("window %g .. %g s; RMS of the difference from the shipped case, mean removed [ug]:" % (a.t_from, a.duration))
+    # and over the window's second half: a start-up transient still decaying shows as a larger first half
+    half = 0.5 * (a.t_from + a.duration)
+    print("RMS of each variant minus the shipped case, mean removed [ug], over %g-%g s (and %g-%g s):"
+          % (a.t_from, a.duration, half, a.duration))
     for sig in SIGNALS:
-        t0, x0 = window(files["per_node"], sig, a.t_from)
         for _, _, _, stem, _ in variants[1:]:
-            t1, x1 = window(files[stem], sig, a.t_from)
-            assert np.array_equal(t0, t1)
-            d = (x1 - x0) / 9.80665e-6
-            d -= d.mean(axis=0)
-            print("  %-28s %-14s %.4g" % (sig, stem, np.sqrt((d ** 2).sum(axis=1).mean())))
+            out = []
+            for t_from in (a.t_from, half):
+                t0, x0 = window(files["per_node"], sig, t_from)
+                t1, x1 = window(files[stem], sig, t_from)
+                assert np.array_equal(t0, t1)
+                d = (x1 - x0) / 9.80665e-6
+                d -= d.mean(axis=0)
+                out.append(np.sqrt((d ** 2).sum(axis=1).mean()))
+            print("  %-28s %-14s %.4g (%.4g)" % (sig, stem, out[0], out[1]))
 
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, len(SIGNALS), figsize=(12, 4.8), sharey=True)
-    for ax, sig, rack in zip(axes, SIGNALS, RACKS):
+    # top: band RMS against the requirement; bottom: each variant's band RMS over the shipped case's, in the
+    # bands that carry the response (band RMS above FLOOR_UG; below it lies the spectral estimate's leakage)
+    FLOOR_UG = 1e-6
+    fig, axes = plt.subplots(2, len(SIGNALS), figsize=(12, 8), sharex=True, gridspec_kw=dict(height_ratios=[3, 2]))
+    for col, (sig, rack) in enumerate(zip(SIGNALS, RACKS)):
+        ax, rel = axes[0, col], axes[1, col]
         ref = res["per_node"][sig]
-        ax.plot(*stepped(ref["band_lower_hz"], ref["band_upper_hz"], ref["requirement_ug"]), color="r", lw=1.2,
-                label="requirement")
+        ax.plot(*stepped(ref["band_center_hz"], ref["requirement_ug"]), color="r", lw=1.2, label="requirement")
+        base_rms = np.array(ref["band_rms_ug"])
+        keep = base_rms > FLOOR_UG
         for label, _, _, stem, style in variants:
             s = res[stem][sig]
-            ax.plot(*stepped(s["band_lower_hz"], s["band_upper_hz"], s["band_rms_ug"]), label=label, **style)
+            ax.plot(*stepped(s["band_center_hz"], s["band_rms_ug"]), label=label, **style)
+            ratio = np.where(keep, np.array(s["band_rms_ug"]) / np.where(keep, base_rms, 1.0) - 1.0, np.nan)
+            rel.plot(*stepped(s["band_center_hz"], 100.0 * ratio), label=label, **style)
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlim(ref["band_lower_hz"][0], ref["band_upper_hz"][-1])
+        ax.set_ylim(FLOOR_UG, 3e3)
+        ax.set_xlim(ref["band_center_hz"][0] * 10 ** -0.05, ref["band_center_hz"][-1] * 10 ** 0.05)
         ax.grid(True, which="both", alpha=0.3)
         aris = "ARIS" if rack == "rack_a" else "passive"
         ax.set_title("%s (%s): CM specific force" % (rack, aris))
-        ax.set_xlabel("frequency [Hz] (1/3-octave bands)")
-    axes[0].set_ylabel("band RMS [ug]")
-    axes[0].legend(fontsize=8, loc="lower left")
+        rel.set_yscale("symlog", linthresh=0.01)
+        top = max([100.0] + [np.nanmax(l.get_ydata()) for l in rel.get_lines() if np.isfinite(l.get_ydata()).any()])
+        rel.set_ylim(-100.0, 1.5 * top)
+        rel.grid(True, which="both", alpha=0.3)
+        rel.set_xlabel("frequency [Hz] (1/3-octave bands)")
+    axes[1, 0].set_ylabel("band RMS / shipped case - 1 [%%]\n(bands above %g ug)" % FLOOR_UG)
+    axes[0, 0].set_ylabel("band RMS [ug]")
+    axes[0, 0].legend(fontsize=8, loc="upper left")
     title = a.title or "flexible_station: band RMS, window %g-%g s" % (a.t_from, a.duration)
     fig.suptitle(title)
     fig.tight_layout()
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     fig.savefig(a.out, dpi=100)
     print("wrote", a.out)
+    print("band RMS [ug] in the bands above %g ug of the shipped case (variant / shipped - 1 in %%):" % FLOOR_UG)
+    for sig in SIGNALS:
+        ref = np.array(res["per_node"][sig]["band_rms_ug"])
+        for i in np.where(ref > FLOOR_UG)[0]:
+            c = res["per_node"][sig]["band_center_hz"][i]
+            print("  %-28s %7.3g Hz  shipped %.4g" % (sig, c, ref[i]) + "".join(
+                "  %s %+.3g%%" % (stem, 100 * (res[stem][sig]["band_rms_ug"][i] / ref[i] - 1))
+                for _, _, _, stem, _ in variants[1:]))
     for sig in SIGNALS:  # the worst band of each variant
         for _, _, _, stem, _ in variants:
             s = res[stem][sig]
