@@ -21,8 +21,9 @@ shipped case's (mean removed, over the analysis window): the vibratory RMS of
 
 Run (from the repository root; numpy, h5py, matplotlib, PyYAML):
   /usr/bin/python3 scripts/flexible_station_bands.py --arisim build/arisim \\
-      --duration 1600 --from 1000 --work /tmp/flexible_bands --out docs/figures/flexible_station_bands.png
-Extra `--set KEY=VALUE` options go to every run (e.g. a lighter rack).
+      --duration 600 --from 400 --jobs 1 --work /tmp/flexible_bands --out docs/figures/flexible_station_bands.png
+Extra `--set KEY=VALUE` options go to every run (e.g. a lighter rack); --reuse keeps
+the run files already in --work and only analyses and draws again.
 """
 import argparse
 import concurrent.futures
@@ -120,8 +121,8 @@ def stepped(centres, v):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--arisim", default=os.path.join(ROOT, "build", "arisim"))
-    ap.add_argument("--duration", type=float, default=1600.0, help="run length [s]")
-    ap.add_argument("--from", dest="t_from", type=float, default=1000.0, help="start of the analysis window [s]")
+    ap.add_argument("--duration", type=float, default=600.0, help="run length [s]")
+    ap.add_argument("--from", dest="t_from", type=float, default=400.0, help="start of the analysis window [s]")
     ap.add_argument("--work", default="/tmp/flexible_bands", help="directory for the runs")
     ap.add_argument("--out", default=os.path.join(ROOT, "docs", "figures", "flexible_station_bands.png"))
     ap.add_argument("--jobs", type=int, default=2, help="runs at once")
