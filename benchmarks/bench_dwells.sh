@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
-# The sine dwells in parallel (docs/performance.md, "Sine dwells in parallel"):
+# The sine dwells (docs/performance.md, "Sine dwells in parallel" and "rme in periodic
+# steady state"):
 #   arisim rme scenarios/rme_high_gain.yaml               (135 dwells: 3 axes x 45 grid points)
 #   arisim freqresp scenarios/rme_high_gain.yaml --method sine, 8 frequencies 0.01-1 Hz
-# each with --jobs 1, --jobs 2 and, if this arisim has MPI, mpirun -n 2 --oversubscribe;
-# wall and CPU time (user + sys) of the whole process, `uptime` before each run, and a
-# check that every way printed the same JSON, byte for byte.
+# each started at the periodic steady state (the default, --steady) and the settling way
+# (--no-steady), each with --jobs 1, --jobs 2 and, if this arisim has MPI, mpirun -n 2
+# --oversubscribe; wall and CPU time (user + sys) of the whole process, `uptime` before
+# each run, a check that every way of spreading the dwells printed the same JSON, byte
+# for byte, and the largest difference between the two starts
+# (benchmarks/compare_dwell_json.py: dB and relative magnitude, phase).
 #
-# usage: benchmarks/bench_dwells.sh
+# usage: benchmarks/bench_dwells.sh [--steady-only]
 # environment: ARISIM_BIN (default build/arisim), WORK (scratch folder)
 set -u -o pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -21,19 +25,27 @@ declare -A CMD=(
 )
 WAYS=("--jobs 1" "--jobs 2")
 if command -v mpirun > /dev/null && ldd "$BIN" | grep -q libmpi; then WAYS+=("mpirun -n 2"); fi
+STARTS=("--steady" "--no-steady")
+[ "${1:-}" = "--steady-only" ] && STARTS=("--steady")
 date -u +"%Y-%m-%d %H:%M:%S UTC"; echo "arisim: $BIN ($(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null))"
 status=0
 for c in rme freqresp; do
-  ref=""
-  for w in "${WAYS[@]}"; do
-    tag="$c $(echo "$w" | tr -d ' -')"
-    out="$WORK/$(echo "$tag" | tr ' ' '_').json"
-    if [ "$w" = "mpirun -n 2" ]; then run=(mpirun -n 2 "$BIN" ${CMD[$c]} --jobs 1); else run=("$BIN" ${CMD[$c]} $w); fi
-    printf '%-22s load before: %s\n' "$tag" "$(uptime | sed 's/.*load average: //')"
-    /usr/bin/time -f "%e %U %S" -o "$WORK/time" "${run[@]}" > "$out" 2> "$WORK/err" || { echo "  FAILED:"; tail -3 "$WORK/err"; status=1; continue; }
-    read -r wall user sys < "$WORK/time"
-    printf '  wall %8.2f s   CPU %8.2f s (user + sys of the command and its child processes: every rank under mpirun)\n' "$wall" "$(echo "$user + $sys" | bc)"
-    if [ -z "$ref" ]; then ref="$out"; elif cmp -s "$ref" "$out"; then echo "  JSON identical to --jobs 1"; else echo "  JSON DIFFERS from --jobs 1"; status=1; fi
+  for st in "${STARTS[@]}"; do
+    ref=""
+    for w in "${WAYS[@]}"; do
+      tag="$c $st $(echo "$w" | tr -d ' -')"
+      out="$WORK/$(echo "$tag" | tr -d '-' | tr ' ' '_').json"
+      if [ "$w" = "mpirun -n 2" ]; then run=(mpirun -n 2 "$BIN" ${CMD[$c]} $st --jobs 1); else run=("$BIN" ${CMD[$c]} $st $w); fi
+      printf '%-34s load before: %s\n' "$tag" "$(uptime | sed 's/.*load average: //')"
+      /usr/bin/time -f "%e %U %S" -o "$WORK/time" "${run[@]}" > "$out" 2> "$WORK/err" || { echo "  FAILED:"; tail -3 "$WORK/err"; status=1; continue; }
+      read -r wall user sys < "$WORK/time"
+      printf '  wall %8.2f s   CPU %8.2f s (user + sys of the command and its child processes: every rank under mpirun)\n' "$wall" "$(echo "$user + $sys" | bc)"
+      if [ -z "$ref" ]; then ref="$out"; elif cmp -s "$ref" "$out"; then echo "  JSON identical to --jobs 1"; else echo "  JSON DIFFERS from --jobs 1"; status=1; fi
+    done
   done
+  if [ ${#STARTS[@]} = 2 ]; then
+    echo "$c: --steady against --no-steady (--jobs 1):"
+    /usr/bin/python3 "$ROOT/benchmarks/compare_dwell_json.py" "$WORK/${c}_nosteady_jobs1.json" "$WORK/${c}_steady_jobs1.json" 1e-4 | sed 's/^/  /'
+  fi
 done
 exit $status

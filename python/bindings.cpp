@@ -289,7 +289,7 @@ PYBIND11_MODULE(_arisim, m) {
                        double fmax, int points, std::vector<double> freqs, bool thesis_units, const std::string& model,
                        const std::string& rack, bool scenario_terms, bool open_loop, bool closed_loop,
                        std::optional<Eigen::Vector3d> at, const std::string& method, const std::string& amplitude,
-                       double settle, int periods, bool from_rest, int jobs) {
+                       double settle, int periods, bool from_rest, bool steady, int jobs) {
     api::FrequencyOptions fo;
     fo.fmin_hz = fmin;
     fo.fmax_hz = fmax;
@@ -301,6 +301,7 @@ PYBIND11_MODULE(_arisim, m) {
     fo.settle_s = settle;
     fo.periods = periods;
     fo.from_rest = from_rest;
+    fo.steady = steady;
     fo.jobs = jobs;
     PyStop stop;
     fo.stop = &stop.flag;
@@ -406,8 +407,8 @@ PYBIND11_MODULE(_arisim, m) {
 
   m.def("rme", [](const api::Scenario& sc, const std::string& rack, const std::string& amplitude,
                   const std::string& factor, const std::string& transition, const std::string& rotation_transition,
-                  std::vector<int> bands, const std::string& axes, double settle, double fit, bool full,
-                  bool amplitude_full, int jobs) {
+                  std::vector<int> bands, const std::string& axes, double settle, double fit, bool steady,
+                  bool full, bool amplitude_full, int jobs) {
     api::RmeOptions o;
     o.rack = rack;
     o.amplitude = amplitude;
@@ -418,6 +419,7 @@ PYBIND11_MODULE(_arisim, m) {
     o.axes = axes;
     o.settle_s = settle;
     o.fit_s = fit;
+    o.steady = steady;
     o.full = full;
     o.amplitude_full = amplitude_full;
     o.jobs = jobs;

@@ -33,6 +33,7 @@
 #include <atomic>
 #include <complex>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -229,8 +230,9 @@ struct FrequencyOptions {
   std::string method = "linear";
   std::string amplitude;                  // sine: as --amplitude, with a unit ("1 ug"; "": automatic)
   double settle_s = 0.0;                  // sine: as --settle [s]
-  int periods = 0;                        // sine: as --periods (0: enough for 20 s, at least 2)
+  int periods = 0;                        // sine: as --periods (0: the default of the start, see --periods)
   bool from_rest = false;                 // sine: as --from-rest
+  bool steady = true;                     // sine: as --steady (false: as --no-steady); ignored with from_rest
   // sine: when it becomes true (e.g. from another thread) the dwell stops at
   // its next step with Error (Kind::Run, "interrupted ...")
   const std::atomic<bool>* stop = nullptr;  int jobs = 0;  // sine: as --jobs, dwells at once (0: the machine's cores); the result is the same for every value
@@ -347,7 +349,9 @@ struct RmeOptions {
   std::string rotation_transition;        // as --rotation-transition ("": linear)
   std::vector<int> bands;                 // as --bands, flight band numbers 15..29 (empty: all)
   std::string axes = "xyz";               // as --axes
-  double settle_s = 20.0, fit_s = 40.0;   // as --settle / --fit [s]
+  bool steady = true;                     // as --steady (false: as --no-steady)
+  double settle_s = 20.0;                 // as --settle [s] (with steady = false)
+  double fit_s = std::numeric_limits<double>::quiet_NaN();  // as --fit [s] (NaN: the start's default)
   bool full = true;                       // false: as --no-full (thesis model only)
   bool amplitude_full = true;             // false: as --no-amplitude-full
   std::function<void(const std::string&)> progress;  // the progress lines the command prints on stderr

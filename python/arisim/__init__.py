@@ -338,7 +338,7 @@ def modes(scenario, model="thesis", rack="", thesis_terms="off", open_loop=False
 
 def freqresp(scenario, input, output, fmin=1e-3, fmax=10.0, points=None, frequencies=None, units="si",
              model=None, rack="", thesis_terms="off", open_loop=False, closed_loop=False, at=None,
-             method="linear", amplitude=None, settle=0.0, periods=0, from_rest=False, jobs=0):
+             method="linear", amplitude=None, settle=0.0, periods=0, from_rest=False, steady=True, jobs=0):
     """Frequency response H(j 2 pi f) from input to output, as `arisim freqresp --json`.
 
     input: station.accel.x|y|z, station.angaccel.x|y|z, rack.force.x|y|z; output: rack.accel.x|y|z,
@@ -347,8 +347,9 @@ def freqresp(scenario, input, output, fmin=1e-3, fmax=10.0, points=None, frequen
     "thesis" (default for method "linear") | "full" (or "linearized"; the only model of "sine"), rack,
     thesis_terms, open_loop, closed_loop as the command; at: the rack.force point [m], rack axes from the CM.
     method "linear" | "sine": a sine dwell on the nonlinear full model (as --method sine; slow), with
-    amplitude (a quantity with its unit, "1 ug"; None: automatic), settle [s], periods (0: enough for
-    20 s, at least 2), from_rest (as --from-rest), jobs (dwells at once, as --jobs; 0: the machine's
+    amplitude (a quantity with its unit, "1 ug"; None: automatic), settle [s], periods (0: the
+    default of the start, as --periods), from_rest (as --from-rest), steady (True: as --steady, the
+    default; False: as --no-steady), jobs (dwells at once, as --jobs; 0: the machine's
     cores; the result is the same for every value); Ctrl-C stops it (KeyboardInterrupt).
     Returns a dict: the command's JSON (frequency_hz, magnitude, magnitude_db, phase_deg (unwrapped),
     units, input, output, model, loop, rack, scenario) and response (complex), description, notes, method."""
@@ -363,7 +364,7 @@ def freqresp(scenario, input, output, fmin=1e-3, fmax=10.0, points=None, frequen
                                    0 if points is None else int(points), freqs, units == "thesis", model, rack,
                                    _thesis_terms(thesis_terms), bool(open_loop), bool(closed_loop), _at(at),
                                    method, amplitude or "", float(settle), int(periods), bool(from_rest),
-                                   int(jobs)))
+                                   bool(steady), int(jobs)))
 
 
 def terms(scenario, duration=None, discard=0.0, requirement="iss", jobs=0):
@@ -419,8 +420,9 @@ def analyze(result, signal=None, requirement="iss", segment=0.0, overlap=0.5, mi
 
 
 def rme(scenario, rack="", amplitude="1 ug", small_motion_factor=None, transition=None, rotation_transition=None,
-        bands=None, axes="xyz", settle=20.0, fit=40.0, full=True, amplitude_full=True, jobs=0):
-    """The RME flight comparison, as `arisim rme --json` (the options of the command; full=False is
+        bands=None, axes="xyz", settle=20.0, fit=None, steady=True, full=True, amplitude_full=True, jobs=0):
+    """The RME flight comparison, as `arisim rme --json` (the options of the command; fit None: the
+    default of the start, steady=False is --no-steady, full=False is
     --no-full, amplitude_full=False --no-amplitude-full, jobs the sine dwells at once as --jobs, 0:
     the machine's cores; the result is the same for every value).  Ctrl-C stops it (KeyboardInterrupt).
     Returns a dict: the command's JSON (scenario, units, bands: a list of {center_hz, band, flight_db,
@@ -429,7 +431,8 @@ def rme(scenario, rack="", amplitude="1 ug", small_motion_factor=None, transitio
     full_db, [amplitude_*_db], rms: {thesis, full, ...}}, ...} (arrays over the bands)."""
     out = _study(_arisim.rme(_core(scenario), rack, amplitude, small_motion_factor or "", transition or "",
                              rotation_transition or "", [int(b) for b in (bands or [])], axes, float(settle),
-                             float(fit), bool(full), bool(amplitude_full), int(jobs)))
+                             float("nan") if fit is None else float(fit), bool(steady), bool(full),
+                             bool(amplitude_full), int(jobs)))
     return _rme_by_axis(out)
 
 

@@ -167,15 +167,15 @@ std::vector<linear::SineDwellPoint> aris_sine_dwell(const Scenario& sc, int axis
   lo.rack_index = o.rack_index;
   linear::SineOptions so;
   so.amplitude = amplitude;
-  so.settle_time = o.settle_min;
-  so.min_settle_periods = 1;
-  so.min_fit_time = o.fit_min;
-  so.samples_per_period = o.samples_per_period;
   if (o.steady) {  // the start is the periodic steady state: nothing to settle
-    so.shooting = true;
-    so.settle_time = 0.0;
-    so.min_settle_periods = 0;
+    use_periodic_steady_state(so);
+    so.min_fit_time = o.steady_fit_min;
+  } else {
+    so.settle_time = o.settle_min;
+    so.min_settle_periods = 1;
+    so.min_fit_time = o.fit_min;
   }
+  so.samples_per_period = o.samples_per_period;
   // steady-state start: state = Im(X a e^{jwt}) at t = 0, X = (jw - A)^-1 B e_axis,
   // the loop's states [z (pos, rot, vel, angvel); the controller's]
   so.start = [&](Scenario& s, ModelStart& ms, double f, double a) {

@@ -23,7 +23,9 @@ void run_dwell(const OrbitalModel& m, double t_end, double dt, const std::functi
     sim.run(t_end, dt, on_sample);
     return;
   }
-  const PeriodicSteadyState ps = periodic_steady_state(m);
+  SteadyStateOptions so;
+  so.stop_when_converged = true;  // each further evaluation costs a period
+  const PeriodicSteadyState ps = periodic_steady_state(m, so);
   *residual = ps.residual_relative;
   SimTK::State s = m.initial_state();
   SimTK::Vector& Y = s.updY();
@@ -38,6 +40,15 @@ void run_dwell(const OrbitalModel& m, double t_end, double dt, const std::functi
   sim.run(t_end, dt, on_sample);
 }
 }  // namespace
+
+void use_periodic_steady_state(linear::SineOptions& so) {
+  so.steady_start = true;
+  so.shooting = true;
+  so.settle_time = 0.0;
+  so.min_settle_periods = 0;
+  so.min_fit_periods = kSteadyFitPeriods;
+  so.min_fit_time = kSteadyFitTime;
+}
 
 linear::SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std::vector<double>& freqs_hz,
                                    const linear::FullLinearOptions& lo, const linear::SineOptions& so) {

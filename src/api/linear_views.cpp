@@ -6,6 +6,7 @@
 
 #include "arisim/analysis/parallel.hpp"
 #include "arisim/analysis/rme.hpp"
+#include "arisim/analysis/sine_dwell.hpp"
 #include "arisim/linear/freqresp.hpp"
 #include "arisim/linear/linearize_full.hpp"
 #include "arisim/linear/modes.hpp"
@@ -88,16 +89,13 @@ linear::SineDwellResult sine_response(const arisim::Scenario& sc, int in, int ou
       throw InputError("", 0, "--amplitude", e.what());
     }
   }
+  if (fo.steady && !fo.from_rest) analysis::use_periodic_steady_state(so);
   so.steady_start = !fo.from_rest;
   so.settle_time = fo.settle_s;
   so.fit_periods = fo.periods;
   so.map_dwells = analysis::dwell_map(fo.jobs > 0 ? fo.jobs : analysis::default_jobs());
-  const auto runner = [](const OrbitalModel& m, double t_end, double dt, const std::function<void(const Sample&)>& cb) {
-    Simulator sim(m);
-    sim.run(t_end, dt, cb);
-  };
   const StopBridge bridge(fo.stop);
-  return linear::sine_dwell(sc, in, out, f, lo, so, runner);
+  return analysis::sine_dwell(sc, in, out, f, lo, so);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // api::rme (`arisim rme`, analysis/rme.hpp) and api::sweep (`arisim sweep`,
 // study/sweep.hpp): the options of the commands, the same library calls.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <thread>
 
@@ -31,9 +32,11 @@ Rme rme(const Scenario& scenario, const RmeOptions& a) {
     o.rack_index = linear::rack_index_named(sc, a.rack);
     o.full = a.full;
     o.amplitude_full = a.amplitude_full;
-    if (!(a.settle_s >= 0.0) || !(a.fit_s > 0.0)) throw InputError("", 0, "--settle/--fit", "need settle >= 0, fit > 0");
+    if (!(a.settle_s >= 0.0) || !(std::isnan(a.fit_s) || a.fit_s > 0.0))
+      throw InputError("", 0, "--settle/--fit", "need settle >= 0, fit > 0");
     o.settle_min = a.settle_s;
-    o.fit_min = a.fit_s;
+    o.steady = a.steady;
+    if (a.fit_s > 0.0) (o.steady ? o.steady_fit_min : o.fit_min) = a.fit_s;
     o.amplitude.station_accel = si(a.amplitude, units::kAcceleration, "--amplitude");
     if (!(o.amplitude.station_accel > 0.0)) throw InputError("", 0, "--amplitude", "must be > 0");
     o.axes.clear();

@@ -19,6 +19,7 @@
 #include "arisim/sim/simulation.hpp"
 #include "arisim/study/mpi_dwells.hpp"
 #include "arisim/study/sweep.hpp"
+#include "arisim/units/format.hpp"
 #include "arisim/units/units.hpp"
 #include "arisim/version.hpp"
 #include "command.hpp"
@@ -48,7 +49,7 @@ struct FreqArgs {
   double settle = 0.0;
   int periods = 0;
   bool from_rest = false;
-  bool steady = false;
+  bool steady = true;
   bool open_loop = false;
   bool closed_loop = false;  // accepted, no effect
   bool json = false;
@@ -150,7 +151,8 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
       "model the linear ARIS controller of Figs. 18-22); --open-loop leaves the rack's ARIS out (the rack on\n"
       "its umbilicals alone).  The header (stderr with --json) and the JSON's \"model\" and \"loop\" say\n"
       "which system answered.  --method sine: sine dwell on the nonlinear full model, ARIS included as in\n"
-      "the scenario (starts on the linearised steady state, fits whole periods; slow: few --points).");
+      "the scenario (starts at the periodic steady state of the nonlinear model, fits whole periods; slow:\n"
+      "few --points).");
   app.add_option("scenario", a->scenario, "scenario YAML file")->required();
   app.add_option("--set", a->sets, "override a scenario value: key.path=value")->take_all();
   app.add_option("--input", a->input, "input name, e.g. station.accel.x")->required();
@@ -171,7 +173,10 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
                  "sine amplitude, a quantity with a unit (\"1e-5 m/s^2\", \"1 ug\", \"0.01 N\"); a bare number is SI;\n"
                  "default: automatic");
   add_quantity_option(app, "--settle", a->settle, units::kTime, "sine: time discarded before the fit (whole periods; default 0)");
-  app.add_option("--periods", a->periods, "sine: periods fitted (default: enough for 20 s, at least 2)");
+  app.add_option("--periods", a->periods,
+                 "sine: periods fitted (default: at the steady state " + std::to_string(analysis::kSteadyFitPeriods) +
+                     " or enough for " + units::shortest_text(analysis::kSteadyFitTime) +
+                     " s; with --no-steady or --from-rest enough for 20 s, at least 2)");
   app.add_flag("--open-loop", a->open_loop,
                "leave the rack's ARIS out (its loop open; --method linear); the header says so");
   app.add_flag("--closed-loop", a->closed_loop,
@@ -181,10 +186,14 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
                  "other; under mpirun: threads of rank 0 beside the other ranks, default 1).  The result is the same\n"
                  "bit for bit for every N and every number of ranks")
       ->check(CLI::PositiveNumber);
-  app.add_flag("--steady", a->steady,
-               "sine: refine the linear steady start to the periodic steady state of the nonlinear model by shooting\n"
-               "(Newton on the one-period map; its residual is printed)");
-  app.add_flag("--from-rest", a->from_rest, "sine: start at the equilibrium at rest instead of the linear steady state");
+  CLI::Option* steady_opt =
+      app.add_flag("--steady,!--no-steady", a->steady,
+                   "sine (default --steady): refine the linear steady start to the periodic steady state of the\n"
+                   "nonlinear model by shooting (Newton on the one-period map; its residual is printed) and fit from\n"
+                   "there.  --no-steady: start on the linear steady state, discard --settle, fit at least 20 s\n"
+                   "(slower; the same numbers within 1e-4 dB)");
+  app.add_flag("--from-rest", a->from_rest,
+               "sine: start at the equilibrium at rest instead of the linear steady state (no shooting)");
   app.add_option("--rack", a->rack, "rack name (default: the first rack)");
   app.add_option("--thesis-terms", a->thesis_terms, "thesis model: off (default, Eq. 73) | scenario")
       ->check(CLI::IsMember({"off", "scenario"}));
@@ -193,7 +202,7 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
   app.add_flag("--json", a->json,
                "print {\"frequency_hz\", \"magnitude\", \"magnitude_db\", \"phase_deg\", \"units\", \"input\", "
                "\"output\", \"model\", \"loop\", \"rack\"}");
-  return [a]() {
+  return [a, steady_opt]() {
     const int in = linear::parse_input_name(a->input, "--input");
     const int out = linear::parse_output_name(a->output, "--output");
     if (!(a->fmin > 0.0) || !(a->fmax >= a->fmin))
@@ -250,9 +259,10 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
             throw InputError("", 0, "--amplitude", e.what());
           }
         }
+        if (a->steady && a->from_rest && steady_opt->count() > 0)
+          throw InputError("", 0, "--steady", "--steady and --from-rest exclude each other");
+        if (a->steady && !a->from_rest) analysis::use_periodic_steady_state(so);
         so.steady_start = !a->from_rest;
-        if (a->steady && a->from_rest) throw InputError("", 0, "--steady", "--steady and --from-rest exclude each other");
-        so.shooting = a->steady;
         so.settle_time = a->settle;
         so.fit_periods = a->periods;
         if (study::launched_by_mpi()) {  // the dwells over the ranks; rank 0 prints and writes

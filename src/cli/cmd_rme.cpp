@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 #include <algorithm>
+#include <limits>
 
 #include "arisim/analysis/parallel.hpp"
 #include "arisim/analysis/rme.hpp"
@@ -17,6 +18,7 @@
 #include "arisim/sim/simulation.hpp"
 #include "arisim/study/mpi_dwells.hpp"
 #include "arisim/study/sweep.hpp"
+#include "arisim/units/format.hpp"
 #include "arisim/units/units.hpp"
 #include "command.hpp"
 #include "quantity_option.hpp"
@@ -35,10 +37,10 @@ struct RmeArgs {
   std::string factor, transition, rotation_transition;
   std::vector<int> bands;
   std::string axes = "xyz";
-  double settle = 20.0, fit = 40.0;
+  double settle = 20.0, fit = std::numeric_limits<double>::quiet_NaN();  // NaN: the start's default
   bool json = false, no_full = false, no_amplitude_full = false;
   int jobs = 0;
-  bool steady = false;
+  bool steady = true;
 };
 
 double at(const std::vector<double>& v, size_t i) {
@@ -107,12 +109,18 @@ Registrar rme_cmd("rme", 45, [](CLI::App& app) -> std::function<int()> {
   app.add_option("--rotation-transition", a->rotation_transition, "... of the rotations (e.g. \"1 mrad\"; default: linear)");
   app.add_option("--bands", a->bands, "flight bands to compute, 15..29 (default all)")->delimiter(',');
   add_quantity_option(app, "--settle", a->settle, units::kTime,
-                      "sine dwell: time discarded before the fit, at least one period (default 20 s)");
-  add_quantity_option(app, "--fit", a->fit, units::kTime, "sine dwell: time fitted, whole periods, at least 2 (default 40 s)");
+                      "sine dwell with --no-steady: time discarded before the fit, at least one period (default 20 s)");
+  add_quantity_option(app, "--fit", a->fit, units::kTime,
+                      "sine dwell: time fitted, whole periods (default: at the steady state at least " +
+                          std::to_string(analysis::kSteadyFitPeriods) + " period(s) and " +
+                          units::shortest_text(analysis::kSteadyFitTime) +
+                          " s; with --no-steady at least 2 periods and 40 s)");
   app.add_option("--axes", a->axes, "axes to compare, any of x, y, z (default xyz)");
-  app.add_flag("--steady", a->steady,
-               "full model: start every sine dwell at the periodic steady state of the nonlinear model, found by\n"
-               "shooting from the thesis loop's steady state (no settling: --settle is not used)");
+  app.add_flag("--steady,!--no-steady", a->steady,
+               "full model (default --steady): start every sine dwell at the periodic steady state of the\n"
+               "nonlinear model, found by shooting from the thesis loop's steady state, and fit whole periods\n"
+               "from there (nothing settled: --settle is not used).  --no-steady: start on the thesis loop's\n"
+               "steady state and discard --settle before a fit of --fit (slower; the same numbers within 1e-4 dB)");
   app.add_flag("--no-full", a->no_full, "thesis model only (no sine dwell)");
   app.add_flag("--no-amplitude-full", a->no_amplitude_full, "no sine dwell with the amplitude-dependent umbilical");
   app.add_option("--jobs", a->jobs,
@@ -128,10 +136,10 @@ Registrar rme_cmd("rme", 45, [](CLI::App& app) -> std::function<int()> {
     o.rack_index = cli_rack_index(sc, a->rack);
     o.full = !a->no_full;
     o.amplitude_full = !a->no_amplitude_full;
-    if (!(a->settle >= 0.0) || !(a->fit > 0.0)) throw InputError("", 0, "--settle/--fit", "need settle >= 0, fit > 0");
+    if (!(a->settle >= 0.0) || !(std::isnan(a->fit) || a->fit > 0.0)) throw InputError("", 0, "--settle/--fit", "need settle >= 0, fit > 0");
     o.settle_min = a->settle;
-    o.fit_min = a->fit;
     o.steady = a->steady;
+    if (a->fit > 0.0) (o.steady ? o.steady_fit_min : o.fit_min) = a->fit;
     try {
       o.amplitude.station_accel = units::to_si(a->amplitude, units::kAcceleration);
     } catch (const std::invalid_argument& e) {

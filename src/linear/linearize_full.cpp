@@ -649,7 +649,8 @@ SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std:
     const int spp = std::max(8, so.samples_per_period);
     const int n_settle = std::max(so.min_settle_periods, static_cast<int>(std::ceil(so.settle_time / T - 1e-9)));
     const int periods = so.fit_periods > 0 ? so.fit_periods
-                                           : std::max(2, static_cast<int>(std::ceil(so.min_fit_time / T - 1e-9)));
+                                           : std::max(std::max(1, so.min_fit_periods),
+                                                    static_cast<int>(std::ceil(so.min_fit_time / T - 1e-9)));
     const double dt = T / spp;
     const long k0 = static_cast<long>(n_settle) * spp, k1 = k0 + static_cast<long>(periods) * spp;  // [k0, k1)
     const double t_end = (k1 - 1) * dt;

@@ -11,6 +11,7 @@
 #include "arisim/json/json.hpp"
 #include "arisim/linear/linearize_full.hpp"
 #include "arisim/model/aris_force.hpp"
+#include "arisim/model/station_modes.hpp"
 #include "arisim/sim/simulation.hpp"
 #include "arisim/units/format.hpp"
 
@@ -87,10 +88,6 @@ struct Group {
 
 ForcingPeriod forcing_period(const Scenario& sc, double max_period, double constant_period) {
   ForcingPeriod fp;
-  if (sc.station.mode == StationMode::Flexible)
-    refuse(sc, "station.mode",
-           "the shooting's unknowns do not yet include a flexible station's modal coordinates (station.mode: "
-           "flexible)");
   if (sc.orbit.eccentricity > 0.0)
     refuse(sc, "orbit.eccentricity",
            "an eccentric orbit (e = " + num(sc.orbit.eccentricity) +
@@ -107,10 +104,13 @@ ForcingPeriod forcing_period(const Scenario& sc, double max_period, double const
   for (size_t i = 0; i < sc.forces.size(); ++i) {
     const PointForceSpec& f = sc.forces[i];
     const std::string key = "disturbances.forces[" + std::to_string(i) + "]";
-    if (f.amplitude == 0.0) continue;
+    bool harmonic = false;  // harmonics: lines at (k+1) frequency, the period that of the fundamental
+    for (const ForceHarmonicSpec& h : f.harmonics) harmonic = harmonic || h.amplitude != 0.0;
+    if (f.shape == ForceShape::Harmonics ? !harmonic : f.amplitude == 0.0) continue;
     if (f.shape == ForceShape::Impulse) refuse(sc, key, "an impulse is not periodic");
     require_on_from_start(sc, key, f.start, f.ramp);
-    if (f.shape == ForceShape::Sine) fp.frequencies.push_back(f.frequency);  // a step on from t = 0 is constant
+    if (f.shape == ForceShape::Sine || f.shape == ForceShape::Harmonics)
+      fp.frequencies.push_back(f.frequency);  // a step on from t = 0 is constant
   }
   for (size_t i = 0; i < sc.disturbers.size(); ++i) {
     const DisturberSpec& d = sc.disturbers[i];
@@ -221,6 +221,21 @@ PeriodicSteadyState periodic_steady_state(const OrbitalModel& model, const Stead
     }
     groups.push_back(gr);
   }
+  // a flexible station's modal coordinates [eta; eta'] (the z states of StationModesForce)
+  if (lin.modal_states > 0) {
+    const StationModesForce* md = model.station_modes();
+    if (!md || 2 * md->modes() != lin.modal_states) throw RunError("steady state: the station's modal layout differs");
+    const int nm = md->modes(), z0 = md->y_start(s0);
+    for (int g = 0; g < 2; ++g) {
+      Group gr{g == 0 ? "station modes eta" : "station modes eta_dot", g == 0 ? "kg^(1/2) m" : "kg^(1/2) m/s", {}};
+      for (int i = 0; i < nm; ++i) {
+        gr.members.push_back(static_cast<int>(li.size()));
+        li.push_back(lin.modal_start + g * nm + i);
+        yi.push_back(z0 + g * nm + i);
+      }
+      groups.push_back(gr);
+    }
+  }
   const int nv = static_cast<int>(li.size());
   out.unknowns = nv;
   // --- the monodromy of the linear part over one period, M = expm(A T), and (M - I)^+
@@ -300,11 +315,10 @@ PeriodicSteadyState periodic_steady_state(const OrbitalModel& model, const Stead
       best_y = y;
       best_groups = gres;
     }
-    // stop: out of steps, or no longer improving by half (the integration's
-    // noise floor); within the tolerance, one more step is taken only while
-    // the residual is above the integrator's own absolute tolerance
-    const bool at_floor = worst * opt.abs_factor <= 1.0;
-    if (at_floor || it >= opt.max_iterations || worst > 0.5 * prev) {
+    // stop: out of steps, or no longer improving by half (the map's noise
+    // floor), or (stop_when_converged) within the tolerance
+    const bool done = opt.stop_when_converged && worst <= 1.0;
+    if (done || worst == 0.0 || it >= opt.max_iterations || worst > 0.5 * prev) {
       out.converged = best <= 1.0;
       break;
     }

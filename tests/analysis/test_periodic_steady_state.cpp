@@ -9,9 +9,11 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "arisim/analysis/sine_dwell.hpp"
 #include "arisim/error.hpp"
 #include "arisim/io/recorder.hpp"
 #include "arisim/model/orbital_model.hpp"
+#include "arisim/model/station_modes.hpp"
 #include "arisim/sim/periodic_steady_state.hpp"
 #include "arisim/sim/simulation.hpp"
 #include "arisim/sim/thesis_run.hpp"
@@ -218,6 +220,14 @@ TEST(PeriodicSteadyState, CommonPeriodOfTheForcingLines) {
   EXPECT_NEAR(forcing_period(s).period, 20.0, 1e-12);
   Scenario c = test::baseline();
   EXPECT_TRUE(forcing_period(c).constant);
+  // a harmonics force (lines at (k+1) f) has the period of its fundamental; its amplitude field is unused
+  PointForceSpec h;
+  h.shape = ForceShape::Harmonics;
+  h.frequency = 0.4;
+  h.harmonics = {{0.0, 0.0}, {3.0, 0.2}};
+  c.forces.push_back(h);
+  EXPECT_FALSE(forcing_period(c).constant);
+  EXPECT_NEAR(forcing_period(c).period, 2.5, 1e-12);
 }
 
 TEST(PeriodicSteadyState, RefusesForcingThatIsNotPeriodic) {
@@ -271,12 +281,6 @@ TEST(PeriodicSteadyState, RefusesForcingThatIsNotPeriodic) {
     EXPECT_TRUE(refused(s, "orbit.eccentricity"));
   }
   {
-    // a flexible station's modal coordinates are not among the unknowns: refused, not a wrong start
-    Scenario s = base;
-    s.station.mode = StationMode::Flexible;
-    EXPECT_TRUE(refused(s, "station.mode"));
-  }
-  {
     // and a run asked to start there is refused before anything is written
     Scenario s = base;
     s.station_motion.sines[0].start = 2.0;
@@ -286,4 +290,157 @@ TEST(PeriodicSteadyState, RefusesForcingThatIsNotPeriodic) {
     EXPECT_THROW(run_to_file(s, ro), InputError);
     EXPECT_FALSE(std::filesystem::exists(ro.output_path));
   }
+}
+
+namespace {
+// A small flexible station: the baseline rack (umbilical damping 0.2) on a
+// free station with two modes (0.5 Hz at 10 %, 1.3 Hz at 5 % damping: time
+// constants 3.2 s and 2.4 s) at two nodes, the rack's umbilical at the first.
+// Driven by a 0.5 Hz sine force of 0.5 N between the rack and the station's
+// node under it (an actuator: the two forces are equal and opposite, so the
+// composite CM, whose orbital modes are undamped, stays on its reference
+// orbit).  The slowest transients are the station's attitude loop (about 20 s)
+// and the rack's umbilical mode (16 s): a 600 s discard leaves exp(-30) of them.
+Scenario flexible_station_case() {
+  Scenario s = test::baseline();
+  s.umbilicals[0].damping_ratio = 0.2;
+  s.racks[0].attitude = Vec3::Zero();  // rack axes = station axes: the pair's directions are the same vector
+  s.station.mode = StationMode::Flexible;
+  s.station.mass = 4.0e5;
+  s.station.attitude_kp = Vec3(1e6, 1e6, 1e6);
+  s.station.attitude_kd = Vec3(1e7, 1e7, 1e7);
+  auto& fl = s.station.flexible;
+  fl.nodes.push_back({"rack_site", s.racks[0].position});
+  fl.nodes.push_back({"far", Vec3(20.0, -5.0, 2.0)});
+  const double mm = 1.0e4;
+  StationModeSpec a, b;
+  a.frequency = 0.5;
+  a.damping_ratio = 0.1;
+  a.shape = {(Vec6() << 0.2, 0.1, 1.0, 0.01, 0.02, 0.0).finished() / std::sqrt(mm),
+             (Vec6() << 0.0, 0.5, -0.4, 0.0, 0.01, 0.03).finished() / std::sqrt(mm)};
+  b.frequency = 1.3;
+  b.damping_ratio = 0.05;
+  b.shape = {(Vec6() << 0.8, -0.3, 0.1, 0.0, -0.02, 0.01).finished() / std::sqrt(mm),
+             (Vec6() << 1.0, 0.0, 0.2, 0.02, 0.0, 0.0).finished() / std::sqrt(mm)};
+  fl.modes = {a, b};
+  PointForceSpec on_rack;
+  on_rack.name = "actuator";
+  on_rack.body = "rack";
+  on_rack.direction = Vec3(0.3, 0.2, 1.0).normalized();
+  on_rack.amplitude = 0.5;
+  on_rack.frequency = 0.5;
+  PointForceSpec on_node = on_rack;
+  on_node.name = "actuator_reaction";
+  on_node.body = "station";
+  on_node.node = "rack_site";
+  on_node.point = s.racks[0].position;
+  on_node.direction = -on_rack.direction;
+  s.forces = {on_rack, on_node};
+  s.integrator.accuracy = 1e-11;
+  return s;
+}
+}  // namespace
+
+// The modal coordinates of a flexible station are unknowns of the shooting:
+// the rack's motion relative to the station and the modes' [eta; eta'] at the
+// periodic steady state equal those after a 600 s discard (300 whole
+// periods).  The free station and the rack together also drift on the
+// composite CM's slow orbital motion (Hill's equations: 1.6e-5 m in 600 s from
+// this equilibrium start, undriven as well), which is not periodic and is the
+// neutral direction the shooting leaves at the start; hence the comparison
+// relative to the station.  The rack's rotation relative to the station keeps
+// a constant difference of 1.2e-11 rad (3e-6 of its 3.7e-6 rad amplitude) that
+// is the same after a 1200 s discard, so not a transient: the quasi-static
+// response to that drift, which is not the same from the two starts; its
+// bound is 1e-5, the other groups' 1e-6.
+TEST(PeriodicSteadyState, FlexibleStationEqualsTheStateAfterALongDiscard) {
+  const Scenario sc = flexible_station_case();
+  const PeriodicSteadyState ps = periodic_steady_state(sc);
+  std::printf("%s\n", ps.summary().c_str());
+  EXPECT_DOUBLE_EQ(ps.period, 2.0);
+  int modal_groups = 0;
+  for (const auto& g : ps.groups) {
+    const bool modal = g.name.rfind("station modes", 0) == 0;
+    modal_groups += modal;
+    if (modal || g.name.rfind("rack", 0) == 0) EXPECT_LT(g.relative, 1e-8) << g.name;
+  }
+  EXPECT_EQ(modal_groups, 2);
+  const OrbitalModel m(sc);
+  const std::vector<double> y_discard = state_at(m, 600.0);
+  ASSERT_EQ(y_discard.size(), ps.y.size());
+  const SimTK::State& s0 = m.initial_state();
+  const int nq = s0.getNQ();
+  const auto& rack = m.bodies()[m.body_index("rack")].term.mobod;
+  const auto& station = m.bodies()[0].term.mobod;
+  // rack minus station, per group of the Free mobilizers (q: angles, translation; u: likewise)
+  auto relative = [&](const std::vector<double>& y, int i) {
+    const bool u = i >= 6;
+    const int k = i % 6, base = u ? nq : 0;
+    const int r0 = u ? rack.getFirstUIndex(s0) : rack.getFirstQIndex(s0);
+    const int s0i = u ? station.getFirstUIndex(s0) : station.getFirstQIndex(s0);
+    return y[base + r0 + k] - y[base + s0i + k];
+  };
+  const char* names[4] = {"rotation", "position", "angular velocity", "velocity"};
+  for (int g = 0; g < 4; ++g) {
+    double diff = 0.0, scale = 0.0;
+    for (int i = 3 * g; i < 3 * g + 3; ++i) {
+      diff = std::max(diff, std::abs(relative(ps.y, i) - relative(y_discard, i)));
+      scale = std::max(scale, std::abs(relative(y_discard, i)));
+    }
+    std::printf("rack - station %-17s shooting vs discard: %.3e (scale %.3e, relative %.2e)\n", names[g], diff, scale,
+                diff / scale);
+    EXPECT_GT(scale, 0.0) << names[g];
+    EXPECT_LE(diff, (g == 0 ? 1e-5 : 1e-6) * scale) << names[g];
+  }
+  const StationModesForce* md = m.station_modes();
+  ASSERT_NE(md, nullptr);
+  const int z0 = md->y_start(s0), nm = md->modes();
+  for (int g = 0; g < 2; ++g) {
+    double diff = 0.0, scale = 0.0;
+    for (int i = z0 + g * nm; i < z0 + (g + 1) * nm; ++i) {
+      diff = std::max(diff, std::abs(ps.y[i] - y_discard[i]));
+      scale = std::max(scale, std::abs(y_discard[i]));
+    }
+    std::printf("station modes %-8s shooting vs discard: %.3e (scale %.3e, relative %.2e)\n", g ? "eta_dot" : "eta",
+                diff, scale, diff / scale);
+    EXPECT_GT(scale, 0.0);
+    EXPECT_LE(diff, 1e-6 * scale) << (g ? "eta_dot" : "eta");
+  }
+}
+
+// The sine dwell started at the periodic steady state (analysis::
+// use_periodic_steady_state: shooting, nothing settled, a fit over whole
+// periods) equals the dwell after a 600 s settle (37 time constants of the
+// slowest mode, 16 s) and a 40 s fit, within 1e-6 of |H|: the rack of
+// damped_driven() with every orbital term on, station x -> rack x, at three
+// frequencies.  The same short dwell from the linear steady start without the
+// shooting is printed beside it: the size of what the shooting removes.
+TEST(PeriodicSteadyState, SineDwellThereEqualsALongDiscardDwell) {
+  Scenario sc = test::baseline();
+  sc.umbilicals[0].damping_ratio = 0.2;
+  sc.integrator.accuracy = 1e-11;
+  const std::vector<double> f = {0.05, 0.3, 1.0};
+  linear::SineOptions ref;
+  ref.settle_time = 600.0;
+  ref.min_fit_time = 40.0;
+  linear::SineOptions steady;
+  analysis::use_periodic_steady_state(steady);
+  linear::SineOptions unshot = steady;
+  unshot.shooting = false;
+  const auto r_ref = analysis::sine_dwell(sc, 0, 0, f, {}, ref);
+  const auto r_st = analysis::sine_dwell(sc, 0, 0, f, {}, steady);
+  const auto r_un = analysis::sine_dwell(sc, 0, 0, f, {}, unshot);
+  double worst_unshot = 0.0;
+  for (size_t i = 0; i < f.size(); ++i) {
+    const std::complex<double> h = r_ref.points[i].h;
+    const double d_st = std::abs(r_st.points[i].h - h) / std::abs(h);
+    const double d_un = std::abs(r_un.points[i].h - h) / std::abs(h);
+    std::printf("%.3g Hz: |H| %.9e; steady dwell (%d period%s, %.4g s) vs 600 s settle: %.2e; without shooting: %.2e\n",
+                f[i], std::abs(h), r_st.points[i].periods, r_st.points[i].periods == 1 ? "" : "s", r_st.points[i].fit_s,
+                d_st, d_un);
+    EXPECT_EQ(r_st.points[i].settle_s, 0.0);
+    EXPECT_LE(d_st, 1e-6) << f[i] << " Hz";
+    worst_unshot = std::max(worst_unshot, d_un);
+  }
+  EXPECT_GT(worst_unshot, 1e-6) << "the check resolves a start off the periodic steady state";
 }

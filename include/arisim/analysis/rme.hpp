@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "arisim/analysis/sine_dwell.hpp"
 #include "arisim/elements/amplitude_stiffness.hpp"
 #include "arisim/linear/linearize_full.hpp"
 #include "arisim/linear/thesis_loop.hpp"
@@ -95,8 +96,14 @@ struct RmeOptions {
   std::vector<int> bands;            // subset of 0..14 (empty: all 15)
   std::vector<int> axes = {0, 1, 2};
   RmeAmplitudeCase amplitude;
-  // Sine dwell: settle max(settle_min, 1 period), fit >= fit_min seconds, spp samples/period.
+  // Sine dwell: started at the periodic steady state (steady, the default:
+  // shooting, nothing settled, fit >= steady_fit_min seconds and >=
+  // kSteadyFitPeriods periods: analysis::use_periodic_steady_state), or
+  // (steady = false) on the thesis loop's steady state with a settle of
+  // max(settle_min, 1 period) and a fit >= max(fit_min, 2 periods); spp samples/period.
+  bool steady = true;
   double settle_min = 20.0, fit_min = 40.0;
+  double steady_fit_min = kSteadyFitTime;
   int samples_per_period = 64;
   double max_step = 0.05;            // integrator max step [s] for the dwell
   std::function<void(const std::string&)> progress;  // optional progress lines (one call at a time)
@@ -105,9 +112,6 @@ struct RmeOptions {
   // result is the same bit for bit as jobs = 1.
   int jobs = 1;
   linear::DwellMap map_dwells;
-  // Sine dwell: start at the periodic steady state of the nonlinear model by
-  // shooting (linear::SineOptions::shooting), no settling.
-  bool steady = false;
 };
 
 struct RmeResult {

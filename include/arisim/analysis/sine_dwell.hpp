@@ -12,6 +12,19 @@
 
 namespace arisim::analysis {
 
+// The fit of a dwell started at its periodic steady state: at least
+// kSteadyFitPeriods whole periods and at least kSteadyFitTime seconds.  There
+// is no transient left to average out, so a few whole periods fit the sine as
+// well as a long record does (docs/linear-model.md §7.3 has the measurement).
+inline constexpr int kSteadyFitPeriods = 1;
+inline constexpr double kSteadyFitTime = 0.0;  // [s]
+
+// Sets `so` to the dwell at the periodic steady state (the default of `rme`
+// and `freqresp --method sine`): the start refined by shooting (so.shooting),
+// nothing settled, the fit above.  Without it a dwell starts on the linear
+// steady state and discards so.settle_time before a fit of so.min_fit_time.
+void use_periodic_steady_state(linear::SineOptions& so);
+
 // linear::sine_dwell(sc, input, output, freqs_hz, lo, so, run) with run a
 // Simulator of the dwell's model: Simulator(model).run(t_end, dt, on_sample).
 linear::SineDwellResult sine_dwell(const Scenario& sc, int input, int output, const std::vector<double>& freqs_hz,

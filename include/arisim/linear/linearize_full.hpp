@@ -226,8 +226,9 @@ struct SineOptions {
   bool steady_start = true;
   double settle_time = 0.0;    // [s] discarded (whole periods)
   int min_settle_periods = 0;  // ... and at least this many periods
-  int fit_periods = 0;         // 0: max(2, enough periods to cover min_fit_time)
+  int fit_periods = 0;         // 0: max(min_fit_periods, enough periods to cover min_fit_time)
   double min_fit_time = 20.0;  // [s]
+  int min_fit_periods = 2;
   int samples_per_period = 64;
   // With steady_start: sets the start state of the run (its scenario's racks[i].
   // initial_*, and the controllers' states in start.aris_states) for the sine
