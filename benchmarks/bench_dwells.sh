@@ -10,8 +10,11 @@
 # for byte, and the largest difference between the two starts
 # (benchmarks/compare_dwell_json.py: dB and relative magnitude, phase).
 #
-# usage: benchmarks/bench_dwells.sh [--steady-only]
-# environment: ARISIM_BIN (default build/arisim), WORK (scratch folder)
+# usage: benchmarks/bench_dwells.sh [--default-only]
+#   --default-only: only the command's default start (no start option: also runs an
+#   arisim from before --steady was the default; compare two such runs' JSON with
+#   benchmarks/compare_dwell_json.py)
+# environment: ARISIM_BIN (default build/arisim), WORK (scratch folder), BENCH_MPI=0 (no mpirun rows)
 set -u -o pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BIN="${ARISIM_BIN:-$ROOT/build/arisim}"
@@ -24,16 +27,16 @@ declare -A CMD=(
   [freqresp]="freqresp $SC --method sine --input station.accel.x --output rack.accel.x --fmin 0.01 --fmax 1 --points 8 --json"
 )
 WAYS=("--jobs 1" "--jobs 2")
-if command -v mpirun > /dev/null && ldd "$BIN" | grep -q libmpi; then WAYS+=("mpirun -n 2"); fi
+if [ "${BENCH_MPI:-1}" != 0 ] && command -v mpirun > /dev/null && ldd "$BIN" | grep -q libmpi; then WAYS+=("mpirun -n 2"); fi
 STARTS=("--steady" "--no-steady")
-[ "${1:-}" = "--steady-only" ] && STARTS=("--steady")
+[ "${1:-}" = "--default-only" ] && STARTS=("")
 date -u +"%Y-%m-%d %H:%M:%S UTC"; echo "arisim: $BIN ($(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null))"
 status=0
 for c in rme freqresp; do
   for st in "${STARTS[@]}"; do
     ref=""
     for w in "${WAYS[@]}"; do
-      tag="$c $st $(echo "$w" | tr -d ' -')"
+      tag="$c ${st:-default} $(echo "$w" | tr -d ' -')"
       out="$WORK/$(echo "$tag" | tr -d '-' | tr ' ' '_').json"
       if [ "$w" = "mpirun -n 2" ]; then run=(mpirun -n 2 "$BIN" ${CMD[$c]} $st --jobs 1); else run=("$BIN" ${CMD[$c]} $st $w); fi
       printf '%-34s load before: %s\n' "$tag" "$(uptime | sed 's/.*load average: //')"

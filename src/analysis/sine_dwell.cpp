@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <mutex>
 
 #include "arisim/model/orbital_model.hpp"
@@ -14,8 +15,11 @@ namespace arisim::analysis {
 
 namespace {
 // Integrates model m from its initial state, or (shooting) from the periodic
-// steady state found from it: the sample at t = 0 from that state, then the
-// run resumed there.  *residual receives the start's relative residual.
+// steady state found from it.  The shooting's evaluation of the one-period
+// map that started at that state is the run's first period: its samples
+// (every dt, which divides the period) are handed on as they are, and a
+// longer run resumes from its end.  *residual receives the start's relative
+// residual.
 void run_dwell(const OrbitalModel& m, double t_end, double dt, const std::function<void(const Sample&)>& on_sample,
                bool shooting, double* residual) {
   Simulator sim(m);
@@ -23,19 +27,30 @@ void run_dwell(const OrbitalModel& m, double t_end, double dt, const std::functi
     sim.run(t_end, dt, on_sample);
     return;
   }
+  std::map<int, std::vector<std::pair<double, std::vector<double>>>> periods;  // evaluation -> its (t, Y)
   SteadyStateOptions so;
   so.stop_when_converged = true;  // each further evaluation costs a period
+  so.sample_interval = dt;
+  so.on_sample = [&](int evaluation, double t, const std::vector<double>& y) { periods[evaluation].emplace_back(t, y); };
   const PeriodicSteadyState ps = periodic_steady_state(m, so);
   *residual = ps.residual_relative;
+  const auto& first = periods.at(ps.evaluation);  // t = 0, dt, ..., T
   SimTK::State s = m.initial_state();
-  SimTK::Vector& Y = s.updY();
-  for (int i = 0; i < Y.size(); ++i) Y[i] = ps.y[i];
-  m.realize_acceleration(s);
-  on_sample(RealizedSample(m, s));
-  RestartPoint p;
-  p.t = 0.0;
-  p.y = ps.y;
-  p.next_sample = 1;
+  long k = 0;
+  for (const auto& [t, y] : first) {
+    if (k * dt > t_end + 1e-9 * dt) return;
+    s.setTime(t);
+    SimTK::Vector& Y = s.updY();
+    for (int i = 0; i < Y.size(); ++i) Y[i] = y[i];
+    m.realize_acceleration(s);
+    on_sample(RealizedSample(m, s));
+    ++k;
+  }
+  if ((k - 1) * dt >= t_end - 1e-9 * dt) return;
+  RestartPoint p;  // the rest from the period's end state
+  p.t = first.back().first;
+  p.y = first.back().second;
+  p.next_sample = k;
   sim.resume_from(p);
   sim.run(t_end, dt, on_sample);
 }

@@ -265,6 +265,8 @@ PeriodicSteadyState periodic_steady_state(const OrbitalModel& model, const Stead
       rotors.push_back({b.name, static_cast<int>(b.term.mobod.getFirstQIndex(s0)), sc.disturbers[b.disturber].speed});
 
   // --- the one-period map of the full nonlinear model
+  const double dt_out = opt.on_sample && opt.sample_interval > 0.0 ? opt.sample_interval : T;
+  int evaluation = 0;
   auto P = [&](const std::vector<double>& y) {
     RestartPoint rp;
     rp.t = 0.0;
@@ -272,12 +274,13 @@ PeriodicSteadyState periodic_steady_state(const OrbitalModel& model, const Stead
     rp.next_sample = 1;
     sim.resume_from(rp);
     std::vector<double> yT;
-    sim.run(T, T, [&](const Sample& s) {
-      if (std::abs(s.time() - T) <= 1e-9 * T) {
-        const SimTK::Vector& Y = s.raw_state().getY();
-        yT.assign(&Y[0], &Y[0] + Y.size());
-      }
+    if (opt.on_sample) opt.on_sample(evaluation, 0.0, y);
+    sim.run(T, dt_out, [&](const Sample& s) {
+      const SimTK::Vector& Y = s.raw_state().getY();
+      if (opt.on_sample) opt.on_sample(evaluation, s.time(), std::vector<double>(&Y[0], &Y[0] + Y.size()));
+      if (std::abs(s.time() - T) <= 1e-9 * T) yT.assign(&Y[0], &Y[0] + Y.size());
     });
+    ++evaluation;
     if (yT.size() != y.size()) throw RunError("steady state: the one-period run ended without its end state");
     return yT;
   };
@@ -313,6 +316,7 @@ PeriodicSteadyState periodic_steady_state(const OrbitalModel& model, const Stead
     if (worst < best) {
       best = worst;
       best_y = y;
+      out.evaluation = it;
       best_groups = gres;
     }
     // stop: out of steps, or no longer improving by half (the map's noise

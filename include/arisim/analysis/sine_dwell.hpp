@@ -14,10 +14,12 @@ namespace arisim::analysis {
 
 // The fit of a dwell started at its periodic steady state: at least
 // kSteadyFitPeriods whole periods and at least kSteadyFitTime seconds.  There
-// is no transient left to average out, so a few whole periods fit the sine as
-// well as a long record does (docs/linear-model.md §7.3 has the measurement).
+// is no transient left to average out: one period fits the sine to 1e-11 of a
+// long-settled dwell on a passive rack; on rme_high_gain (ARIS, 20 steps a
+// period at 1 Hz) the integrator's error needs about 5 s of samples for 1e-7
+// (docs/linear-model.md §7.3 has the measurement).
 inline constexpr int kSteadyFitPeriods = 1;
-inline constexpr double kSteadyFitTime = 0.0;  // [s]
+inline constexpr double kSteadyFitTime = 5.0;  // [s]
 
 // Sets `so` to the dwell at the periodic steady state (the default of `rme`
 // and `freqresp --method sine`): the start refined by shooting (so.shooting),

@@ -71,6 +71,13 @@ struct SteadyStateOptions {
   // Stop at the first evaluation within the tolerance instead (a sine dwell:
   // its fit needs the start only that well, and each evaluation costs a period).
   bool stop_when_converged = false;
+  // With on_sample: every evaluation of P (0, 1, ...) reports its state at
+  // t = 0 (its start) and every sample_interval seconds up to T (a divisor of
+  // T, e.g. T / 64), so that a caller can use the evaluation that started at
+  // the returned state (PeriodicSteadyState::evaluation) as its first period
+  // instead of integrating it again.
+  double sample_interval = 0.0;  // [s]; 0: T
+  std::function<void(int evaluation, double t, const std::vector<double>& y)> on_sample;
 };
 
 // One group of states and its residual |P(x) - x| (infinity norm).
@@ -86,6 +93,7 @@ struct StateGroupResidual {
 struct PeriodicSteadyState {
   double period = 0.0;                  // T [s]
   int iterations = 0;                   // Newton steps taken
+  int evaluation = 0;                   // the evaluation of P (0-based) that started at y
   bool converged = false;
   std::vector<double> y;                // the whole Simbody state Y = [q; u; z] at t = 0 (ModelStart::y)
   std::vector<StateGroupResidual> groups;
