@@ -60,12 +60,11 @@ struct SteadyStateOptions {
   // Converged when every unknown's |P(x) - x| is below its tolerance
   //   max(rel_tol * (largest |x| of its group), abs_factor * the integrator's absolute tolerance of it).
   // Newton steps go on while that scaled residual at least halves (until the
-  // one-period map's own noise floor, which lies far below the integrator's
-  // tolerances: the map of a given integrator is smooth in x), or
-  // max_iterations.  A slow mode with multiplier lambda = exp(-T / tau)
-  // amplifies a residual r into a state error r / (1 - lambda) (20x for the
-  // 211 s mode at T = 10 s), so stopping at the tolerance leaves that error
-  // in the start; iterating to the floor removes it.
+  // one-period map's own noise floor, which can lie below the integrator's
+  // absolute tolerance: 1e-16 m against 1e-15 m on baseline_passive at
+  // accuracy 1e-12), or max_iterations.  A slow mode with multiplier
+  // lambda = exp(-T / tau) turns a residual r into a state error
+  // r / (1 - lambda) (20x for the 211 s mode at T = 10 s).
   double rel_tol = 1e-9;
   double abs_factor = 100.0;
   // Stop at the first evaluation within the tolerance instead (a sine dwell:
