@@ -59,10 +59,24 @@ struct SteadyStateOptions {
   int max_iterations = 8;       // Newton steps
   // Converged when every unknown's |P(x) - x| is below its tolerance
   //   max(rel_tol * (largest |x| of its group), abs_factor * the integrator's absolute tolerance of it).
-  // Newton steps go on while the residual at least halves, until it is below
-  // 1 / abs_factor of that tolerance (the integration's noise floor), or max_iterations.
+  // Newton steps go on while that scaled residual at least halves (until the
+  // one-period map's own noise floor, which can lie below the integrator's
+  // absolute tolerance: 1e-16 m against 1e-15 m on baseline_passive at
+  // accuracy 1e-12), or max_iterations.  A slow mode with multiplier
+  // lambda = exp(-T / tau) turns a residual r into a state error
+  // r / (1 - lambda) (20x for the 211 s mode at T = 10 s).
   double rel_tol = 1e-9;
   double abs_factor = 100.0;
+  // Stop at the first evaluation within the tolerance instead (a sine dwell:
+  // its fit needs the start only that well, and each evaluation costs a period).
+  bool stop_when_converged = false;
+  // With on_sample: every evaluation of P (0, 1, ...) reports its state at
+  // t = 0 (its start) and every sample_interval seconds up to T (a divisor of
+  // T, e.g. T / 64), so that a caller can use the evaluation that started at
+  // the returned state (PeriodicSteadyState::evaluation) as its first period
+  // instead of integrating it again.
+  double sample_interval = 0.0;  // [s]; 0: T
+  std::function<void(int evaluation, double t, const std::vector<double>& y)> on_sample;
 };
 
 // One group of states and its residual |P(x) - x| (infinity norm).
@@ -78,6 +92,7 @@ struct StateGroupResidual {
 struct PeriodicSteadyState {
   double period = 0.0;                  // T [s]
   int iterations = 0;                   // Newton steps taken
+  int evaluation = 0;                   // the evaluation of P (0-based) that started at y
   bool converged = false;
   std::vector<double> y;                // the whole Simbody state Y = [q; u; z] at t = 0 (ModelStart::y)
   std::vector<StateGroupResidual> groups;
