@@ -47,7 +47,9 @@ Registrar terms_cmd("terms", 40, [](CLI::App& app) -> std::function<int()> {
                "start every run (the reference and each case) at its own periodic steady state, found by shooting\n"
                "(Newton on the one-period map of the full model; the thesis model's own map for thesis_linear), so\n"
                "that no start-up transient needs discarding; the residual |P(x)-x| is printed.  Needs periodic\n"
-               "forcing (sines, constant-speed rotors; no random or CSV input, nothing ramping after t = 0)");
+               "forcing (station sines, sine forces, constant-speed rotors with a common period; no random or CSV\n"
+               "input, nothing ramping after t = 0, no sampled ARIS controller or accelerometer noise, a circular\n"
+               "orbit; a flexible station's modes are solved for as well)");
   app.add_option("--requirement", a->requirement, "requirement curve for the band ratios: iss | thesis")
       ->check(CLI::IsMember({"iss", "thesis"}));
   app.add_option("--jobs", a->jobs, "parallel runs (default: the machine's cores)");
