@@ -177,8 +177,8 @@ Registrar freqresp_cmd("freqresp", 41, [](CLI::App& app) -> std::function<int()>
                  "default: automatic");
   add_quantity_option(app, "--settle", a->settle, units::kTime, "sine: time discarded before the fit (whole periods; default 0)");
   app.add_option("--periods", a->periods,
-                 "sine: periods fitted (default: at the steady state " + std::to_string(analysis::kSteadyFitPeriods) +
-                     " or enough for " + units::shortest_text(analysis::kSteadyFitTime) +
+                 "sine: periods fitted (default: at the steady state at least " + std::to_string(analysis::kSteadyFitPeriods) +
+                     " and enough for " + units::shortest_text(analysis::kSteadyFitTime) +
                      " s; with --no-steady or --from-rest enough for 20 s, at least 2)");
   app.add_flag("--open-loop", a->open_loop,
                "leave the rack's ARIS out (its loop open; --method linear); the header says so");
