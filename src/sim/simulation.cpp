@@ -287,8 +287,8 @@ void Simulator::refuse_what_needs_restarts(const Stepper& stepper, bool sampled_
   const auto& sc = m_.scenario();
   if (sampled_controller)
     throw InputError(sc.source_file, 0, "integrator.method",
-                     "a sampled ARIS controller (aris.controller.sample_rate or accelerometer noise) needs dopri5 "
-                     "or a SUNDIALS method");
+                     "a sampled ARIS controller (aris.controller.sample_rate or accelerometer noise) needs dopri5, "
+                     "etdrk4 or a SUNDIALS method (cvode_*, arkode_*), not " + to_string(sc.integrator.method));
   if (checkpoint_interval_ > 0.0)
     throw InputError(sc.source_file, 0, "output.checkpoint_interval",
                      "checkpoints need integrator.method dopri5, etdrk4 or a SUNDIALS method (cvode_*, arkode_*), not " +
