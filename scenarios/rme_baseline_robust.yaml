@@ -15,11 +15,13 @@ orbit:
 
 # The 8th-order 250 Hz elliptic filters put lightly damped controller poles
 # near 1600 rad/s: an explicit method needs ~780 steps per simulated second to
-# stay stable there and BDF (not A-stable near the imaginary axis above order
-# 2) even more; ARKode's L-stable SDIRK steps over them (docs/performance.md).
+# stay stable there. etdrk4 advances the model's linear part (these poles with
+# it) exactly and samples the rest, the full nonlinear model with every term,
+# four times a step, one step per output sample: 6.3e-6 ug from the dopri5
+# 1e-12 reference with 8x less CPU than ARKode's SDIRK at 1e-8
+# (docs/performance.md, "Exponential integration").
 integrator:
-  method: arkode_dirk
-  accuracy: 1e-8            # relative tolerance [-]
+  method: etdrk4            # fixed steps of the output interval (within max_step)
 
 output:
   rate: 20 Hz               # the RME comparison is valid 0.04-1.2 Hz (Sec. 9.2)

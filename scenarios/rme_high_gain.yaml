@@ -13,6 +13,14 @@ orbit:
   altitude: 400 km          # circular orbit (Sec. 4.1)
   eccentricity: 0
 
+# The 25 Hz elliptic filters hold an explicit method to ~110 steps per
+# simulated second. etdrk4 advances the model's linear part exactly and samples
+# the rest (the full nonlinear model, every term on) once per output step:
+# 1.5e-5 ug from the dopri5 1e-12 reference with 4.6x less CPU than dopri5
+# (docs/performance.md, "Exponential integration").
+integrator:
+  method: etdrk4            # fixed steps of the output interval (within max_step)
+
 output:
   rate: 20 Hz               # the RME comparison is valid 0.04-1.2 Hz (Sec. 9.2)
 

@@ -30,11 +30,14 @@ orbit:
   altitude: 400 km          # circular orbit, n ~ 1.1e-3 rad/s (Sec. 4.1)
   eccentricity: 0           # circular (the equilibrium assumes a circular orbit)
 
-# The closed loops are stiff (filter poles near 250 rad/s): CVODE BDF, as in
-# baseline_aris.yaml (docs/performance.md).
+# The closed loops are stiff (filter poles near 250 rad/s). etdrk4 advances
+# the model's linear part exactly and samples the rest (the full nonlinear
+# model, every term on) four times a step; the 15 Hz fan sets the step: 5 ms
+# keeps it at 2.8e-5 ug from the dopri5 1e-12 reference (10 ms: 4.5e-4 ug),
+# with 3.3x less CPU than CVODE BDF at 1e-8 (docs/performance.md).
 integrator:
-  method: cvode_bdf
-  accuracy: 1e-8            # relative tolerance [-]
+  method: etdrk4
+  max_step: 5 ms            # two steps per 100 Hz output interval
 
 output:
   rate: 100 Hz              # 10 samples per revolution of the 10 Hz fan, resolves the 0.07-0.5 Hz rack modes
