@@ -38,9 +38,12 @@ orbit:
   altitude: 400 km          # circular orbit, n ~ 1.1e-3 rad/s (Sec. 4.1)
   eccentricity: 0           # circular (the equilibrium assumes a circular orbit)
 
+# etdrk4: the model's linear part (the stiff ARIS loop, the station modes)
+# advanced exactly, the rest (the full nonlinear model, every term on) sampled
+# four times a step: 2.4e-8 ug from the dopri5 1e-12 reference with half the
+# CPU of CVODE BDF at 1e-8, which is 9.0e-5 ug from it (docs/performance.md)
 integrator:
-  method: cvode_bdf         # the ARIS closed loop is stiff (baseline_aris.yaml)
-  accuracy: 1e-8            # relative tolerance [-]
+  method: etdrk4            # fixed steps of the output interval (within max_step)
 
 output:
   rate: 200 Hz              # resolves the 40 Hz pump (Nyquist 100 Hz) and the 3.6 Hz top exercise harmonic
