@@ -52,6 +52,52 @@ std::vector<OnboardForce> rack_forces(const Scenario& sc) {
   return out;
 }
 
+// Forces and force-model disturbers on flexible-station nodes: their node and
+// their value in the node's axes at t (the linearised model's
+// station.node.NAME.force inputs).
+struct NodeForce {
+  std::string node;
+  std::function<Vec3(double)> force;
+};
+
+std::vector<NodeForce> node_forces(const Scenario& sc) {
+  std::vector<NodeForce> out;
+  for (const auto& f : sc.forces) {
+    if (f.body != "station" || f.node.empty()) continue;
+    out.push_back({f.node, [m = PointForceMagnitude(f), dir = Vec3(f.direction.normalized())](double t) {
+                     return Vec3(m.at(t) * dir);
+                   }});
+  }
+  for (const auto& d : sc.disturbers) {
+    if (d.body != "station" || d.node.empty()) continue;
+    out.push_back({d.node, [d](double t) { return imbalance_force(d, t); }});
+  }
+  return out;
+}
+
+// What a linear run does not carry: forces and disturbers on other racks, on
+// the station (off its nodes, or on nodes when the model has none), and the
+// other racks' outputs; "" when it carries everything.
+std::string not_carried(const Scenario& sc, const char* model, bool nodes) {
+  const std::string& rack = sc.racks[0].name;
+  std::vector<std::string> left;
+  auto carried = [&](const std::string& body, const std::string& node) {
+    return body == rack || (nodes && body == "station" && !node.empty());
+  };
+  for (const auto& f : sc.forces)
+    if (!carried(f.body, f.node)) left.push_back("force '" + f.name + "' (on " + f.body + (f.node.empty() ? "" : " node " + f.node) + ")");
+  for (const auto& d : sc.disturbers)
+    if (!carried(d.body, d.node)) left.push_back("disturber '" + d.name + "' (on " + d.body + (d.node.empty() ? "" : " node " + d.node) + ")");
+  if (left.empty() && sc.racks.size() == 1) return {};
+  std::string msg = std::string("note: the ") + model + " model is driven by the station motion, the onboard forces of rack '" +
+                    rack + "'" + (nodes ? " and the forces on station nodes" : "") + ", and records rack '" + rack + "' only";
+  if (!left.empty()) {
+    msg += "; not carried here: ";
+    for (size_t i = 0; i < left.size(); ++i) msg += (i ? ", " : "") + left[i];
+  }
+  return msg + " (--model full carries them all)";
+}
+
 // One linear model run in the time domain, whatever its origin: the system
 // x' = A x + B u(t), y = C x + D u(t), its input u(t) and start x0, and what
 // the recorder needs to write the full model's datasets.  Outputs o_a.. index
@@ -67,18 +113,21 @@ struct LinearRun {
   std::vector<double> breakpoints;  // times where an input jumps (steps and impulses)
   std::string model;              // "thesis" | "linearized"
   std::string label;              // in the dataset descriptions
+  std::vector<std::string> notes;  // told to the user (what the model does not carry)
 };
 
 // The input of the thesis and linearised models at t: [station acceleration (3);
 // station angular acceleration (3); each onboard force (3)], their input order.
 std::function<Eigen::VectorXd(double)> motion_and_force_input(std::shared_ptr<const StationMotion> motion,
-                                                             std::vector<OnboardForce> forces) {
-  return [motion = std::move(motion), forces = std::move(forces)](double t) {
-    const int nf = static_cast<int>(forces.size());
-    Eigen::VectorXd u(6 + 3 * nf);
+                                                             std::vector<OnboardForce> forces,
+                                                             std::vector<NodeForce> node = {}) {
+  return [motion = std::move(motion), forces = std::move(forces), node = std::move(node)](double t) {
+    const int nf = static_cast<int>(forces.size()), nn = static_cast<int>(node.size());
+    Eigen::VectorXd u(6 + 3 * (nf + nn));
     u.segment<3>(0) = motion->translation(t).a;
     u.segment<3>(3) = motion->rotation(t).a;
     for (int k = 0; k < nf; ++k) u.segment<3>(6 + 3 * k) = forces[k].force(t);
+    for (int k = 0; k < nn; ++k) u.segment<3>(6 + 3 * (nf + k)) = node[k].force(t);
     return u;
   };
 }
@@ -187,6 +236,7 @@ LinearRun thesis_system(const Scenario& sc, const OrbitalModel& full) {
   ls.sys.state_names = tm.state_names;
   set_rack_outputs(ls);
   ls.input = motion_and_force_input(motion, forces);
+  if (std::string w = not_carried(sc, "thesis", false); !w.empty()) ls.notes.push_back(std::move(w));
   // initial state: the rack at rest in LVLH at equilibrium, as the full model
   // starts it, while the station may already move (z = x - y, so z(0) = -y(0))
   ls.x0 = Eigen::VectorXd::Zero(n);
@@ -223,13 +273,15 @@ LinearRun linearized_system(const Scenario& sc, const OrbitalModel& full) {
   // umbilicals, whose contact force vanishes), not the held-rack constants;
   // the points keep their quasi-steady difference from the CM
   ls.f_dc = lin.equilibrium_outputs.head<3>();
-  const int nf = static_cast<int>(forces.size()), n = static_cast<int>(lin.ss.A.rows());
+  const std::vector<NodeForce> node = node_forces(sc);
+  const int nf = static_cast<int>(forces.size()), nn = static_cast<int>(node.size());
+  const int n = static_cast<int>(lin.ss.A.rows());
   ls.sys.A = lin.ss.A;
   ls.sys.C = lin.ss.C;
   ls.sys.output_names = lin.ss.output_names;
   ls.sys.state_names = lin.ss.state_names;
-  ls.sys.B.resize(n, 6 + 3 * nf);
-  ls.sys.D.resize(lin.ss.D.rows(), 6 + 3 * nf);
+  ls.sys.B.resize(n, 6 + 3 * (nf + nn));
+  ls.sys.D.resize(lin.ss.D.rows(), 6 + 3 * (nf + nn));
   ls.sys.B.leftCols(6) = lin.ss.B.leftCols(6);
   ls.sys.D.leftCols(6) = lin.ss.D.leftCols(6);
   const int i_f = linear::parse_input_name("rack.force.x");
@@ -245,11 +297,18 @@ LinearRun linearized_system(const Scenario& sc, const OrbitalModel& full) {
     ls.sys.B.middleCols(6 + 3 * k, 3) = m->ss.B.middleCols(i_f, 3);
     ls.sys.D.middleCols(6 + 3 * k, 3) = m->ss.D.middleCols(i_f, 3);
   }
+  // forces on station nodes: the linearisation's station.node.NAME.force inputs (node axes)
+  for (int k = 0; k < nn; ++k) {
+    const int i_n = linear::full_input_index(sc, "station.node." + node[k].node + ".force.x");
+    ls.sys.B.middleCols(6 + 3 * (nf + k), 3) = lin.ss.B.middleCols(i_n, 3);
+    ls.sys.D.middleCols(6 + 3 * (nf + k), 3) = lin.ss.D.middleCols(i_n, 3);
+  }
+  if (std::string w = not_carried(sc, "linearized", true); !w.empty()) ls.notes.push_back(std::move(w));
   set_rack_outputs(ls);
   const auto motion = std::make_shared<const StationMotion>(sc.station_motion);
   // (a free station: the same accelerations, which the linearisation applies as
   // m a and I alpha, as the model's Control does)
-  ls.input = motion_and_force_input(motion, forces);
+  ls.input = motion_and_force_input(motion, forces, node);
   // initial state: racks at rest in LVLH at equilibrium while the station may
   // already move: y = station pose, z = x - T y = -T y (likewise velocities)
   ls.x0 = Eigen::VectorXd::Zero(n);
@@ -410,6 +469,7 @@ RunResult run_linear_to_file(const Scenario& sc, const LinearRun& ls, const RunO
     if (opt.on_time) opt.on_time(t);
   };
   RunResult res;
+  res.notes = ls.notes;
   LinearRun steady_run = ls;  // opt.steady: started at its periodic steady state
   if (opt.steady) {
     const PeriodicSteadyState st = linear_steady_start(sc, ls, stepping != LinearStepping::Zoh, steady_run.x0);

@@ -198,3 +198,38 @@ TEST(LinearizedRun, FreeRackMatchesFullModel) {
   // 1 mm/s along x for ~one orbit: the rack has moved (orbital dynamics bend the drift)
   EXPECT_GT(p.cwiseAbs().maxCoeff(), 0.1);
 }
+
+// The shipped flexible station: its exercise force and pump act on station
+// nodes, the linearised model's station.node.NAME.force inputs.  The
+// linearised run carries them: within 1e-3 of the response of the full model
+// (every term on).  Without them it is 31 % off (measured: 0.47 of 1.5 ug).
+TEST(LinearizedRun, CarriesTheForcesOnFlexibleStationNodes) {
+  const Scenario s = shipped("flexible_station", {"duration=20 s"});
+  RunOptions of, ol;
+  of.output_path = tmp("arisim_flex_full.h5");
+  ol.output_path = tmp("arisim_flex_lin.h5");
+  run_to_file(s, of);
+  const RunResult r = run_linearized_to_file(s, ol, LinearStepping::Foh);
+  const Eigen::MatrixXd full = h5_read_matrix(of.output_path, "/rack_a/specific_force_cm");
+  const Eigen::MatrixXd lin = h5_read_matrix(ol.output_path, "/rack_a/specific_force_cm");
+  ASSERT_EQ(full.rows(), lin.rows());
+  const double e = diff_ug(full, lin), sw = swing_ug(full);
+  std::printf("flexible_station, 20 s: response %.4g ug, |linearized - full| %.3e ug\n", sw, e);
+  EXPECT_GT(sw, 0.1);
+  EXPECT_LT(e, 1e-3 * sw);
+  // rack_b is not recorded by the linear run: the user is told
+  ASSERT_EQ(r.notes.size(), 1u);
+  EXPECT_NE(r.notes[0].find("records rack 'rack_a' only"), std::string::npos) << r.notes[0];
+}
+
+// A disturber on the second rack is not an input of the linear runs: said, not dropped silently.
+TEST(LinearizedRun, SaysWhatItDoesNotCarry) {
+  const Scenario s = shipped("two_aris_racks", {"duration=0.1 s"});
+  RunOptions o;
+  o.output_path = tmp("arisim_two_lin.h5");
+  const RunResult r = run_linearized_to_file(s, o, LinearStepping::Foh);
+  ASSERT_EQ(r.notes.size(), 1u);
+  EXPECT_NE(r.notes[0].find("not carried here: disturber 'fan_b' (on rack_b)"), std::string::npos) << r.notes[0];
+  const RunResult t = run_linearized_to_file(shipped("baseline_aris", {"duration=0.1 s"}), o, LinearStepping::Foh);
+  EXPECT_TRUE(t.notes.empty());
+}
