@@ -7,6 +7,7 @@
 
 #include "arisim/disturbance/psd_record.hpp"
 #include "arisim/disturbance/station_motion.hpp"
+#include "table_errors.hpp"
 
 using namespace arisim;
 
@@ -33,10 +34,7 @@ RandomSpec sloped_band() {  // a wide band with a PSD that falls 40 dB, odd N
   return r;
 }
 
-struct Errors {
-  double x = 0, v = 0, a = 0;        // largest |table - direct|
-  double x0 = 0, v0 = 0, a0 = 0;     // largest |direct|
-};
+using Errors = TableErrors;
 
 Errors compare(const PsdRecord& p, double t_end, int samples) {
   std::mt19937 gen(42);
@@ -45,12 +43,7 @@ Errors compare(const PsdRecord& p, double t_end, int samples) {
   for (int i = 0; i < samples; ++i) {
     const double t = when(gen);
     const ScalarKinematics d = p.direct_sum(t), q = p.at(t);
-    e.x = std::max(e.x, std::abs(q.x - d.x));
-    e.v = std::max(e.v, std::abs(q.v - d.v));
-    e.a = std::max(e.a, std::abs(q.a - d.a));
-    e.x0 = std::max(e.x0, std::abs(d.x));
-    e.v0 = std::max(e.v0, std::abs(d.v));
-    e.a0 = std::max(e.a0, std::abs(d.a));
+    e.add(d, q);
   }
   return e;
 }

@@ -11,6 +11,7 @@
 #include "arisim/disturbance/envelope.hpp"
 #include "arisim/disturbance/sine_sum.hpp"
 #include "arisim/disturbance/station_motion.hpp"
+#include "table_errors.hpp"
 
 using namespace arisim;
 
@@ -29,11 +30,7 @@ std::vector<SineSum::Line> random_lines(int n, double f_lo, double f_hi, unsigne
   return lines;
 }
 
-struct Errors {
-  double x = 0, v = 0, a = 0;     // largest |table - direct|
-  double x0 = 0, v0 = 0, a0 = 0;  // largest |direct|
-  double worst() const { return std::max({x / x0, v / v0, a / a0}); }
-};
+using Errors = TableErrors;
 
 Errors compare(const SineSum& s, double t0, double t1, int samples, unsigned seed = 42) {
   std::mt19937 gen(seed);
@@ -44,12 +41,7 @@ Errors compare(const SineSum& s, double t0, double t1, int samples, unsigned see
   Errors e;
   for (double t : times) {
     const ScalarKinematics d = s.direct_sum(t), q = s.at(t);
-    e.x = std::max(e.x, std::abs(q.x - d.x));
-    e.v = std::max(e.v, std::abs(q.v - d.v));
-    e.a = std::max(e.a, std::abs(q.a - d.a));
-    e.x0 = std::max(e.x0, std::abs(d.x));
-    e.v0 = std::max(e.v0, std::abs(d.v));
-    e.a0 = std::max(e.a0, std::abs(d.a));
+    e.add(d, q);
   }
   return e;
 }
