@@ -234,7 +234,7 @@ TEST(SineDwell, AgreesWithLinearisation) {
     EXPECT_LT(std::abs(r.resp.magnitude_db[k] - l.magnitude_db[k]), 0.05) << f[k];
     EXPECT_LT(std::abs(wrap180(r.resp.phase_deg[k] - l.phase_deg[k])), 0.5) << f[k];
   }
-  // from rest: discard ~5 slowest time constants (211 s each, physics-notes 1)
+  // from rest: discard ~5 slowest time constants (211 s each, docs/model.md §9.7)
   SineOptions rest;
   rest.steady_start = false;
   rest.settle_time = 1000.0;
