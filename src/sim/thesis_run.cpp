@@ -36,19 +36,22 @@ struct OnboardForce {
   std::function<Vec3(double)> force;
 };
 
+// A point force's and a disturber's force at t in its body's (or node's) axes,
+// the disturber as its imbalance force m e W^2, as the linear models take them.
+std::function<Vec3(double)> force_of(const PointForceSpec& f) {
+  return [m = PointForceMagnitude(f), dir = Vec3(f.direction.normalized())](double t) { return Vec3(m.at(t) * dir); };
+}
+std::function<Vec3(double)> force_of(const DisturberSpec& d) {
+  return [d](double t) { return imbalance_force(d, t); };
+}
+
 std::vector<OnboardForce> rack_forces(const Scenario& sc) {
   std::vector<OnboardForce> out;
   const std::string& rack = sc.racks[0].name;
-  for (const auto& f : sc.forces) {
-    if (f.body != rack) continue;
-    out.push_back({f.point, [m = PointForceMagnitude(f), dir = Vec3(f.direction.normalized())](double t) {
-                     return Vec3(m.at(t) * dir);
-                   }});
-  }
-  for (const auto& d : sc.disturbers) {
-    if (d.body != rack) continue;
-    out.push_back({d.position, [d](double t) { return imbalance_force(d, t); }});
-  }
+  for (const auto& f : sc.forces)
+    if (f.body == rack) out.push_back({f.point, force_of(f)});
+  for (const auto& d : sc.disturbers)
+    if (d.body == rack) out.push_back({d.position, force_of(d)});
   return out;
 }
 
@@ -62,16 +65,10 @@ struct NodeForce {
 
 std::vector<NodeForce> node_forces(const Scenario& sc) {
   std::vector<NodeForce> out;
-  for (const auto& f : sc.forces) {
-    if (f.body != "station" || f.node.empty()) continue;
-    out.push_back({f.node, [m = PointForceMagnitude(f), dir = Vec3(f.direction.normalized())](double t) {
-                     return Vec3(m.at(t) * dir);
-                   }});
-  }
-  for (const auto& d : sc.disturbers) {
-    if (d.body != "station" || d.node.empty()) continue;
-    out.push_back({d.node, [d](double t) { return imbalance_force(d, t); }});
-  }
+  for (const auto& f : sc.forces)
+    if (f.body == "station" && !f.node.empty()) out.push_back({f.node, force_of(f)});
+  for (const auto& d : sc.disturbers)
+    if (d.body == "station" && !d.node.empty()) out.push_back({d.node, force_of(d)});
   return out;
 }
 
