@@ -70,18 +70,10 @@ TEST(PsdRecord, EqualsTheDirectSumOfItsSines) {
 // central differences of the table converge to them at O(h^2).
 TEST(PsdRecord, VelocityAndAccelerationAreDerivativesOfPosition) {
   const PsdRecord p(flat_band(400, 5));
-  double worst_v = 0, worst_a = 0, v0 = 0, a0 = 0;
-  for (double t : {0.3, 17.0, 101.25, 777.7, 2500.0}) {
-    const double h = 1e-3;
-    const ScalarKinematics m = p.at(t - h), c = p.at(t), q = p.at(t + h);
-    worst_v = std::max(worst_v, std::abs((q.x - m.x) / (2 * h) - c.v));
-    worst_a = std::max(worst_a, std::abs((q.v - m.v) / (2 * h) - c.a));
-    v0 = std::max(v0, std::abs(c.v));
-    a0 = std::max(a0, std::abs(c.a));
-  }
   // (w h)^2 / 6 at 2 Hz and h = 1 ms is 2.6e-5
-  EXPECT_LT(worst_v / v0, 3e-5);
-  EXPECT_LT(worst_a / a0, 3e-5);
+  const DerivativeErrors d = derivative_errors(p, {0.3, 17.0, 101.25, 777.7, 2500.0}, 1e-3);
+  EXPECT_LT(d.v, 3e-5);
+  EXPECT_LT(d.a, 3e-5);
 }
 
 // The same seed gives the same record bit for bit; another seed another record.

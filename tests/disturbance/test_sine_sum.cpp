@@ -71,16 +71,9 @@ TEST(SineSum, EqualsTheDirectSumOfItsSines) {
 TEST(SineSum, VelocityAndAccelerationAreDerivativesOfPosition) {
   const SineSum s(random_lines(40, 0.1, 10.0, 3), SineSum::Mode::Table);
   const double dt = 1e-4;  // (w dt)^2 / 6 at 10 Hz: 6.6e-6
-  double worst_v = 0, worst_a = 0, v0 = 0, a0 = 0;
-  for (double t : {0.013, 0.37, 17.0, 101.25, 777.7}) {
-    const ScalarKinematics m = s.at(t - dt), c = s.at(t), q = s.at(t + dt);
-    worst_v = std::max(worst_v, std::abs((q.x - m.x) / (2 * dt) - c.v));
-    worst_a = std::max(worst_a, std::abs((q.v - m.v) / (2 * dt) - c.a));
-    v0 = std::max(v0, std::abs(c.v));
-    a0 = std::max(a0, std::abs(c.a));
-  }
-  EXPECT_LT(worst_v / v0, 1e-5);
-  EXPECT_LT(worst_a / a0, 1e-5);
+  const DerivativeErrors d = derivative_errors(s, {0.013, 0.37, 17.0, 101.25, 777.7}, dt);
+  EXPECT_LT(d.v, 1e-5);
+  EXPECT_LT(d.a, 1e-5);
   // at a cell boundary: just before and just after
   double jump = 0, peak = 0;
   const double h = s.cell_width();
