@@ -158,7 +158,7 @@ Registrar run_cmd("run", 10, [](CLI::App& app) -> std::function<int()> {
       ->check(CLI::IsMember({"full", "thesis", "linearized"}));
   app.add_option("--integrator", a->integrator,
                  "integrator of the full model (same as --set integrator.method=...): dopri5, rkm, cpodes,\n"
-                 "cvode_bdf, cvode_adams, arkode_erk, arkode_dirk, arkode_imex, etdrk4");
+                 "cvode_bdf, cvode_adams, arkode_erk, arkode_dirk, arkode_imex, etdrk4, encke");
   app.add_option("--linear-stepping", a->linear_stepping,
                  "thesis/linearized models: foh (exact discretisation at the output interval, input linear\n"
                  "between samples; default), zoh (input held at the interval's midpoint) or dopri5")

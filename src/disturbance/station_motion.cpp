@@ -34,6 +34,12 @@ StationMotion::StationMotion(const StationMotionSpec& spec) {
   for (auto& g : groups) sines_.push_back({g.rotation, g.component, g.envelope, SineSum(std::move(g.lines))});
   for (const auto& r : spec.random) records_.push_back({r.kind == MotionKind::Rotation, r.axis.normalized(), PsdRecord(r)});
   if (spec.csv) add_csv(*spec.csv);
+  // the known inputs' blocks: a kind with a source (a CSV record translates)
+  bool rotates = false, translates = !csv_t_.empty();
+  for (const auto& g : sines_) (g.rotation ? rotates : translates) = true;
+  for (const auto& r : records_) (r.rotation ? rotates : translates) = true;
+  if (rotates) rotation_first_ = 0;
+  if (translates) translation_first_ = rotates ? 9 : 0;
 }
 
 void StationMotion::add_csv(const CsvSeriesSpec& csv) {
@@ -131,14 +137,39 @@ void StationMotion::evaluate(double t) const {
   cached_ = true;
 }
 
+Kinematics3 StationMotion::probed(const Kinematics3& k, int first) const {
+  if (!probe_ || first < 0) return k;
+  Kinematics3 p = k;
+  for (int j = 0; j < 3; ++j) {
+    p.x(j) += probe_[first + j];
+    p.v(j) += probe_[first + 3 + j];
+    p.a(j) += probe_[first + 6 + j];
+  }
+  return p;
+}
+
 Kinematics3 StationMotion::translation(double t) const {
   evaluate(t);
-  return cached_translation_;
+  return probed(cached_translation_, translation_first_);
 }
 
 Kinematics3 StationMotion::rotation(double t) const {
   evaluate(t);
-  return cached_rotation_;
+  return probed(cached_rotation_, rotation_first_);
+}
+
+void StationMotion::inputs(double t, double* w) const {
+  evaluate(t);
+  const Kinematics3* k[2] = {&cached_rotation_, &cached_translation_};
+  const int first[2] = {rotation_first_, translation_first_};
+  for (int g = 0; g < 2; ++g) {
+    if (first[g] < 0) continue;
+    for (int j = 0; j < 3; ++j) {
+      w[first[g] + j] = k[g]->x(j);
+      w[first[g] + 3 + j] = k[g]->v(j);
+      w[first[g] + 6 + j] = k[g]->a(j);
+    }
+  }
 }
 
 }  // namespace arisim

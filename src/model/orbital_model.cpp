@@ -84,9 +84,26 @@ OrbitalModel::OrbitalModel(const Scenario& sc, ModelStart start) : sc_(sc), star
     for (int i = 0; i < Y.size(); ++i) Y[i] = start_.y[i];
     realize_acceleration(state0_);
   }
+  setup_input_channels();
 }
 
 OrbitalModel::~OrbitalModel() = default;
+
+void OrbitalModel::setup_input_channels() {
+  for (const auto& b : bodies_) {
+    if (b.kind != "rotor") continue;
+    if (inputs_.rotors < 0) inputs_.rotors = inputs_.count;
+    const int q = b.term.mobod.getFirstQIndex(state0_);
+    inputs_.rotor_q.push_back(q);
+    rotor_spin_.emplace_back(b.disturber, state0_.getY()[q] - disturber_spin(sc_.disturbers[b.disturber], 0.0).angle);
+    inputs_.count += 2;
+  }
+}
+
+void OrbitalModel::set_input_probe(const double* dw) const {
+  station_motion_->set_probe(dw && inputs_.station >= 0 ? dw + inputs_.station : nullptr);
+  clock_->set_probe(dw);
+}
 
 int OrbitalModel::body_index(const std::string& name) const {
   for (size_t i = 0; i < bodies_.size(); ++i)
@@ -302,19 +319,34 @@ void OrbitalModel::add_loads_and_station_control() {
     if (bi < 0) throw InputError(sc_.source_file, 0, key, "no body named '" + body + "'");
     return bodies_[bi].term.mobod;
   };
+  int next = station_motion_->input_count();  // the input channels (input_channels())
+  inputs_.station = next > 0 ? 0 : -1;
   std::vector<PointLoad> loads;
   for (const auto& f : sc_.forces) {
     loads.push_back({f, mobod_of(f.body, "disturbances.forces.body")});
     if (!f.node.empty()) loads.back().side = station_side(f.node, false);
   }
-  if (!loads.empty()) SimTK::Force::Custom(*forces_, new PointLoadForce(std::move(loads), clock_.get()));
+  if (!loads.empty()) {
+    inputs_.loads = next;
+    next += 3 * static_cast<int>(loads.size());
+    auto* e = new PointLoadForce(std::move(loads), clock_.get(), inputs_.loads);
+    loads_force_ = e;
+    SimTK::Force::Custom(*forces_, e);
+  }
   std::vector<Imbalance> imbalances;
   for (const auto& d : sc_.disturbers)
     if (d.model == DisturberModel::Force) {
       imbalances.push_back({d, mobod_of(d.body, "disturbers.body")});
       if (!d.node.empty()) imbalances.back().side = station_side(d.node, false);
     }
-  if (!imbalances.empty()) SimTK::Force::Custom(*forces_, new ImbalanceForce(std::move(imbalances), clock_.get()));
+  if (!imbalances.empty()) {
+    inputs_.imbalances = next;
+    next += 3 * static_cast<int>(imbalances.size());
+    auto* e = new ImbalanceForce(std::move(imbalances), clock_.get(), inputs_.imbalances);
+    imbalance_force_ = e;
+    SimTK::Force::Custom(*forces_, e);
+  }
+  inputs_.count = next;  // the rotors' channels follow, once the state exists (setup_input_channels)
   const BodyEntry& st = bodies_[0];
   if (st.prescribed) return;
   if (!station_motion_->empty())
@@ -396,6 +428,31 @@ void OrbitalModel::body_motions(double t, const double* y, const double* ydot, s
     m.X_GB = k.X_GF * SimTK::Transform(R_FM, pos);
     m.V_GB = SimTK::SpatialVec(R_GF * w, R_GF * v);
     m.A_GB = SimTK::SpatialVec(R_GF * al, R_GF * a);
+  }
+}
+
+void OrbitalModel::known_input_values(double t, double* w) const {
+  const InputChannels& c = inputs_;
+  if (clock_->quiet()) {
+    std::fill(w, w + c.count, 0.0);
+    return;
+  }
+  if (c.station >= 0) station_motion_->inputs(t, w + c.station);
+  const double tl = clock_->load_time(t);  // as the loads read it
+  if (loads_force_)
+    for (size_t i = 0; i < loads_force_->loads().size(); ++i) {
+      const Vec3 F = loads_force_->force_B(i, tl);
+      for (int j = 0; j < 3; ++j) w[c.loads + 3 * i + j] = F[j];
+    }
+  if (imbalance_force_)
+    for (size_t i = 0; i < imbalance_force_->imbalances().size(); ++i) {
+      const Vec3 F = imbalance_force_->force_B(i, tl);
+      for (int j = 0; j < 3; ++j) w[c.imbalances + 3 * i + j] = F[j];
+    }
+  for (size_t k = 0; k < rotor_spin_.size(); ++k) {
+    const double q = rotor_spin_[k].second + disturber_spin(sc_.disturbers[rotor_spin_[k].first], t).angle;
+    w[c.rotors + 2 * k] = std::cos(q);
+    w[c.rotors + 2 * k + 1] = std::sin(q);
   }
 }
 

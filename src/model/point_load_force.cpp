@@ -9,8 +9,8 @@
 
 namespace arisim {
 
-PointLoadForce::PointLoadForce(std::vector<PointLoad> loads, const LoadClock* clock)
-    : loads_(std::move(loads)), clock_(clock) {
+PointLoadForce::PointLoadForce(std::vector<PointLoad> loads, const LoadClock* clock, int first_input)
+    : loads_(std::move(loads)), clock_(clock), first_input_(first_input) {
   for (const PointLoad& l : loads_) magnitudes_.emplace_back(l.spec);
 }
 
@@ -28,13 +28,15 @@ void PointLoadForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spat
   const double t = clock_->load_time(s.getTime());
   for (size_t i = 0; i < loads_.size(); ++i) {
     const SimTK::MobilizedBody& mb = loads_[i].body;
+    Vec3 F_B = force_B(i, t);
+    if (first_input_ >= 0)
+      for (int j = 0; j < 3; ++j) F_B[j] += clock_->probe(first_input_ + 3 * static_cast<int>(i) + j);
     if (const StationSide& side = loads_[i].side; side.on_node()) {
       const BodyMotion m = side.motion(s);
-      side.apply(s, m.station_location(to_simtk(loads_[i].spec.point)), m.R() * to_simtk(force_B(i, t)),
-                 SimTK::Vec3(0), bf);
+      side.apply(s, m.station_location(to_simtk(loads_[i].spec.point)), m.R() * to_simtk(F_B), SimTK::Vec3(0), bf);
       continue;
     }
-    const SimTK::Vec3 F_G = mb.getBodyRotation(s) * to_simtk(force_B(i, t));
+    const SimTK::Vec3 F_G = mb.getBodyRotation(s) * to_simtk(F_B);
     mb.applyForceToBodyPoint(s, to_simtk(loads_[i].spec.point), F_G, bf);
   }
 }

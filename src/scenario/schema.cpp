@@ -27,7 +27,7 @@ ARISIM_ENUM_TABLE(IntegratorMethod, {IntegratorMethod::Dopri5, "dopri5"}, {Integ
                   {IntegratorMethod::Cpodes, "cpodes"}, {IntegratorMethod::CvodeBdf, "cvode_bdf"},
                   {IntegratorMethod::CvodeAdams, "cvode_adams"}, {IntegratorMethod::ArkodeErk, "arkode_erk"},
                   {IntegratorMethod::ArkodeDirk, "arkode_dirk"}, {IntegratorMethod::ArkodeImex, "arkode_imex"},
-                  {IntegratorMethod::Etdrk4, "etdrk4"})
+                  {IntegratorMethod::Etdrk4, "etdrk4"}, {IntegratorMethod::Encke, "encke"})
 ARISIM_ENUM_TABLE(SpecificForceMode, {SpecificForceMode::Consistent, "consistent"},
                   {SpecificForceMode::Kinematic, "kinematic"})
 ARISIM_ENUM_TABLE(AccelerationSource, {AccelerationSource::Evaluated, "evaluated"},
@@ -169,7 +169,9 @@ void integrator_output(Table& t) {
   t.mapping("integrator", "the time integrator and its tolerances");
   t.choice("integrator.method", i.method,
            "integration method (docs/performance.md compares them); etdrk4: exponential time differencing "
-           "about the model's linearisation (linear part exact, fixed steps, no error control)");
+           "about the model's linearisation (linear part exact, fixed steps, no error control); encke: the same "
+           "linear part and the station motion's linear response exact at every output time, the rest sampled "
+           "once per max_step (no error control)");
   t.number("integrator.accuracy", u::kDimensionless, num(i.accuracy), "relative tolerance, < 1");
   t.number("integrator.length_scale", u::kLength, num(i.length_scale, u::kLength),
            "absolute position scale [m]: atol_q = accuracy * length_scale");
@@ -177,7 +179,8 @@ void integrator_output(Table& t) {
   t.number("integrator.time_scale", u::kTime, num(i.time_scale, u::kTime),
            "time scale [s]: atol_u = atol_q / time_scale");
   t.number("integrator.max_step", u::kTime, num(i.max_step, u::kTime),
-           "largest step [s] (etdrk4: its fixed step, cut to a whole fraction of the output interval)");
+           "largest step [s] (etdrk4: its fixed step, cut to a whole fraction of the output interval; encke: its "
+           "macro step, rounded to a whole number of output intervals)");
 
   const OutputSpec o;
   t.mapping("output", "what is recorded and how often");

@@ -55,7 +55,7 @@ RunResult run_scenario(const Scenario& sc, const ScenarioRun& how, const RunOpti
     }
     const IntegratorMethod m = sc.integrator.method;
     if (how.model == RunModel::Full && sampled && m != IntegratorMethod::Dopri5 && m != IntegratorMethod::ArkodeErk &&
-        m != IntegratorMethod::Etdrk4)
+        m != IntegratorMethod::Etdrk4 && m != IntegratorMethod::Encke)
       notice("note: a sampled ARIS controller (or held sensor noise) restarts the integrator at every sample "
              "instant, and each restart of " + to_string(m) + " recomputes its Jacobian; dopri5 is much faster here "
              "(--integrator dopri5; docs/aris.md)");

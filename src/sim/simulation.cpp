@@ -205,6 +205,55 @@ class Evaluator {
   const bool interpolated_, closed_form_;
 };
 
+// The response of f to the model's known inputs (OrbitalModel::input_channels,
+// the encke integrator's B) at (0, y0): the station motion's, the loads' and
+// the imbalances' channels by central differences through the model's probe
+// (steps 1e-6 rad, rad/s, rad/s^2, m, m/s, m/s^2 and 1e-3 N: f is linear in
+// them far below the differences' roundoff there); a rotor's cos and sin of
+// its angle q by the first harmonic of f over q = 0, pi/2, pi, 3 pi/2 (its
+// other states held): f ~ f0 + b_c cos q + b_s sin q, b_c = (f(0) - f(pi)) / 2,
+// b_s = (f(pi/2) - f(3 pi/2)) / 2.
+Eigen::MatrixXd known_input_response(const OrbitalModel& m, Evaluator& ev, std::vector<double> y, long& evaluations) {
+  const OrbitalModel::InputChannels& c = m.input_channels();
+  const int n = static_cast<int>(y.size());
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, c.count);
+  Eigen::VectorXd fp(n), fm(n);
+  std::vector<double> dw(c.count, 0.0);
+  struct ProbeReset {
+    const OrbitalModel& m;
+    ~ProbeReset() { m.set_input_probe(nullptr); }
+  } reset{m};
+  const int probed = c.rotors >= 0 ? c.rotors : c.count;  // the rotors' channels come last
+  for (int j = 0; j < probed; ++j) {
+    const double step = (c.loads >= 0 && j >= c.loads) ? 1e-3 : 1e-6;
+    for (int sign : {1, -1}) {
+      dw[j] = sign * step;
+      m.set_input_probe(dw.data());
+      ev.rhs(0.0, y.data(), (sign > 0 ? fp : fm).data());
+      ++evaluations;
+    }
+    dw[j] = 0.0;
+    B.col(j) = (fp - fm) / (2.0 * step);
+  }
+  m.set_input_probe(nullptr);
+  constexpr double kHalfPi = 1.5707963267948966;
+  for (size_t k = 0; k < c.rotor_q.size(); ++k) {
+    const int q = c.rotor_q[k];
+    const double q0 = y[q];
+    Eigen::VectorXd f[4];
+    for (int i = 0; i < 4; ++i) {
+      f[i].resize(n);
+      y[q] = i * kHalfPi;
+      ev.rhs(0.0, y.data(), f[i].data());
+      ++evaluations;
+    }
+    y[q] = q0;
+    B.col(c.rotors + 2 * k) = 0.5 * (f[0] - f[2]);
+    B.col(c.rotors + 2 * k + 1) = 0.5 * (f[1] - f[3]);
+  }
+  return B;
+}
+
 // The integrator of integrator.method on the model's y' = f(t, y).
 std::unique_ptr<Stepper> make_stepper(const OrbitalModel& m, Evaluator& ev, const std::vector<double>& atol) {
   const auto& spec = m.scenario().integrator;
@@ -226,6 +275,20 @@ std::unique_ptr<Stepper> make_stepper(const OrbitalModel& m, Evaluator& ev, cons
     const SimTK::Vector& y0 = m.initial_state().getY();
     p.y_linear.assign(&y0[0], &y0[0] + y0.size());
     return make_etdrk4_stepper(p);
+  }
+  if (spec.method == IntegratorMethod::Encke) {
+    // substeps of the output interval; macro steps of max_step in whole output intervals
+    p.output_interval = 1.0 / m.scenario().output.rate;
+    const SimTK::Vector& y0 = m.initial_state().getY();
+    p.y_linear.assign(&y0[0], &y0[0] + y0.size());
+    const OrbitalModel::InputChannels& c = m.input_channels();
+    p.inputs = c.count;
+    p.input = [&m](double t, double* w) { m.known_input_values(t, w); };
+    p.input_matrix = [&m, &ev, y = p.y_linear](long& evaluations) {
+      return known_input_response(m, ev, y, evaluations);
+    };
+    p.input_states = c.rotor_q;
+    return make_encke_stepper(p);
   }
   p.constant_jacobian_columns = controller_state_indices(m);
   try {
@@ -288,10 +351,10 @@ void Simulator::refuse_what_needs_restarts(const Stepper& stepper, bool sampled_
   if (sampled_controller)
     throw InputError(sc.source_file, 0, "integrator.method",
                      "a sampled ARIS controller (aris.controller.sample_rate or accelerometer noise) needs dopri5, "
-                     "etdrk4 or a SUNDIALS method (cvode_*, arkode_*), not " + to_string(sc.integrator.method));
+                     "etdrk4, encke or a SUNDIALS method (cvode_*, arkode_*), not " + to_string(sc.integrator.method));
   if (checkpoint_interval_ > 0.0)
     throw InputError(sc.source_file, 0, "output.checkpoint_interval",
-                     "checkpoints need integrator.method dopri5, etdrk4 or a SUNDIALS method (cvode_*, arkode_*), not " +
+                     "checkpoints need integrator.method dopri5, etdrk4, encke or a SUNDIALS method (cvode_*, arkode_*), not " +
                          to_string(sc.integrator.method));
   if (resume_) throw RunError("cannot resume a run of integrator.method " + to_string(sc.integrator.method));
 }

@@ -30,6 +30,7 @@
 
 #include "arisim/aris/discretize.hpp"
 #include "arisim/error.hpp"
+#include "arisim/sim/exponential_parts.hpp"
 #include "arisim/sim/stepper.hpp"
 
 namespace arisim {
@@ -54,23 +55,16 @@ EtdMatrices etd_matrices(const Eigen::MatrixXd& A, double h) {
   return m;
 }
 
-// A step length rounded to 2^-40 relative: lengths that differ in their last
-// bits (k dt - (k-1) dt) share one set of matrices, whatever came first.
-double canonical_length(double h) {
-  int e = 0;
-  const double f = std::frexp(h, &e);
-  return std::ldexp(std::round(std::ldexp(f, 40)), e - 40);
-}
-
 class Etdrk4Stepper final : public Stepper {
  public:
   explicit Etdrk4Stepper(const StepperProblem& p) : n_(p.n), rhs_(p.rhs), h_(p.max_step) {
     if (!(h_ > 0.0) || !std::isfinite(h_)) throw std::invalid_argument("etdrk4: the step (max_step) must be > 0");
     if (static_cast<int>(p.y_linear.size()) != n_)
       throw std::invalid_argument("etdrk4: the linearisation point must have n values");
-    A_ = jacobian(p.t_linear, p.y_linear, p.atol, p.rtol);
+    A_ = state_jacobian([this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& f) { eval(t, y, f); },
+                        p.t_linear, p.y_linear, p.atol, p.rtol);
     As_ = A_.sparseView();
-    nominal_ = etd_matrices(A_, canonical_length(h_));
+    nominal_ = etd_matrices(A_, canonical_step_length(h_));
     ++matrix_sets_;
     for (Eigen::VectorXd* v : {&y_, &f_, &y_prev_, &f_prev_, &nn_, &na_, &nb_, &nc_, &e2y_, &a_, &b_, &c_, &fa_,
                                &fb_, &fc_, &w_, &y1_})
@@ -127,29 +121,9 @@ class Etdrk4Stepper final : public Stepper {
     rhs_(t, y.data(), f.data());
     if (!f.allFinite()) throw RunError("integrator failed: etdrk4: a non-finite derivative at t = " + std::to_string(t) + " s");
   }
-  // A = df/dy at (t, y) by central differences, the increment 1e-4 of each
-  // state's tolerance scale atol_j / rtol (the length, angle, velocity and
-  // controller scales of the error weights)
-  Eigen::MatrixXd jacobian(double t, const std::vector<double>& y0, const std::vector<double>& atol, double rtol) {
-    Eigen::MatrixXd J(n_, n_);
-    Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(y0.data(), n_), fp(n_), fm(n_);
-    for (int j = 0; j < n_; ++j) {
-      const double scale = rtol > 0.0 ? atol[j] / rtol : atol[j];
-      double d = std::max(1e-4 * scale, 1e-8 * std::abs(y[j]));
-      if (!(d > 0.0)) d = 1e-8;  // a state without a tolerance scale, at zero
-      const double yj = y[j];
-      y[j] = yj + d;
-      eval(t, y, fp);
-      y[j] = yj - d;
-      eval(t, y, fm);
-      y[j] = yj;
-      J.col(j) = (fp - fm) / (2.0 * d);
-    }
-    return J;
-  }
   const EtdMatrices& matrices(double h) {
-    const double key = canonical_length(h);
-    if (key == canonical_length(h_)) return nominal_;
+    const double key = canonical_step_length(h);
+    if (key == canonical_step_length(h_)) return nominal_;
     auto it = cache_.find(key);
     if (it != cache_.end()) return it->second;
     if (cache_.size() >= 8) cache_.clear();  // values do not depend on what was cached

@@ -181,7 +181,7 @@ std::string joined(const std::vector<std::string>& v) {
 }  // namespace
 
 TEST(ScenarioEnums, EveryTableHoldsEveryValueOnceAndRoundTrips) {
-  check_table<IntegratorMethod>(9, "IntegratorMethod");
+  check_table<IntegratorMethod>(10, "IntegratorMethod");
   check_table<SpecificForceMode>(2, "SpecificForceMode");
   check_table<AccelerationSource>(2, "AccelerationSource");
   check_table<StationMode>(3, "StationMode");

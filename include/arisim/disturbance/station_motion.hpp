@@ -52,6 +52,18 @@ class StationMotion {
   Kinematics3 rotation(double t) const;
   bool empty() const { return sines_.empty() && records_.empty() && csv_t_.empty(); }
 
+  // The motion as one vector of known inputs (the encke integrator's, sim/
+  // stepper.hpp): w = [rotation x, v, a (when a source rotates the station);
+  // translation x, v, a (when one translates it)], 9 values each, station
+  // axes; rad, rad/s, rad/s^2, m, m/s, m/s^2.  The kinds without a source are
+  // zero at all times and have no inputs.
+  int input_count() const { return (rotation_first_ >= 0 ? 9 : 0) + (translation_first_ >= 0 ? 9 : 0); }
+  void inputs(double t, double* w) const;
+  // A probe: dw (input_count() values, the order of inputs(); null: none) is
+  // added to every value translation() and rotation() return until it is
+  // cleared, so that the model's response to the motion can be differenced.
+  void set_probe(const double* dw) const { probe_ = dw; }
+
  private:
   // The sines of one (kind, station axis, envelope), weighted by their axes' component.
   struct SineGroup {
@@ -78,6 +90,9 @@ class StationMotion {
   mutable double cached_t_ = 0.0;
   mutable bool cached_ = false;
   mutable Kinematics3 cached_translation_, cached_rotation_;
+  mutable const double* probe_ = nullptr;
+  int rotation_first_ = -1, translation_first_ = -1;  // their blocks in inputs() (-1: no source)
+  Kinematics3 probed(const Kinematics3& k, int first) const;
 };
 
 }  // namespace arisim

@@ -29,8 +29,10 @@ struct Imbalance {
 
 class ImbalanceForce : public SimTK::Force::Custom::Implementation {
  public:
-  ImbalanceForce(std::vector<Imbalance> imbalances, const LoadClock* clock)
-      : imbalances_(std::move(imbalances)), clock_(clock) {}
+  // first_input: the input channel of imbalance 0's force x (imbalance i: 3 i
+  // on, x y z in host axes, LoadClock::probe); -1: none
+  ImbalanceForce(std::vector<Imbalance> imbalances, const LoadClock* clock, int first_input = -1)
+      : imbalances_(std::move(imbalances)), clock_(clock), first_input_(first_input) {}
   // Imbalance i's force at the load time t [N], its host's axes.
   Vec3 force_B(size_t i, double t) const;
   const std::vector<Imbalance>& imbalances() const { return imbalances_; }
@@ -41,6 +43,7 @@ class ImbalanceForce : public SimTK::Force::Custom::Implementation {
  private:
   std::vector<Imbalance> imbalances_;
   const LoadClock* clock_;
+  int first_input_;
 };
 
 }  // namespace arisim

@@ -7,6 +7,9 @@
 //    load_time(t), t held inside the window (the one-sided limit at its ends),
 //    so that a jump at an end belongs to the interval on its far side.  Outside
 //    a run the window is open (every load at its own time).
+//  * Probe: offsets of the known inputs (OrbitalModel::input_channels, the
+//    encke integrator's), added by each load to its own channels' values
+//    while set, so that the model's response to them can be differenced.
 //  * Quiet: while the equilibrium is solved (and the ARIS readings at it are
 //    taken) the time-dependent loads are off and the prescribed station rests
 //    at its TEA.
@@ -35,6 +38,10 @@ class LoadClock {
     return std::min(std::max(t, lo_ + eps), hi_ - eps);
   }
 
+  // The probe's offset of input channel k (0 when no probe is set).
+  double probe(int k) const { return probe_ ? probe_[k] : 0.0; }
+  void set_probe(const double* dw) { probe_ = dw; }
+
   // True while the equilibrium is solved: time-dependent loads off, station at its TEA.
   bool quiet() const { return quiet_; }
   // Quiet for the lifetime of the guard (also when an exception leaves the scope).
@@ -52,6 +59,7 @@ class LoadClock {
  private:
   double lo_ = -kOpen, hi_ = kOpen;
   bool quiet_ = false;
+  const double* probe_ = nullptr;
 };
 
 }  // namespace arisim

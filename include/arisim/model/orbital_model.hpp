@@ -36,6 +36,8 @@ namespace arisim {
 class ArisForceImpl;  // model/aris_force.hpp
 class StationModesForce;  // model/station_modes.hpp
 class StationAttitudeControl;  // elements/station_attitude_control.hpp
+class PointLoadForce;  // model/point_load_force.hpp
+class ImbalanceForce;  // model/imbalance_force.hpp
 
 struct BodyEntry {
   std::string name;       // HDF5 group: "station", rack names, "rotor_NAME"
@@ -123,6 +125,27 @@ class OrbitalModel {
   // prescribed motion.  Only when closed_form_kinematics().
   void body_motions(double t, const double* y, const double* ydot, std::vector<BodyMotion>& out) const;
 
+  // The known inputs that drive the model (the encke integrator's, sim/
+  // stepper.hpp): functions of time only, in blocks of channels (first
+  // channel; -1: none):
+  //   station     9 or 18: the interface motion, StationMotion::inputs (when the
+  //               scenario moves the station)
+  //   loads       3 per point force: its force [N], body (node) axes
+  //   imbalances  3 per force-model disturber: its force [N], host axes
+  //   rotors      2 per rotor body: cos and sin of its angle q(t) (the Pin's
+  //               q, from its spin law); rotor_q: that q's index in Y
+  struct InputChannels {
+    int station = -1, loads = -1, imbalances = -1, rotors = -1, count = 0;
+    std::vector<int> rotor_q;
+  };
+  const InputChannels& input_channels() const { return inputs_; }
+  // The count values at t (zeros while quiet).
+  void known_input_values(double t, double* w) const;
+  // A probe: every evaluation of the model sees the station, load and
+  // imbalance channels offset by dw (count values; null: none) until it is
+  // cleared.  A rotor's channels are not probed: its angle is in the state.
+  void set_input_probe(const double* dw) const;
+
   // Times at which a load jumps (steps, impulse edges), in (0, t_end), sorted.
   // The integrators stop and restart there.
   std::vector<double> load_breakpoints(double t_end) const;
@@ -164,6 +187,11 @@ class OrbitalModel {
   // elements and the station motion through a pointer: a separate object, so
   // that a run moves the window without changing the model.
   std::unique_ptr<LoadClock> clock_ = std::make_unique<LoadClock>();
+  InputChannels inputs_;
+  const PointLoadForce* loads_force_ = nullptr;     // owned by its Force::Custom (else none)
+  const ImbalanceForce* imbalance_force_ = nullptr;  // likewise
+  std::vector<std::pair<int, double>> rotor_spin_;         // per rotor channel pair: disturber, q(0) - angle(0)
+  void setup_input_channels();
   StationAttitudeControl* attitude_ = nullptr;  // a free station's, owned by its Force::Custom (else none)
   std::vector<ArisForceImpl*> aris_;  // each owned by its Force::Custom
   StationModesForce* modes_ = nullptr;  // a flexible station's, owned by its Force::Custom

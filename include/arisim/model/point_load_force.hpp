@@ -28,7 +28,9 @@ struct PointLoad {
 
 class PointLoadForce : public SimTK::Force::Custom::Implementation {
  public:
-  PointLoadForce(std::vector<PointLoad> loads, const LoadClock* clock);
+  // first_input: the input channel of load 0's force x (loads i: 3 i on, x y z in
+  // body axes, LoadClock::probe); -1: none
+  PointLoadForce(std::vector<PointLoad> loads, const LoadClock* clock, int first_input = -1);
   // Load i's force at the load time t [N], its body's axes; throws RunError when not finite.
   Vec3 force_B(size_t i, double t) const;
   const std::vector<PointLoad>& loads() const { return loads_; }
@@ -40,6 +42,7 @@ class PointLoadForce : public SimTK::Force::Custom::Implementation {
   std::vector<PointLoad> loads_;
   std::vector<PointForceMagnitude> magnitudes_;  // one per load
   const LoadClock* clock_;
+  int first_input_;
 };
 
 }  // namespace arisim

@@ -20,7 +20,7 @@
 namespace arisim {
 
 // integrator.method
-enum class IntegratorMethod { Dopri5, Rkm, Cpodes, CvodeBdf, CvodeAdams, ArkodeErk, ArkodeDirk, ArkodeImex, Etdrk4 };
+enum class IntegratorMethod { Dopri5, Rkm, Cpodes, CvodeBdf, CvodeAdams, ArkodeErk, ArkodeDirk, ArkodeImex, Etdrk4, Encke };
 // output.specific_force: consistent (contact force / mass) | kinematic (a_inertial - g)
 enum class SpecificForceMode { Consistent, Kinematic };
 // output.accelerations: evaluated (dynamics at the sample) | interpolated (the integrator's interpolant)

@@ -17,6 +17,10 @@
 //   ETDRK4    exponential time differencing about the model's linearisation:
 //             the linear part exact, the rest sampled at four stages; fixed
 //             steps of max_step, every output time a step end (stepper_etdrk4.cpp)
+//   Encke     the same linear part and the known inputs' linear response
+//             (the station motion) integrated exactly at every output time,
+//             and only the small rest of f sampled, once per macro step of
+//             max_step (several output intervals) (stepper_encke.cpp)
 //   Simbody   RKM, CPodes through SimTK::TimeStepper; they run from the
 //             start of the run to its end in one piece (restartable() false:
 //             one restart, at the start; no stops but the output times)
@@ -25,6 +29,8 @@
 
 #include <functional>
 #include <memory>
+
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
 
@@ -82,11 +88,25 @@ struct StepperProblem {
   // initial state at t = 0 in every run, resumed or not, so that A is the same)
   double t_linear = 0.0;
   std::vector<double> y_linear;
+  // encke: its substep (the output interval: every multiple of it is a
+  // substep end), the known inputs w(t) (inputs values, functions of time)
+  // that drive f, and their response B = df/dw at (t_linear, y_linear)
+  // (n x inputs; input_matrix adds the evaluations of f it took).  The states
+  // in input_states are those whose effect on f the inputs carry (a rotor's
+  // angle, with cos and sin of it as inputs): their columns of A are zero.
+  double output_interval = 0.0;
+  int inputs = 0;
+  std::function<void(double t, double* w)> input;
+  std::function<Eigen::MatrixXd(long& evaluations)> input_matrix;
+  std::vector<int> input_states;
 };
 
 std::unique_ptr<Stepper> make_dopri5_stepper(const StepperProblem& p);
 // std::invalid_argument when max_step is not > 0 or y_linear has not n values.
 std::unique_ptr<Stepper> make_etdrk4_stepper(const StepperProblem& p);
+// std::invalid_argument when max_step or output_interval is not > 0, y_linear
+// has not n values or the input parts do not match `inputs`.
+std::unique_ptr<Stepper> make_encke_stepper(const StepperProblem& p);
 // method: one of ode_method_names() ("cvode_bdf", ...); std::invalid_argument
 // for an unknown name.
 std::unique_ptr<Stepper> make_sundials_stepper(const std::string& method, const StepperProblem& p);
