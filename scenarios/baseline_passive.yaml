@@ -12,8 +12,13 @@ orbit:
   altitude: 400 km          # circular orbit, ~6.78e6 m radius, n ~ 1.1e-3 rad/s (Sec. 4.1)
   eccentricity: 0           # circular (the equilibrium assumes a circular orbit, Sec. 4.1)
 
+integrator:
+  method: encke             # linear part and the known inputs' (station motion, loads, fans) response exact,
+  max_step: 250 ms          # the small rest of the dynamics sampled once per macro step (9e-9 ug from the reference)
+
 output:
   rate: 100 Hz              # resolves the 0.07-0.5 Hz resonances and the 20 Hz damping knee (Sec. 8.2)
+  accelerations: interpolated   # the integrator's own y' (encke: A y + B w + the rest's quadratic)
 
 station:
   mode: prescribed          # station is a predetermined motion (mass ratio >= 500, Sec. 7.3)

@@ -38,15 +38,19 @@ orbit:
   altitude: 400 km          # circular orbit, n ~ 1.1e-3 rad/s (Sec. 4.1)
   eccentricity: 0           # circular (the equilibrium assumes a circular orbit)
 
-# etdrk4: the model's linear part (the stiff ARIS loop, the station modes)
-# advanced exactly, the rest (the full nonlinear model, every term on) sampled
-# four times a step: 2.4e-8 ug from the dopri5 1e-12 reference with half the
-# CPU of CVODE BDF at 1e-8, which is 9.0e-5 ug from it (docs/performance.md)
+# encke: the model's linear part (the stiff ARIS loop, the station modes) and
+# the loads' linear response advanced exactly at every sample, the small rest
+# of the full nonlinear model (every term on) sampled once per macro step.
+# The loads on nodes turn with the node, a product of the motion and the 40 Hz
+# pump force that stays in the rest: 20 ms keeps it at 6e-6 ug from the dopri5
+# 1e-12 reference (50 ms: 3.8e-4 ug) (docs/performance.md, "Encke integration").
 integrator:
-  method: etdrk4            # fixed steps of the output interval (within max_step)
+  method: encke             # linear part and the known inputs' (station motion, loads, fans) response exact,
+  max_step: 20 ms           # the small rest of the dynamics sampled once per macro step (6e-6 ug; node loads turn with the node)
 
 output:
   rate: 200 Hz              # resolves the 40 Hz pump (Nyquist 100 Hz) and the 3.6 Hz top exercise harmonic
+  accelerations: interpolated   # the integrator's own y' (encke: A y + B w + the rest's quadratic)
 
 station:
   mode: flexible            # the free rigid station (all orbital terms, attitude control) plus the modes

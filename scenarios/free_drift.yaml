@@ -13,10 +13,12 @@ orbit:
   eccentricity: 0
 
 integrator:
-  max_step: 1 s             # slow drift: orbit-rate dynamics only
+  method: encke             # linear part and the known inputs' (station motion, loads, fans) response exact,
+  max_step: 60 s            # the small rest of the dynamics sampled once per macro step (2e-9 ug from the reference)
 
 output:
   rate: 1 Hz                # orbit-rate motion (n ~ 1.1e-3 rad/s)
+  accelerations: interpolated   # the integrator's own y' (encke: A y + B w + the rest's quadratic)
 
 station:
   mode: prescribed          # Sec. 7.3

@@ -14,8 +14,13 @@ orbit:
   eccentricity: 0.001       # Sec. 7.1 (b): e ~ 0.001
   true_anomaly: 0 deg       # start at perigee
 
+integrator:
+  method: encke             # linear part and the known inputs' (station motion, loads, fans) response exact,
+  max_step: 5 s             # the small rest of the dynamics sampled once per macro step (1e-7 ug from the reference)
+
 output:
   rate: 1 Hz                # quasi-steady: below 0.5 Hz
+  accelerations: interpolated   # the integrator's own y' (encke: A y + B w + the rest's quadratic)
 
 station:
   mode: prescribed          # station is a predetermined motion (mass ratio >= 500, Sec. 7.3)

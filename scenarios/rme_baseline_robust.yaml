@@ -15,16 +15,18 @@ orbit:
 
 # The 8th-order 250 Hz elliptic filters put lightly damped controller poles
 # near 1600 rad/s: an explicit method needs ~780 steps per simulated second to
-# stay stable there. etdrk4 advances the model's linear part (these poles with
-# it) exactly and samples the rest, the full nonlinear model with every term,
-# four times a step, one step per output sample: 6.3e-6 ug from the dopri5
-# 1e-12 reference with 8x less CPU than ARKode's SDIRK at 1e-8
-# (docs/performance.md, "Exponential integration").
+# stay stable there. encke advances the model's linear part (these poles with
+# it) and the station motion's linear response exactly at every sample and
+# samples only the small rest of the full nonlinear model (every term on) once
+# per macro step: 9e-7 ug from the dopri5 1e-12 reference
+# (docs/performance.md, "Encke integration").
 integrator:
-  method: etdrk4            # fixed steps of the output interval (within max_step)
+  method: encke             # linear part and the known inputs' (station motion, loads, fans) response exact,
+  max_step: 1 s             # the small rest of the dynamics sampled once per macro step (9e-7 ug from the reference)
 
 output:
   rate: 20 Hz               # the RME comparison is valid 0.04-1.2 Hz (Sec. 9.2)
+  accelerations: interpolated   # the integrator's own y' (encke: A y + B w + the rest's quadratic)
 
 station:
   mode: prescribed          # station is a predetermined motion (Sec. 7.3)

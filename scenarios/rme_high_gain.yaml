@@ -14,15 +14,18 @@ orbit:
   eccentricity: 0
 
 # The 25 Hz elliptic filters hold an explicit method to ~110 steps per
-# simulated second. etdrk4 advances the model's linear part exactly and samples
-# the rest (the full nonlinear model, every term on) once per output step:
-# 1.5e-5 ug from the dopri5 1e-12 reference with 4.6x less CPU than dopri5
-# (docs/performance.md, "Exponential integration").
+# simulated second. encke advances the model's linear part and the broadband
+# station motion's linear response exactly at every sample and samples only the
+# small rest (the full nonlinear model, every term on, minus its linear part)
+# once per macro step: 8e-7 ug from the dopri5 1e-12 reference
+# (docs/performance.md, "Encke integration").
 integrator:
-  method: etdrk4            # fixed steps of the output interval (within max_step)
+  method: encke             # linear part and the known inputs' (station motion, loads, fans) response exact,
+  max_step: 1 s             # the small rest of the dynamics sampled once per macro step (8e-7 ug from the reference)
 
 output:
   rate: 20 Hz               # the RME comparison is valid 0.04-1.2 Hz (Sec. 9.2)
+  accelerations: interpolated   # the integrator's own y' (encke: A y + B w + the rest's quadratic)
 
 station:
   mode: prescribed          # station is a predetermined motion (Sec. 7.3)

@@ -12,8 +12,13 @@ orbit:
   eccentricity: 0
 
 
+integrator:
+  method: encke             # linear part and the known inputs' (station motion, loads, fans) response exact,
+  max_step: 500 ms          # the small rest of the dynamics sampled once per macro step (1.5e-5 ug from the reference)
+
 output:
   rate: 100 Hz              # 10 samples per revolution at 10 Hz
+  accelerations: interpolated   # the integrator's own y' (encke: A y + B w + the rest's quadratic)
 
 station:
   mode: prescribed          # predetermined station motion, here none (Sec. 7.3)

@@ -13,8 +13,13 @@ orbit:
   eccentricity: 0
 
 
+integrator:
+  method: encke             # linear part and the known inputs' (station motion, loads, fans) response exact,
+  max_step: 500 ms          # the small rest of the dynamics sampled once per macro step (5e-9 ug from the reference)
+
 output:
   rate: 100 Hz
+  accelerations: interpolated   # the integrator's own y' (encke: A y + B w + the rest's quadratic)
 
 station:
   mode: free                # the station is a body in this run (not the thesis's prescribed motion)

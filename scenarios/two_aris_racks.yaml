@@ -30,17 +30,19 @@ orbit:
   altitude: 400 km          # circular orbit, n ~ 1.1e-3 rad/s (Sec. 4.1)
   eccentricity: 0           # circular (the equilibrium assumes a circular orbit)
 
-# The closed loops are stiff (filter poles near 250 rad/s). etdrk4 advances
-# the model's linear part exactly and samples the rest (the full nonlinear
-# model, every term on) four times a step; the 15 Hz fan sets the step: 5 ms
-# keeps it at 2.8e-5 ug from the dopri5 1e-12 reference (10 ms: 4.5e-4 ug),
-# with 3.3x less CPU than CVODE BDF at 1e-8 (docs/performance.md).
+# The closed loops are stiff (filter poles near 250 rad/s) and the fans turn
+# at 10 and 15 Hz. encke advances the model's linear part and the fans' linear
+# response (their imbalance as cos and sin of the known rotor angle) exactly
+# at every sample and samples only the small rest of the full nonlinear model
+# (every term on) once per macro step: 1.8e-6 ug from the dopri5 1e-12
+# reference (docs/performance.md, "Encke integration").
 integrator:
-  method: etdrk4
-  max_step: 5 ms            # two steps per 100 Hz output interval
+  method: encke             # linear part and the known inputs' (station motion, loads, fans) response exact,
+  max_step: 1 s             # the small rest of the dynamics sampled once per macro step (1.8e-6 ug from the reference)
 
 output:
   rate: 100 Hz              # 10 samples per revolution of the 10 Hz fan, resolves the 0.07-0.5 Hz rack modes
+  accelerations: interpolated   # the integrator's own y' (encke: A y + B w + the rest's quadratic)
 
 station:
   mode: free                # the station is a body in this run, moved by the racks it carries

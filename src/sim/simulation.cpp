@@ -254,8 +254,10 @@ Eigen::MatrixXd known_input_response(const OrbitalModel& m, Evaluator& ev, std::
   return B;
 }
 
-// The integrator of integrator.method on the model's y' = f(t, y).
-std::unique_ptr<Stepper> make_stepper(const OrbitalModel& m, Evaluator& ev, const std::vector<double>& atol) {
+// The integrator of integrator.method on the model's y' = f(t, y), for a run
+// sampled every dt_out seconds.
+std::unique_ptr<Stepper> make_stepper(const OrbitalModel& m, Evaluator& ev, const std::vector<double>& atol,
+                                      double dt_out) {
   const auto& spec = m.scenario().integrator;
   const std::string method = to_string(spec.method);  // the steppers take the method's name
   if (spec.method == IntegratorMethod::Rkm || spec.method == IntegratorMethod::Cpodes)
@@ -277,8 +279,10 @@ std::unique_ptr<Stepper> make_stepper(const OrbitalModel& m, Evaluator& ev, cons
     return make_etdrk4_stepper(p);
   }
   if (spec.method == IntegratorMethod::Encke) {
-    // substeps of the output interval; macro steps of max_step in whole output intervals
-    p.output_interval = 1.0 / m.scenario().output.rate;
+    // substeps of the run's output interval (a sine dwell's is not the
+    // scenario's), or the whole fraction of it within max_step (a shooting
+    // run samples once a period); macro steps of max_step in whole substeps
+    p.output_interval = dt_out / std::ceil(dt_out / spec.max_step - 1e-9);
     const SimTK::Vector& y0 = m.initial_state().getY();
     p.y_linear.assign(&y0[0], &y0[0] + y0.size());
     const OrbitalModel::InputChannels& c = m.input_channels();
@@ -375,7 +379,7 @@ SimulationStats Simulator::run(double t_end, double dt_out, const std::function<
   const bool interpolated =
       (m_.scenario().output.accelerations == AccelerationSource::Interpolated || etd) && !controller_sampled(m_);
   Evaluator ev(m_, interpolated);
-  std::unique_ptr<Stepper> stepper = make_stepper(m_, ev, atol_);
+  std::unique_ptr<Stepper> stepper = make_stepper(m_, ev, atol_, dt_out);
   ControllerSamples controller(m_, t_end);
   refuse_what_needs_restarts(*stepper, controller.any());
   const bool restarts = stepper->restartable();

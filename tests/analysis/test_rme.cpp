@@ -215,6 +215,7 @@ Scenario free_oscillation(bool amplitude) {
   if (amplitude) s.umbilicals[0].amplitude_dependence = AmplitudeDependenceSpec{3.0, 1e-3, 1e-3};
   s.racks[0].initial_offset = Vec3(1.5e-3, -1e-3, 2e-3);
   s.racks[0].initial_rotation = Vec3(1e-3, -2e-3, 1.5e-3);
+  s.integrator.method = IntegratorMethod::Dopri5;  // error control at 1e-12 (the scenario's own encke has none)
   s.integrator.accuracy = 1e-12;
   s.integrator.max_step = 0.05;
   return s;

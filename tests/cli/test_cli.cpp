@@ -82,7 +82,7 @@ TEST(Cli, SetOverrideAndDefaultScenario) {
 TEST(Cli, IntegratorFailureExits2AndLeavesAnIncompleteFile) {
   const std::string a = tmp("fail.h5");
   const CommandResult r = run_arisim("run " + kSrc + "/scenarios/baseline_passive.yaml --duration 5 --no-progress "
-                       "--set integrator.accuracy=1e-30 -o " + a);
+                       "--integrator dopri5 --set integrator.accuracy=1e-30 -o " + a);
   EXPECT_EQ(r.status, 2) << r.output();
   EXPECT_NE(r.output().find("integrator"), std::string::npos) << r.output();
   EXPECT_FALSE(fs::exists(a));  // the output is only ever a complete run; the rest is in its working file

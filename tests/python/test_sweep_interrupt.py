@@ -35,8 +35,10 @@ class SweepInterrupt(unittest.TestCase):
     def test_sigint_keeps_the_partial_table(self):
         with tempfile.TemporaryDirectory() as tmp:
             spec = os.path.join(tmp, "masses.yaml")
+            # cases long enough (about a second each with dopri5) to be interrupted in the second one
             with open(spec, "w") as f:
-                f.write("base: %s\nduration: 300 s\noverrides:\n  - output.rate=20 Hz\nstudy:\n  grid:\n"
+                f.write("base: %s\nduration: 300 s\noverrides:\n  - output.rate=20 Hz\n  - integrator.method=dopri5\n"
+                        "study:\n  grid:\n"
                         "    racks[0].mass: [%s]\n" % (scenario("baseline_passive.yaml"),
                                                        ", ".join("%d kg" % (600 + 20 * i) for i in range(CASES))))
             out = os.path.join(tmp, "masses.h5")

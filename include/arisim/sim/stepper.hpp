@@ -88,8 +88,8 @@ struct StepperProblem {
   // initial state at t = 0 in every run, resumed or not, so that A is the same)
   double t_linear = 0.0;
   std::vector<double> y_linear;
-  // encke: its substep (the output interval: every multiple of it is a
-  // substep end), the known inputs w(t) (inputs values, functions of time)
+  // encke: its substep (the output interval or a whole fraction of it: every
+  // multiple of it is a substep end), the known inputs w(t) (inputs values, functions of time)
   // that drive f, and their response B = df/dw at (t_linear, y_linear)
   // (n x inputs; input_matrix adds the evaluations of f it took).  The states
   // in input_states are those whose effect on f the inputs carry (a rotor's
