@@ -66,24 +66,34 @@ struct SubstepMatrices {
 };
 
 SubstepMatrices substep_matrices(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double h) {
-  const bool inputs = B.cols() > 0;
-  std::vector<Eigen::MatrixXd> phi;
-  aris::phi_functions(A, h, inputs ? kNodes : 0, phi);
   const Eigen::Index n = A.rows(), mi = B.cols();
+  // e^{hA} and h^j phi_j(hA) B, j = 1..kNodes, as the first block row of the
+  // exponential of the augmented W = [A B 0 ..; 0 0 I ..; ..; 0 .. 0] (the
+  // input a polynomial chain v1' = v2, ..., v_kNodes' = 0): n + kNodes m
+  // states, cheaper than phi_0..phi_kNodes of the n x n A when m is small
+  const Eigen::Index N = n + kNodes * mi;
+  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(N, N);
+  W.topLeftCorner(n, n) = A;
+  if (mi > 0) {
+    W.block(0, n, n, mi) = B;
+    for (int j = 1; j < kNodes; ++j) W.block(n + (j - 1) * mi, n + j * mi, mi, mi).setIdentity();
+  }
+  std::vector<Eigen::MatrixXd> e;
+  aris::phi_functions(W, h, 0, e);
   SubstepMatrices m;
   m.PG.resize(n, n + kNodes * mi);
-  m.PG.leftCols(n) = phi[0];
+  m.PG.leftCols(n) = e[0].topLeftCorner(n, n);
   // w(tau) = sum_j c_j (tau/h)^j, c = V^-1 w(nodes), V_ij = s_i^j; and
   // int_0^h e^{(h - tau) A} B (tau/h)^j dtau = j! h phi_{j+1}(hA) B
   Eigen::Matrix<double, kNodes, kNodes> V;
   for (int i = 0; i < kNodes; ++i)
     for (int j = 0; j < kNodes; ++j) V(i, j) = std::pow(static_cast<double>(i) / kDegree, j);
   const Eigen::Matrix<double, kNodes, kNodes> Vi = V.inverse();
-  std::array<Eigen::MatrixXd, kNodes> PB;
+  std::array<Eigen::MatrixXd, kNodes> PB;  // j! h phi_{j+1}(hA) B = j! / h^j [e^{hW}]_{0, j+1}
   double fact = 1.0;
   for (int j = 0; j < kNodes; ++j) {
     if (j > 0) fact *= j;
-    PB[j] = inputs ? Eigen::MatrixXd(fact * h * (phi[j + 1] * B)) : Eigen::MatrixXd(B.rows(), 0);
+    PB[j] = (fact / std::pow(h, j)) * e[0].block(0, n + j * mi, n, mi);
   }
   for (int i = 0; i < kNodes; ++i) {
     auto G = m.PG.middleCols(n + i * mi, mi);
