@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "arisim/sim/stepper.hpp"
+#include "stiff_forced.hpp"
 
 namespace {
 
@@ -60,45 +61,10 @@ TEST(EnckeStepper, ExactForAQuinticKnownInputOnAStiffLinearSystem) {
   }
 }
 
-// The rack-and-controller-shaped problem of the etdrk4 tests, its forcing
-// F cos(W t) a known input: x'' + 2 zeta w x' + w^2 x + eps x^3 = F cos(W t)
-// + g z, z' = -lam (z - x), lam = 2e4 1/s.
-struct StiffForced {
-  double w = 2.0, zeta = 0.05, eps = 0.5, F = 1.0, W = 3.0, g = -0.5, lam = 2e4;
-  arisim::StepperProblem problem(double substep, double macro) const {
-    arisim::StepperProblem p;
-    p.n = 3;
-    p.rhs = [c = *this](double t, const double* y, double* dy) {
-      dy[0] = y[1];
-      dy[1] = -2 * c.zeta * c.w * y[1] - c.w * c.w * y[0] - c.eps * y[0] * y[0] * y[0] + c.F * std::cos(c.W * t) +
-              c.g * y[2];
-      dy[2] = -c.lam * (y[2] - y[0]);
-    };
-    p.atol = {1e-12, 1e-12, 1e-12};
-    p.rtol = 1e-12;
-    p.y_linear = {0.0, 0.0, 0.0};
-    p.output_interval = substep;
-    p.max_step = macro;
-    p.inputs = 1;
-    p.input = [W = W](double t, double* wv) { wv[0] = std::cos(W * t); };
-    p.input_matrix = [F = F](long&) { return Eigen::MatrixXd(Eigen::Vector3d(0.0, F, 0.0)); };
-    return p;
-  }
-};
-
-// y(t_end) with encke (substep, macro step) or dopri5 at 1e-12 (substep 0)
+// y(t_end) of the stiff forced problem (stiff_forced.hpp), its forcing a
+// known input, with encke's substep and macro step
 std::vector<double> stiff_forced_end(const StiffForced& c, double substep, double macro, double t_end) {
-  arisim::StepperProblem p = c.problem(substep > 0 ? substep : 0.01, macro);
-  std::unique_ptr<arisim::Stepper> st;
-  if (substep > 0) {
-    st = arisim::make_encke_stepper(p);
-  } else {
-    p.max_step = 0.01;
-    st = arisim::make_dopri5_stepper(p);
-  }
-  st->restart(0.0, {0.0, 0.0, 0.0});
-  st->set_stop_time(t_end);
-  return st->finish();
+  return StiffForced::end_state(*arisim::make_encke_stepper(c.with_known_input(substep, macro)), t_end);
 }
 
 // Third order in the macro step (the quadratic of the corrector; the deviation
@@ -110,7 +76,7 @@ std::vector<double> stiff_forced_end(const StiffForced& c, double substep, doubl
 TEST(EnckeStepper, ThirdOrderInTheMacroStepOnAStiffForcedNonlinearProblem) {
   const StiffForced c;
   const double t_end = 10.0;
-  const std::vector<double> ref = stiff_forced_end(c, 0.0, 0.0, t_end);
+  const std::vector<double> ref = c.reference_end(t_end);
   std::vector<double> err;
   for (double H : {0.2, 0.1, 0.05, 0.025, 0.0125}) {
     const std::vector<double> y = stiff_forced_end(c, 0.0125, H, t_end);
@@ -136,12 +102,12 @@ TEST(EnckeStepper, TheKnownInputDoesNotBindTheMacroStep) {
   c.F = 100.0;  // a response of about F / W^2 ~ 0.03
   c.eps = 0.05;
   const double t_end = 5.0;
-  const std::vector<double> ref = stiff_forced_end(c, 0.0, 0.0, t_end);
+  const std::vector<double> ref = c.reference_end(t_end);
   const std::vector<double> y = stiff_forced_end(c, 0.01, 0.2, t_end);
   const double scale = std::max(std::abs(ref[0]), 1e-3);
   const double err = std::abs(y[0] - ref[0]) / scale;
   // the forcing in M instead: no known input, f unchanged
-  arisim::StepperProblem p = c.problem(0.01, 0.2);
+  arisim::StepperProblem p = c.with_known_input(0.01, 0.2);
   p.inputs = 0;
   p.input = nullptr;
   p.input_matrix = nullptr;
@@ -156,15 +122,15 @@ TEST(EnckeStepper, TheKnownInputDoesNotBindTheMacroStep) {
 
 TEST(EnckeStepper, NeedsItsStepsALinearisationPointAndWholeInputs) {
   StiffForced c;
-  arisim::StepperProblem p = c.problem(0.01, 0.1);
+  arisim::StepperProblem p = c.with_known_input(0.01, 0.1);
   p.output_interval = 0.0;
   EXPECT_THROW(arisim::make_encke_stepper(p), std::invalid_argument);
-  p = c.problem(0.01, 0.0);
+  p = c.with_known_input(0.01, 0.0);
   EXPECT_THROW(arisim::make_encke_stepper(p), std::invalid_argument);
-  p = c.problem(0.01, 0.1);
+  p = c.with_known_input(0.01, 0.1);
   p.y_linear = {0.0};
   EXPECT_THROW(arisim::make_encke_stepper(p), std::invalid_argument);
-  p = c.problem(0.01, 0.1);
+  p = c.with_known_input(0.01, 0.1);
   p.input_matrix = nullptr;
   EXPECT_THROW(arisim::make_encke_stepper(p), std::invalid_argument);
 }

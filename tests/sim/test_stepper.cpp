@@ -16,6 +16,7 @@
 
 #include "arisim/sim/stepper.hpp"
 #include "arisim/sim/stop_schedule.hpp"
+#include "stiff_forced.hpp"
 
 namespace {
 
@@ -131,43 +132,11 @@ INSTANTIATE_TEST_SUITE_P(Families, StepperFamily,
 
 // ---------------------------------------------------------------- etdrk4
 
-// A stiff, forced, nonlinear problem in the shape of the rack and its
-// controller: x'' + 2 zeta w x' + w^2 x + eps x^3 = F cos(W t) + g z with a
-// stiff filter state z' = -lam (z - x) (lam = 2e4 1/s, far beyond an explicit
-// method's step of 0.1 s), from rest.
-struct StiffForced {
-  double w = 2.0, zeta = 0.05, eps = 0.5, F = 1.0, W = 3.0, g = -0.5, lam = 2e4;
-  arisim::StepperProblem problem(double rtol) const {
-    arisim::StepperProblem p;
-    p.n = 3;
-    p.rhs = [c = *this](double t, const double* y, double* dy) {
-      dy[0] = y[1];
-      dy[1] = -2 * c.zeta * c.w * y[1] - c.w * c.w * y[0] - c.eps * y[0] * y[0] * y[0] + c.F * std::cos(c.W * t) +
-              c.g * y[2];
-      dy[2] = -c.lam * (y[2] - y[0]);
-    };
-    p.atol = {rtol, rtol, rtol};
-    p.rtol = rtol;
-    p.y_linear = {0.0, 0.0, 0.0};
-    return p;
-  }
-};
-
-// y(t_end) with fixed steps h (etdrk4) or dopri5 at 1e-12 (h = 0)
+// y(t_end) of the stiff forced problem (stiff_forced.hpp) with fixed steps h (etdrk4)
 std::vector<double> stiff_forced_end(double h, double t_end) {
-  StiffForced c;
-  arisim::StepperProblem p = c.problem(1e-12);
-  std::unique_ptr<arisim::Stepper> st;
-  if (h > 0) {
-    p.max_step = h;
-    st = arisim::make_etdrk4_stepper(p);
-  } else {
-    p.max_step = 0.01;
-    st = arisim::make_dopri5_stepper(p);
-  }
-  st->restart(0.0, {0.0, 0.0, 0.0});
-  st->set_stop_time(t_end);
-  return st->finish();
+  arisim::StepperProblem p = StiffForced().problem(1e-12);
+  p.max_step = h;
+  return StiffForced::end_state(*arisim::make_etdrk4_stepper(p), t_end);
 }
 
 // Fourth order in the step (Cox & Matthews' ETDRK4 on a problem whose N
@@ -177,7 +146,7 @@ std::vector<double> stiff_forced_end(double h, double t_end) {
 // inconsistent (measured: error 0.11 at every h, order 0) and the test fails.
 TEST(Etdrk4Stepper, FourthOrderOnAStiffForcedNonlinearProblem) {
   const double t_end = 10.0;
-  const std::vector<double> ref = stiff_forced_end(0.0, t_end);
+  const std::vector<double> ref = StiffForced().reference_end(t_end);
   std::vector<double> err;
   for (double h : {0.1, 0.05, 0.025, 0.0125}) {
     const std::vector<double> y = stiff_forced_end(h, t_end);
