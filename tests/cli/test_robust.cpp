@@ -185,7 +185,8 @@ TEST_P(ResumeTest, ResumedRunIsBitIdenticalToAnUninterruptedOne) {
   EXPECT_NE(again.output().find("complete"), std::string::npos) << again.output();
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, ResumeTest, ::testing::Values(ResumeCase{"dopri5"}, ResumeCase{"cvode_bdf"}, ResumeCase{"etdrk4"}),
+INSTANTIATE_TEST_SUITE_P(Methods, ResumeTest, ::testing::Values(ResumeCase{"dopri5"}, ResumeCase{"cvode_bdf"}, ResumeCase{"etdrk4"},
+                                           ResumeCase{"encke"}),
                          [](const auto& info) { return std::string(info.param.method); });
 
 // The same through the binary and a real signal: `arisim run` with
