@@ -14,21 +14,21 @@ orbit:
   altitude: 400 km          # circular orbit, ~6.78e6 m radius, n ~ 1.1e-3 rad/s (Sec. 4.1)
   eccentricity: 0           # circular (the equilibrium assumes a circular orbit, Sec. 4.1)
 
-# The closed loop is stiff (filter poles near 250 rad/s) and slow: CVODE BDF is the
-# cheapest integrator at a given error here (docs/performance.md, work-precision study;
-# 100 s at 1e-8: 1.8e-6 ug from a 1e-12 reference in 585 steps and 0.12 s, against
-# dopri5's 7656 steps and 1.7 s at 1e-9).  With a sampled controller
+# The closed loop is stiff (filter poles near 250 rad/s) and slow. encke advances
+# the model's linear part and the station sine's linear response exactly at every
+# sample and samples only the small rest of the full nonlinear model (every term
+# on) once per macro step: 1.6e-10 ug from the dopri5 1e-12 reference in 100 s
+# (CVODE BDF at 1e-8: 1.8e-6 ug); in the fan-speed study built on this scenario
+# its worst band ratios are within 2e-6 of a dopri5 1e-11 sweep, CVODE's within
+# 4.6e-3 (docs/performance.md, "Encke integration").  With a sampled controller
 # (aris.controller.sample_rate) use dopri5: docs/aris.md 6.4.
 integrator:
-  method: cvode_bdf
-  accuracy: 1e-8
+  method: encke             # linear part and the known inputs' (station motion, loads, fans) response exact,
+  max_step: 1 s             # the small rest of the dynamics sampled once per macro step
 
 output:
   rate: 100 Hz              # resolves the 0.07-0.5 Hz resonances and the 20 Hz damping knee (Sec. 8.2)
-  # udot of each sample from CVODE's interpolant instead of a dynamics evaluation
-  # (docs/model.md 8.3): 1.8e-6 ug at the rack CM against a 1e-12 reference
-  # (evaluated: 1.2e-6 ug), 0.12 s instead of 0.47 s for 100 s (docs/performance.md).
-  accelerations: interpolated
+  accelerations: interpolated   # the integrator's own y' (encke: A y + B w + the rest's quadratic)
 
 station:
   mode: prescribed          # station is a predetermined motion (mass ratio >= 500, Sec. 7.3)

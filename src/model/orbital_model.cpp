@@ -100,6 +100,24 @@ void OrbitalModel::setup_input_channels() {
   }
 }
 
+double OrbitalModel::known_input_max_frequency() const {
+  double w = 0.0;
+  for (const auto& d : sc_.disturbers) w = std::max(w, std::abs(d.speed));
+  for (const auto& f : sc_.forces) {
+    if (f.shape == ForceShape::Sine) w = std::max(w, kTwoPi * f.frequency);
+    if (f.shape == ForceShape::Harmonics) w = std::max(w, kTwoPi * f.frequency * static_cast<double>(f.harmonics.size()));
+  }
+  const StationMotionSpec& st = sc_.station_motion;
+  for (const auto& s : st.sines) w = std::max(w, kTwoPi * s.frequency);
+  for (const auto& r : st.random) w = std::max(w, kTwoPi * r.f_max);
+  if (st.csv && st.csv->t.size() >= 2) {
+    double dt_min = INFINITY;
+    for (size_t k = 1; k < st.csv->t.size(); ++k) dt_min = std::min(dt_min, st.csv->t[k] - st.csv->t[k - 1]);
+    if (dt_min > 0.0) w = std::max(w, M_PI / dt_min);
+  }
+  return w;
+}
+
 void OrbitalModel::set_input_probe(const double* dw) const {
   station_motion_->set_probe(dw && inputs_.station >= 0 ? dw + inputs_.station : nullptr);
   clock_->set_probe(dw);

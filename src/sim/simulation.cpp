@@ -281,8 +281,11 @@ std::unique_ptr<Stepper> make_stepper(const OrbitalModel& m, Evaluator& ev, cons
   if (spec.method == IntegratorMethod::Encke) {
     // substeps of the run's output interval (a sine dwell's is not the
     // scenario's), or the whole fraction of it within max_step (a shooting
-    // run samples once a period); macro steps of max_step in whole substeps
-    p.output_interval = dt_out / std::ceil(dt_out / spec.max_step - 1e-9);
+    // run samples once a period) and short enough for the inputs' quintic:
+    // w_max h <= 1.3, where its error is (w h)^6 / 3e5 = 1.6e-5 of the input;
+    // macro steps of max_step in whole substeps
+    const double pieces = std::max(dt_out / spec.max_step, dt_out * m.known_input_max_frequency() / 1.3);
+    p.output_interval = dt_out / std::max(1.0, std::ceil(pieces - 1e-9));
     const SimTK::Vector& y0 = m.initial_state().getY();
     p.y_linear.assign(&y0[0], &y0[0] + y0.size());
     const OrbitalModel::InputChannels& c = m.input_channels();

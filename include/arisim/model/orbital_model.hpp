@@ -141,6 +141,11 @@ class OrbitalModel {
   const InputChannels& input_channels() const { return inputs_; }
   // The count values at t (zeros while quiet).
   void known_input_values(double t, double* w) const;
+  // The highest angular frequency in them [rad/s]: the fans' speeds, the
+  // sines' and harmonics' frequencies, the PSD records' f_max, a CSV record's
+  // Nyquist frequency (0: none); what a substep of the encke integrator must
+  // resolve.
+  double known_input_max_frequency() const;
   // A probe: every evaluation of the model sees the station, load and
   // imbalance channels offset by dw (count values; null: none) until it is
   // cleared.  A rotor's channels are not probed: its angle is in the state.
