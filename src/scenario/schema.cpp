@@ -180,7 +180,7 @@ void integrator_output(Table& t) {
            "time scale [s]: atol_u = atol_q / time_scale");
   t.number("integrator.max_step", u::kTime, num(i.max_step, u::kTime),
            "largest step [s] (etdrk4: its fixed step, cut to a whole fraction of the output interval; encke: its "
-           "macro step, rounded to a whole number of output intervals)");
+           "macro step, rounded to whole substeps (the output interval or a whole fraction of it), at most 4096 of them)");
 
   const OutputSpec o;
   t.mapping("output", "what is recorded and how often");

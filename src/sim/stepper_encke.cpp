@@ -58,6 +58,7 @@ namespace {
 // The exact step of x' = A x + B w over h with w the polynomial of degree
 // kDegree through its values at the nodes s_i h, s_i = i / kDegree.
 constexpr int kDegree = 5;
+constexpr long kMaxSubsteps = 4096;  // per macro step
 constexpr int kNodes = kDegree + 1;
 struct SubstepMatrices {
   // [e^{hA}, G_0, ..., G_kDegree]: x(h) = PG [x(0); w(s_0 h); ...; w(s_kDegree h)]
@@ -147,7 +148,9 @@ class EnckeStepper final : public Stepper {
       throw std::invalid_argument("encke: the linearisation point must have n values");
     if (m_ < 0 || (m_ > 0 && (!p.input || !p.input_matrix)))
       throw std::invalid_argument("encke: the known inputs need their values and their response");
-    K_ = std::max(1L, std::lround(p.max_step / h_));
+    // the macro step in whole substeps; at most kMaxSubsteps (their x is kept
+    // for the samples inside: n doubles each)
+    K_ = std::min(kMaxSubsteps, std::max(1L, std::lround(p.max_step / h_)));
     H_ = K_ * h_;
     auto f = [this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& dy) { eval(t, y, dy); };
     A_ = state_jacobian(f, p.t_linear, p.y_linear, p.atol, p.rtol);
