@@ -301,6 +301,15 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
     d << (xp - xm) / (2.0 * h), (yp - ym) / (2.0 * h);
     return d;
   };
+  // The state of each perturbed evaluation: one copy of s0 whose Y = [q; u; z]
+  // is reset to s0's before each perturbation (realizing it recomputes every
+  // stage from Y, the same numbers as a fresh copy: copying a State, ~30 us
+  // with its caches, was half the cost of an evaluation).
+  SimTK::State work = s0;
+  auto at_s0 = [&]() -> SimTK::State& {
+    work.updY() = s0.getY();
+    return work;
+  };
   {
     Eigen::VectorXd xd, y;
     SimTK::State s = s0;
@@ -379,7 +388,7 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
   auto central = [&](const Var& v, double h) {
     Eigen::VectorXd xp, yp, xm, ym;
     for (int sgn : {+1, -1}) {
-      SimTK::State s = s0;
+      SimTK::State& s = at_s0();
       for (const Part& p : v.parts) {
         const double d = sgn * p.weight * h;
         if (p.is_u) p.mb->setOneU(s, p.index, p.mb->getOneU(s0, SimTK::MobilizerUIndex(p.index)) + d);
@@ -415,7 +424,7 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
       const double h = sc_h * unit[i];
       Eigen::VectorXd xp, yp, xm, ym;
       for (int sgn : {+1, -1}) {
-        SimTK::State s = s0;
+        SimTK::State& s = at_s0();
         Eigen::VectorXd xc = xc0;
         xc[i] += sgn * h;
         aris->set_states(s, xc);
@@ -434,7 +443,7 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
       auto central_z = [&](double hh) {
         Eigen::VectorXd xp, yp, xm, ym;
         for (int sgn : {+1, -1}) {
-          SimTK::State s = s0;
+          SimTK::State& s = at_s0();
           s.updY()[my0 + i] += sgn * hh;
           eval(s, sgn > 0 ? xp : xm, sgn > 0 ? yp : ym);
         }
