@@ -9,6 +9,7 @@
 
 #include "arisim/aris/controller.hpp"
 #include "arisim/aris/discretize.hpp"
+#include "arisim/aris/lifted_hold.hpp"
 #include "arisim/disturbance/envelope.hpp"
 #include "arisim/disturbance/station_motion.hpp"
 #include "arisim/elements/stiffness.hpp"
@@ -332,18 +333,83 @@ LinearRun linearized_system(const Scenario& sc, const OrbitalModel& full) {
   return ls;
 }
 
+// The recorded outputs of a linear run: rows [o_a, o_w, o_p, o_r] (3 each) of
+// y = C x + D u, as Cr x + Dr u.
+struct RecordedRows {
+  Eigen::MatrixXd C, D;
+  explicit RecordedRows(const LinearRun& ls) : C(12, ls.sys.C.cols()), D(12, ls.sys.D.cols()) {
+    const int first[4] = {ls.o_a, ls.o_w, ls.o_p, ls.o_r};
+    for (int g = 0; g < 4; ++g)
+      for (int i = 0; i < 3; ++i) {
+        C.row(3 * g + i) = ls.sys.C.row(first[g] + i);
+        D.row(3 * g + i) = ls.sys.D.row(first[g] + i);
+      }
+  }
+  Eigen::VectorXd at(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
+    Eigen::VectorXd y = C * x;
+    y.noalias() += D * u;
+    return y;
+  }
+};
+
 // Exact stepping: x advanced over each output interval by the matrix
 // exponential (aris/discretize.hpp).  First-order hold (default): the input
 // linear between its values at the interval's ends; zero-order hold: held at
 // its value at the interval's midpoint.  An interval with an input jump inside
 // (steps, impulses) is split there and each piece discretised on the fly, with
 // the one-sided values at the jump, so piecewise-constant loads are exact.
+// Runs of intervals without a jump inside are advanced block_ at a time with
+// their recorded outputs (aris/lifted_hold.hpp): the same recursion and the
+// same input samples, summed in another order.
 class ExactStepper {
  public:
-  ExactStepper(const LinearRun& ls, double dt, bool first_order)
-      : ls_(ls), dt_(dt), foh_(first_order), d_(discretize(dt)) {}
+  ExactStepper(const LinearRun& ls, double dt, bool first_order, long steps)
+      : ls_(ls), rows_(ls), dt_(dt), foh_(first_order), d_(discretize(dt)),
+        lift_(d_, rows_.C, rows_.D,
+              aris::LiftedHold::best_block(static_cast<int>(ls.sys.A.rows()), 12,
+                                           static_cast<int>(d_.Bd.cols() * (foh_ ? 2 : 1)), steps)),
+        tmp_(ls.sys.A.rows()) {}
   long pieces() const { return pieces_; }
-  // x(t0) -> x(t0 + dt)
+  // the recorded outputs at t of the state x
+  Eigen::VectorXd outputs(double t, const Eigen::VectorXd& x) const { return rows_.at(x, ls_.input(t)); }
+  // x(k0 dt) -> x((k0 + count) dt); out(k, y) gets the recorded outputs y at k dt, k = k0 + 1 .. k0 + count
+  template <class Out>
+  void advance(long k0, long count, Eigen::VectorXd& x, Out&& out) {
+    const int K = lift_.block(), q = lift_.inputs_per_step();
+    for (long k = k0; k < k0 + count;) {
+      if (k + K <= k0 + count && K > 1 && !jump_inside(k, K)) {
+        for (int i = 0; i < K; ++i) {
+          const double t0 = (k + i) * dt_, t1 = t0 + dt_, eps = 1e-9 * dt_;
+          if (foh_) {
+            v_.segment(q * i, q / 2) = ls_.input(t0 + eps);
+            v_.segment(q * i + q / 2, q / 2) = ls_.input(t1 - eps);
+          } else {
+            v_.segment(q * i, q) = ls_.input(0.5 * (t0 + t1));
+          }
+          w_.col(i) = ls_.input((k + i + 1) * dt_);
+        }
+        lift_.advance(x, v_, w_, y_);
+        pieces_ += K;
+        for (int i = 0; i < K; ++i) out(k + i + 1, y_.col(i));
+        k += K;
+      } else {
+        step(k * dt_, x);
+        out(k + 1, outputs((k + 1) * dt_, x));
+        ++k;
+      }
+    }
+  }
+
+ private:
+  aris::HoldStep discretize(double h) const { return foh_ ? aris::foh(ls_.sys.A, ls_.sys.B, h) : aris::zoh(ls_.sys.A, ls_.sys.B, h); }
+  // an input jump strictly inside one of the intervals k .. k + K - 1 (as step() splits them)
+  bool jump_inside(long k, int K) const {
+    const double a = k * dt_, b = (k + K) * dt_;
+    for (double t : ls_.breakpoints)
+      if (t > a && t < b && std::abs(t / dt_ - std::round(t / dt_)) >= 1e-9) return true;
+    return false;
+  }
+  // x(t0) -> x(t0 + dt), one interval (split at the jumps inside)
   void step(double t0, Eigen::VectorXd& x) {
     const double t1 = t0 + dt_;
     double a = t0;
@@ -354,25 +420,29 @@ class ExactStepper {
     }
     piece(a, t1, x);
   }
-
- private:
-  aris::HoldStep discretize(double h) const { return foh_ ? aris::foh(ls_.sys.A, ls_.sys.B, h) : aris::zoh(ls_.sys.A, ls_.sys.B, h); }
   void piece(double a, double b, Eigen::VectorXd& x) {
     ++pieces_;
     const bool whole = std::abs((b - a) - dt_) <= 1e-9 * dt_;
     const aris::HoldStep local = whole ? aris::HoldStep{} : discretize(b - a);
     const aris::HoldStep& d = whole ? d_ : local;
+    tmp_.noalias() = d.Ad * x;
     if (!foh_) {
-      x = d.Ad * x + d.Bd * ls_.input(0.5 * (a + b));
-      return;
+      tmp_.noalias() += d.Bd * ls_.input(0.5 * (a + b));
+    } else {
+      const double eps = 1e-9 * dt_;  // one-sided values inside the piece
+      tmp_.noalias() += d.Bd * ls_.input(a + eps);
+      tmp_.noalias() += d.Bd1 * ls_.input(b - eps);
     }
-    const double eps = 1e-9 * dt_;  // one-sided values inside the piece
-    x = d.Ad * x + d.Bd * ls_.input(a + eps) + d.Bd1 * ls_.input(b - eps);
+    x.swap(tmp_);
   }
   const LinearRun& ls_;
+  RecordedRows rows_;
   double dt_;
   bool foh_;
   aris::HoldStep d_;
+  aris::LiftedHold lift_;
+  Eigen::VectorXd tmp_, v_{Eigen::VectorXd(lift_.block() * lift_.inputs_per_step())};
+  Eigen::MatrixXd w_{Eigen::MatrixXd(ls_.sys.B.cols(), lift_.block())}, y_;
   long pieces_ = 0;
 };
 
@@ -388,10 +458,10 @@ PeriodicSteadyState linear_steady_start(const Scenario& sc, const LinearRun& ls,
   const double dt = 1.0 / sc.output.rate, T = st.period;
   const long nr = std::lround(T / dt);
   const long N = std::abs(nr * dt - T) <= 1e-9 * T && nr > 0 ? nr : static_cast<long>(std::ceil(T / dt));
-  ExactStepper stepper(ls, T / static_cast<double>(N), first_order);
+  ExactStepper stepper(ls, T / static_cast<double>(N), first_order, N);
   auto P = [&](const Eigen::VectorXd& x) {
     Eigen::VectorXd xs = x;
-    for (long k = 0; k < N; ++k) stepper.step(k * (T / static_cast<double>(N)), xs);
+    stepper.advance(0, N, xs, [](long, const auto&) {});
     return xs;
   };
   const int n = static_cast<int>(ls.sys.A.rows());
@@ -421,7 +491,6 @@ PeriodicSteadyState linear_steady_start(const Scenario& sc, const LinearRun& ls,
 RunResult run_linear_to_file(const Scenario& sc, const LinearRun& ls, const RunOptions& opt,
                              LinearStepping stepping, std::chrono::steady_clock::time_point t0) {
   const int n = static_cast<int>(ls.sys.A.rows());
-  auto outputs = [&](double t, const Eigen::VectorXd& x) { return Eigen::VectorXd(ls.sys.C * x + ls.sys.D * ls.input(t)); };
 
   Recorder rec(opt.output_path, recorder_info(sc, ls.model), sc.output.chunk, opt.memory);
   rec.set_attribute("/", "specific_force_mode", to_string(sc.output.specific_force));
@@ -443,13 +512,13 @@ RunResult run_linear_to_file(const Scenario& sc, const LinearRun& ls, const RunO
     pts.push_back(rec.add_series("/points/" + p.name + "/specific_force", 3, "m/s^2", "body:" + p.body,
                                  "specific force at the point, " + ls.label + ": f_CM + alpha x r"));
   }
-  auto write = [&](double t, const Eigen::VectorXd& x) {
-    const Eigen::VectorXd y = outputs(t, x);
-    const Vec3 f = Vec3(y.segment<3>(ls.o_a)) + ls.f_dc, w = y.segment<3>(ls.o_w);
+  // y: the recorded outputs (RecordedRows) at t
+  auto write = [&](double t, const auto& y) {
+    const Vec3 f = Vec3(y.template segment<3>(0)) + ls.f_dc, w = y.template segment<3>(3);
     rec.append(id_t, &t);
     rec.append(id_f, f.data());
     rec.append(id_w, w.data());
-    const Vec3 pz = y.segment<3>(ls.o_p), rz = y.segment<3>(ls.o_r);
+    const Vec3 pz = y.template segment<3>(6), rz = y.template segment<3>(9);
     rec.append(id_p, pz.data());
     sway.add(pz);
     rec.append(id_r, rz.data());
@@ -475,15 +544,16 @@ RunResult run_linear_to_file(const Scenario& sc, const LinearRun& ls, const RunO
   }
   const LinearRun& lr = steady_run;
   try {
-    write(0.0, lr.x0);
+    const RecordedRows rows(ls);
+    write(0.0, rows.at(lr.x0, ls.input(0.0)));
     if (stepping != LinearStepping::Dopri5) {
-      ExactStepper stepper(ls, dt, stepping == LinearStepping::Foh);
+      ExactStepper stepper(ls, dt, stepping == LinearStepping::Foh, n_out);
       Eigen::VectorXd x = lr.x0;
-      for (long k = 1; k <= n_out; ++k) {
-        check_signal((k - 1) * dt);
-        stepper.step((k - 1) * dt, x);
-        write(k * dt, x);
-      }
+      check_signal(0.0);
+      stepper.advance(0, n_out, x, [&](long k, const auto& y) {
+        write(k * dt, y);
+        if (k < n_out) check_signal(k * dt);
+      });
       res.stats.steps = stepper.pieces();
       res.stats.evaluations = stepper.pieces();
       res.stats.t_end = n_out * dt;
@@ -508,7 +578,7 @@ RunResult run_linear_to_file(const Scenario& sc, const LinearRun& ls, const RunO
         ode.step();
         while (k <= n_out && k * dt <= ode.t() + 1e-12) {
           ode.interpolate(k * dt, xi);
-          write(k * dt, Eigen::Map<const Eigen::VectorXd>(xi.data(), n));
+          write(k * dt, rows.at(Eigen::Map<const Eigen::VectorXd>(xi.data(), n), ls.input(k * dt)));
           ++k;
         }
       }

@@ -114,6 +114,36 @@ TEST(ThesisRun, StepInsideAnIntervalIsExact) {
   }
 }
 
+// The same step on the ARIS loop (86 stiff states), whose runs advance several
+// intervals at once (aris/lifted_hold.hpp): the interval with the jump is
+// split there (one piece more than intervals), the others lifted; FOH and ZOH
+// against DOPRI5 at 1e-11 to 1e-6 of the response (measured 3.3e-6 ug of 254 ug, both).
+TEST(ThesisRun, ArisStepInsideAnIntervalIsExact) {
+  Scenario s = shipped("baseline_aris", {"duration=5 s"});
+  s.station_motion = StationMotionSpec{};
+  PointForceSpec f;
+  f.name = "step";
+  f.shape = ForceShape::Step;
+  f.start = 1.2345;
+  f.amplitude = 2.0;
+  f.direction = Vec3::UnitY();
+  s.forces.push_back(f);
+  s.integrator.accuracy = 1e-11;
+  const Eigen::MatrixXd ref = run_f(run_thesis_to_file, s, LinearStepping::Dopri5, "arisim_aris_step_ref.h5");
+  for (LinearStepping st : {LinearStepping::Foh, LinearStepping::Zoh}) {
+    RunOptions o;
+    o.output_path = tmp("arisim_aris_step_exact.h5");
+    const RunResult r = run_thesis_to_file(s, o, st);
+    const Eigen::MatrixXd z = h5_read_matrix(o.output_path, "/rack/specific_force_cm");
+    const double e = diff_ug(ref, z), sw = swing_ug(ref);
+    std::printf("thesis + ARIS, 2 N step at 1.2345 s, %s: response %.4g ug, |exact - dopri5(1e-11)| %.3e ug, "
+                "%ld pieces for %ld intervals\n",
+                linear_stepping_name(st), sw, e, r.stats.steps, r.stats.samples - 1);
+    EXPECT_EQ(r.stats.steps, r.stats.samples);  // 500 intervals, one of them in two pieces
+    EXPECT_LT(e, 1e-6 * sw);
+  }
+}
+
 // The thesis plant closed by the linear ARIS controller (86 stiff states):
 // FOH against DOPRI5 at 1e-11, baseline_aris (0.1 ug station sine at 0.1 Hz).
 TEST(ThesisRun, ArisExactAgreesWithIntegrated) {
