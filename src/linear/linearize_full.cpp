@@ -416,9 +416,21 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
   // controller columns: the system is linear in xc (forces C_u xc, xc' = A xc +
   // B a6(force)), so the difference is exact up to roundoff at any step; the
   // step moves the actuator forces by ~1 N (state_atol(1): 1 N / largest gain)
+  // (state_atol depends on the controller's realisation only, ss_axes' A and
+  // its force rows: racks with the same controller design share it)
+  auto same_design = [](const ArisForceImpl* a, const ArisForceImpl* b) {
+    const aris::Lti &x = a->setup().controller.ss_axes, &y = b->setup().controller.ss_axes;
+    return a->num_states() == b->num_states() && x.A == y.A && x.C.topRows(8) == y.C.topRows(8);
+  };
+  std::vector<std::vector<double>> units;
+  for (size_t k = 0; k < elements.size(); ++k) {
+    size_t j = 0;
+    while (j < k && !same_design(elements[j], elements[k])) ++j;
+    units.push_back(j < k ? units[j] : elements[k]->state_atol(1.0));
+  }
   for (size_t k = 0; k < elements.size(); ++k) {
     const ArisForceImpl* aris = elements[k];
-    const std::vector<double> unit = aris->state_atol(1.0);
+    const std::vector<double>& unit = units[k];
     const Eigen::VectorXd xc0 = aris->states(s0);
     for (int i = 0; i < out.controllers[k].states; ++i) {
       const double h = sc_h * unit[i];
