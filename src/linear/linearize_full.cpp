@@ -497,7 +497,11 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
     const Mat3 R_GRe = to_eigen(R_GR.asMat33());
     // the direct input dependence of each controller's rack's CM specific
     // force and angular acceleration (the controller's a6), rack axes
-    std::vector<Eigen::MatrixXd> D_aris(elements.size(), Eigen::MatrixXd::Zero(6, nu_in));
+    // (3 columns more per extra force point, split off into extra_force_B/D below)
+    const int nx = 3 * static_cast<int>(opt.extra_force_points.size());
+    ss.B.conservativeResizeLike(Eigen::MatrixXd::Zero(ns, nu_in + nx));
+    ss.D.conservativeResizeLike(Eigen::MatrixXd::Zero(ny, nu_in + nx));
+    std::vector<Eigen::MatrixXd> D_aris(elements.size(), Eigen::MatrixXd::Zero(6, nu_in + nx));
     // the node outputs' direct dependence: full_outputs with the accelerations
     // udot and the modal accelerations eta'' (0: none) at s0 (affine in them)
     auto node_outputs = [&](const SimTK::Vector& udot, const Eigen::VectorXd& eta_ddot) {
@@ -539,11 +543,14 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
         D_aris[k].block<3, 1>(3, input) = R_GC.transpose() * to_eigen(dC[0]);
       }
     };
-    for (int k = 0; k < 3; ++k) {
-      SimTK::Vector_<SimTK::SpatialVec> bf = zero_bf;
-      rmb.applyForceToBodyPoint(s0, to_simtk(out.force_point), R_GR * to_simtk(Vec3(Vec3::Unit(k))), bf);
-      column(6 + k, bf, no_modal_force);
-    }
+    // rack.force at force_point, then at each extra point (columns nu_in + 3 j + k)
+    for (int j = -1; j < nx / 3; ++j)
+      for (int k = 0; k < 3; ++k) {
+        const Vec3& point = j < 0 ? out.force_point : opt.extra_force_points[j];
+        SimTK::Vector_<SimTK::SpatialVec> bf = zero_bf;
+        rmb.applyForceToBodyPoint(s0, to_simtk(point), R_GR * to_simtk(Vec3(Vec3::Unit(k))), bf);
+        column(j < 0 ? 6 + k : nu_in + 3 * j + k, bf, no_modal_force);
+      }
     if (!station_prescribed) {
       // free station: the interface motion is applied as m a and I alpha (the model's Control)
       const BodyEntry& stb = bodies[0];
@@ -577,6 +584,12 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
     for (size_t k = 0; k < elements.size(); ++k)
       ss.B.middleRows(out.controllers[k].start, out.controllers[k].states) =
           elements[k]->setup().controller.ss.B.leftCols(6) * D_aris[k];
+    for (int j = 0; j < nx / 3; ++j) {
+      out.extra_force_B.push_back(ss.B.middleCols(nu_in + 3 * j, 3));
+      out.extra_force_D.push_back(ss.D.middleCols(nu_in + 3 * j, 3));
+    }
+    ss.B.conservativeResize(ns, nu_in);
+    ss.D.conservativeResize(ny, nu_in);
   }
 
   ss.input_names = full_input_names(out.scenario);

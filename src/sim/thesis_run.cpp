@@ -266,6 +266,8 @@ LinearRun linearized_system(const Scenario& sc, const OrbitalModel& full) {
   lo.prescribe_free_station = false;
   const std::vector<OnboardForce> forces = rack_forces(sc);
   if (!forces.empty()) lo.force_point = forces[0].point;
+  // the other forces' points: their rack.force columns from the same linearisation
+  for (size_t k = 1; k < forces.size(); ++k) lo.extra_force_points.push_back(forces[k].point);
   const linear::FullLinearModel lin = linear::linearize_full(sc, lo);
   // the CM specific force at the linearisation point (0 for a rack without
   // umbilicals, whose contact force vanishes), not the held-rack constants;
@@ -284,16 +286,8 @@ LinearRun linearized_system(const Scenario& sc, const OrbitalModel& full) {
   ls.sys.D.leftCols(6) = lin.ss.D.leftCols(6);
   const int i_f = linear::parse_input_name("rack.force.x");
   for (int k = 0; k < nf; ++k) {
-    linear::FullLinearModel lk;
-    const linear::FullLinearModel* m = &lin;
-    if (k > 0 && (forces[k].point - forces[0].point).norm() > 0.0) {
-      linear::FullLinearOptions lf = lo;
-      lf.force_point = forces[k].point;
-      lk = linear::linearize_full(sc, lf);
-      m = &lk;
-    }
-    ls.sys.B.middleCols(6 + 3 * k, 3) = m->ss.B.middleCols(i_f, 3);
-    ls.sys.D.middleCols(6 + 3 * k, 3) = m->ss.D.middleCols(i_f, 3);
+    ls.sys.B.middleCols(6 + 3 * k, 3) = k == 0 ? Eigen::MatrixXd(lin.ss.B.middleCols(i_f, 3)) : lin.extra_force_B[k - 1];
+    ls.sys.D.middleCols(6 + 3 * k, 3) = k == 0 ? Eigen::MatrixXd(lin.ss.D.middleCols(i_f, 3)) : lin.extra_force_D[k - 1];
   }
   // forces on station nodes: the linearisation's station.node.NAME.force inputs (node axes)
   for (int k = 0; k < nn; ++k) {

@@ -124,3 +124,38 @@ TEST(LinearizeAris, TermsOnStable) {
   EXPECT_LT(p.real().maxCoeff(), 0.0);
   EXPECT_LT(m.equilibrium_residual, 1e-12);
 }
+
+// Extra rack.force points (FullLinearOptions::extra_force_points): their B and
+// D columns, the controller's rows included, equal those of a linearisation
+// with force_point there (to roundoff: max relative difference below 1e-14),
+// and the model's own matrices are those without extra points (bit for bit).
+TEST(LinearizeAris, ExtraForcePointsEqualLinearisingAgain) {
+  const Scenario sc = shipped_aris();
+  const Vec3 p0(0.1, -0.2, 0.3), p1(0.5, 0.4, -0.6), p2(-0.3, 0.0, 0.9);
+  FullLinearOptions o;
+  o.force_point = p0;
+  const FullLinearModel plain = linearize_full(sc, o);
+  o.extra_force_points = {p1, p2};
+  const FullLinearModel m = linearize_full(sc, o);
+  EXPECT_TRUE(m.ss.A == plain.ss.A && m.ss.B == plain.ss.B && m.ss.C == plain.ss.C && m.ss.D == plain.ss.D);
+  ASSERT_EQ(m.extra_force_B.size(), 2u);
+  ASSERT_EQ(m.extra_force_D.size(), 2u);
+  const int i_f = parse_input_name("rack.force.x");
+  int j = 0;
+  for (const Vec3& p : {p1, p2}) {
+    FullLinearOptions oj;
+    oj.force_point = p;
+    const FullLinearModel r = linearize_full(sc, oj);
+    const Eigen::MatrixXd Br = r.ss.B.middleCols(i_f, 3), Dr = r.ss.D.middleCols(i_f, 3);
+    const double eb = (m.extra_force_B[j] - Br).cwiseAbs().maxCoeff() / Br.cwiseAbs().maxCoeff();
+    const double ed = (m.extra_force_D[j] - Dr).cwiseAbs().maxCoeff() / Dr.cwiseAbs().maxCoeff();
+    // the point matters: its columns differ from force_point's by O(1)
+    const double moved = (Br - plain.ss.B.middleCols(i_f, 3)).cwiseAbs().maxCoeff() / Br.cwiseAbs().maxCoeff();
+    std::printf("extra force point %d: B %.2e, D %.2e from linearising again (relative); %.2e from force_point's\n", j,
+                eb, ed, moved);
+    EXPECT_LT(eb, 1e-14);
+    EXPECT_LT(ed, 1e-14);
+    EXPECT_GT(moved, 1e-3);
+    ++j;
+  }
+}

@@ -103,6 +103,11 @@ namespace arisim::linear {
 struct FullLinearOptions {
   int rack_index = 0;                    // the rack of the rack.* inputs and outputs
   std::optional<Vec3> force_point;       // rack.force point, rack axes [m]; unset: as the thesis model
+  // More rack.force points (rack axes [m]): their B and D columns in
+  // FullLinearModel::extra_force_B / extra_force_D, the same numbers as
+  // linearising again with force_point there (the state matrices do not
+  // depend on it), without the finite differences
+  std::vector<Vec3> extra_force_points;
   std::optional<Vec3> angaccel_center;   // station.angaccel centre, rack axes [m]; unset: umbilical centroid
   bool prescribe_free_station = true;    // linearise a free station as prescribed (freqresp)
   bool rack_aris = true;                 // false: the ARIS of the rack of rack_index is left out (its loop
@@ -136,6 +141,7 @@ struct FullLinearModel {
   std::string rack;                  // the rack of the rack.* signals
   int rack_body = -1;                // its index in OrbitalModel::bodies()
   Vec3 force_point = Vec3::Zero();
+  std::vector<Eigen::MatrixXd> extra_force_B, extra_force_D;  // per extra_force_points entry: n x 3, outputs x 3
   Vec3 angaccel_center = Vec3::Zero();
   bool station_was_free = false;     // the scenario's station is free
   bool station_prescribed_for_analysis = false;  // ... and was prescribed here
