@@ -352,9 +352,9 @@ struct RecordedRows {
 // its value at the interval's midpoint.  An interval with an input jump inside
 // (steps, impulses) is split there and each piece discretised on the fly, with
 // the one-sided values at the jump, so piecewise-constant loads are exact.
-// Runs of intervals without a jump inside are advanced block_ at a time with
-// their recorded outputs (aris/lifted_hold.hpp): the same recursion and the
-// same input samples, summed in another order.
+// Runs of intervals without a jump inside are advanced K at a time with their
+// recorded outputs (aris/lifted_hold.hpp): the same recursion and the same
+// input samples, summed in another order.
 class ExactStepper {
  public:
   ExactStepper(const LinearRun& ls, double dt, bool first_order, long steps)

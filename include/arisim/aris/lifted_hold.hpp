@@ -9,9 +9,10 @@
 // with the matrices Ad^K, [Ad^(K-1) G ... G], [C Ad; ...; C Ad^K] and the block
 // lower-triangular [C Ad^(j-1-i) G] formed once.  A block of K steps then costs
 // n^2 + K n q + K p n + K^2 p q multiply-adds (q = columns of G, p = outputs)
-// instead of K (n^2 + n q + p n): for the linear runs' n = 100..200 states and
-// p = 12 recorded outputs, a third to a quarter.  Only roundoff differs from
-// the step-by-step recursion (a test checks it, tests/aris/test_lifted_hold.cpp).
+// instead of K (n^2 + n q + p n): for the linear runs' n = 100..200 states,
+// p = 12 recorded outputs and K = 8, 0.3-0.4 of the multiply-adds (measured:
+// about half the time, the larger matrices leaving the cache).  Only roundoff
+// differs from the step-by-step recursion (tests/aris/test_lifted_hold.cpp).
 #pragma once
 
 #include "arisim/aris/discretize.hpp"
