@@ -301,6 +301,15 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
     d << (xp - xm) / (2.0 * h), (yp - ym) / (2.0 * h);
     return d;
   };
+  // The state of each perturbed evaluation: one copy of s0 whose Y = [q; u; z]
+  // is reset to s0's before each perturbation (realizing it recomputes every
+  // stage from Y, the same numbers as a fresh copy: copying a State, ~30 us
+  // with its caches, was half the cost of an evaluation).
+  SimTK::State work = s0;
+  auto at_s0 = [&]() -> SimTK::State& {
+    work.updY() = s0.getY();
+    return work;
+  };
   {
     Eigen::VectorXd xd, y;
     SimTK::State s = s0;
@@ -379,7 +388,7 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
   auto central = [&](const Var& v, double h) {
     Eigen::VectorXd xp, yp, xm, ym;
     for (int sgn : {+1, -1}) {
-      SimTK::State s = s0;
+      SimTK::State& s = at_s0();
       for (const Part& p : v.parts) {
         const double d = sgn * p.weight * h;
         if (p.is_u) p.mb->setOneU(s, p.index, p.mb->getOneU(s0, SimTK::MobilizerUIndex(p.index)) + d);
@@ -407,15 +416,27 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
   // controller columns: the system is linear in xc (forces C_u xc, xc' = A xc +
   // B a6(force)), so the difference is exact up to roundoff at any step; the
   // step moves the actuator forces by ~1 N (state_atol(1): 1 N / largest gain)
+  // (state_atol depends on the controller's realisation only, ss_axes' A and
+  // its force rows: racks with the same controller design share it)
+  auto same_design = [](const ArisForceImpl* a, const ArisForceImpl* b) {
+    const aris::Lti &x = a->setup().controller.ss_axes, &y = b->setup().controller.ss_axes;
+    return a->num_states() == b->num_states() && x.A == y.A && x.C.topRows(8) == y.C.topRows(8);
+  };
+  std::vector<std::vector<double>> units;
+  for (size_t k = 0; k < elements.size(); ++k) {
+    size_t j = 0;
+    while (j < k && !same_design(elements[j], elements[k])) ++j;
+    units.push_back(j < k ? units[j] : elements[k]->state_atol(1.0));
+  }
   for (size_t k = 0; k < elements.size(); ++k) {
     const ArisForceImpl* aris = elements[k];
-    const std::vector<double> unit = aris->state_atol(1.0);
+    const std::vector<double>& unit = units[k];
     const Eigen::VectorXd xc0 = aris->states(s0);
     for (int i = 0; i < out.controllers[k].states; ++i) {
       const double h = sc_h * unit[i];
       Eigen::VectorXd xp, yp, xm, ym;
       for (int sgn : {+1, -1}) {
-        SimTK::State s = s0;
+        SimTK::State& s = at_s0();
         Eigen::VectorXd xc = xc0;
         xc[i] += sgn * h;
         aris->set_states(s, xc);
@@ -434,7 +455,7 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
       auto central_z = [&](double hh) {
         Eigen::VectorXd xp, yp, xm, ym;
         for (int sgn : {+1, -1}) {
-          SimTK::State s = s0;
+          SimTK::State& s = at_s0();
           s.updY()[my0 + i] += sgn * hh;
           eval(s, sgn > 0 ? xp : xm, sgn > 0 ? yp : ym);
         }
@@ -476,7 +497,11 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
     const Mat3 R_GRe = to_eigen(R_GR.asMat33());
     // the direct input dependence of each controller's rack's CM specific
     // force and angular acceleration (the controller's a6), rack axes
-    std::vector<Eigen::MatrixXd> D_aris(elements.size(), Eigen::MatrixXd::Zero(6, nu_in));
+    // (3 columns more per extra force point, split off into extra_force_B/D below)
+    const int nx = 3 * static_cast<int>(opt.extra_force_points.size());
+    ss.B.conservativeResizeLike(Eigen::MatrixXd::Zero(ns, nu_in + nx));
+    ss.D.conservativeResizeLike(Eigen::MatrixXd::Zero(ny, nu_in + nx));
+    std::vector<Eigen::MatrixXd> D_aris(elements.size(), Eigen::MatrixXd::Zero(6, nu_in + nx));
     // the node outputs' direct dependence: full_outputs with the accelerations
     // udot and the modal accelerations eta'' (0: none) at s0 (affine in them)
     auto node_outputs = [&](const SimTK::Vector& udot, const Eigen::VectorXd& eta_ddot) {
@@ -518,11 +543,14 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
         D_aris[k].block<3, 1>(3, input) = R_GC.transpose() * to_eigen(dC[0]);
       }
     };
-    for (int k = 0; k < 3; ++k) {
-      SimTK::Vector_<SimTK::SpatialVec> bf = zero_bf;
-      rmb.applyForceToBodyPoint(s0, to_simtk(out.force_point), R_GR * to_simtk(Vec3(Vec3::Unit(k))), bf);
-      column(6 + k, bf, no_modal_force);
-    }
+    // rack.force at force_point, then at each extra point (columns nu_in + 3 j + k)
+    for (int j = -1; j < nx / 3; ++j)
+      for (int k = 0; k < 3; ++k) {
+        const Vec3& point = j < 0 ? out.force_point : opt.extra_force_points[j];
+        SimTK::Vector_<SimTK::SpatialVec> bf = zero_bf;
+        rmb.applyForceToBodyPoint(s0, to_simtk(point), R_GR * to_simtk(Vec3(Vec3::Unit(k))), bf);
+        column(j < 0 ? 6 + k : nu_in + 3 * j + k, bf, no_modal_force);
+      }
     if (!station_prescribed) {
       // free station: the interface motion is applied as m a and I alpha (the model's Control)
       const BodyEntry& stb = bodies[0];
@@ -556,6 +584,12 @@ FullLinearModel linearize_full(const Scenario& sc, const FullLinearOptions& opt)
     for (size_t k = 0; k < elements.size(); ++k)
       ss.B.middleRows(out.controllers[k].start, out.controllers[k].states) =
           elements[k]->setup().controller.ss.B.leftCols(6) * D_aris[k];
+    for (int j = 0; j < nx / 3; ++j) {
+      out.extra_force_B.push_back(ss.B.middleCols(nu_in + 3 * j, 3));
+      out.extra_force_D.push_back(ss.D.middleCols(nu_in + 3 * j, 3));
+    }
+    ss.B.conservativeResize(ns, nu_in);
+    ss.D.conservativeResize(ny, nu_in);
   }
 
   ss.input_names = full_input_names(out.scenario);
