@@ -75,21 +75,29 @@ void phi_functions(const Eigen::MatrixXd& A, double h, int kmax, std::vector<Eig
   };
   // phi_kmax by Horner on its series, then phi_k = I / k! + Z phi_{k+1}
   constexpr int kDegree = 14;
-  std::vector<Eigen::MatrixXd> p(kmax + 1);
-  Eigen::MatrixXd acc = I / factorial(kDegree + kmax);
-  for (int j = kDegree - 1; j >= 0; --j) acc = I / factorial(j + kmax) + Z * acc;
+  // (the products into preallocated matrices: no allocation per product,
+  // the same arithmetic)
+  std::vector<Eigen::MatrixXd> p(kmax + 1, Eigen::MatrixXd(n, n)), q(kmax + 1, Eigen::MatrixXd(n, n));
+  Eigen::MatrixXd acc = I / factorial(kDegree + kmax), next(n, n);
+  for (int j = kDegree - 1; j >= 0; --j) {
+    next.noalias() = Z * acc;
+    next += I / factorial(j + kmax);
+    acc.swap(next);
+  }
   p[kmax] = acc;
-  for (int k = kmax - 1; k >= 0; --k) p[k] = I / factorial(k) + Z * p[k + 1];
+  for (int k = kmax - 1; k >= 0; --k) {
+    p[k].noalias() = Z * p[k + 1];
+    p[k] += I / factorial(k);
+  }
   for (int i = 0; i < s; ++i) {
     if (i == s - 1 && half) *half = p;
-    std::vector<Eigen::MatrixXd> q(kmax + 1);
-    q[0] = p[0] * p[0];
+    q[0].noalias() = p[0] * p[0];
     for (int k = 1; k <= kmax; ++k) {
-      q[k] = p[0] * p[k];
+      q[k].noalias() = p[0] * p[k];
       for (int j = 1; j <= k; ++j) q[k] += p[j] / factorial(k - j);
       q[k] /= std::exp2(k);
     }
-    p = std::move(q);
+    p.swap(q);
   }
   const auto D = d.asDiagonal();
   const auto Di = d.cwiseInverse().asDiagonal();
