@@ -91,10 +91,12 @@ TEST(ThesisRun, ExactSteppingAgreesWithIntegratedAndIsSecondOrder) {
   }
 }
 
-// A step force between two output times: the interval is split at the jump,
-// so the exact stepping is exact; DOPRI5 at 1e-12 agrees to its tolerance.
-TEST(ThesisRun, StepInsideAnIntervalIsExact) {
-  Scenario s = shipped("baseline_passive", {"duration=5 s"});
+// A shipped scenario for 5 s without its station motion, driven by a 2 N step
+// force along the rack's y at 1.2345 s (between two output times); dopri5
+// references at `accuracy`.
+namespace {
+Scenario with_step_force(const char* name, double accuracy) {
+  Scenario s = shipped(name, {"duration=5 s"});
   s.station_motion = StationMotionSpec{};
   PointForceSpec f;
   f.name = "step";
@@ -103,7 +105,15 @@ TEST(ThesisRun, StepInsideAnIntervalIsExact) {
   f.amplitude = 2.0;
   f.direction = Vec3::UnitY();
   s.forces.push_back(f);
-  s.integrator.accuracy = 1e-12;
+  s.integrator.accuracy = accuracy;
+  return s;
+}
+}  // namespace
+
+// A step force between two output times: the interval is split at the jump,
+// so the exact stepping is exact; DOPRI5 at 1e-12 agrees to its tolerance.
+TEST(ThesisRun, StepInsideAnIntervalIsExact) {
+  const Scenario s = with_step_force("baseline_passive", 1e-12);
   const Eigen::MatrixXd ref = run_f(run_thesis_to_file, s, LinearStepping::Dopri5, "arisim_step_ref.h5");
   for (LinearStepping st : {LinearStepping::Foh, LinearStepping::Zoh}) {
     const Eigen::MatrixXd z = run_f(run_thesis_to_file, s, st, "arisim_step_exact.h5");
@@ -117,18 +127,9 @@ TEST(ThesisRun, StepInsideAnIntervalIsExact) {
 // The same step on the ARIS loop (86 stiff states), whose runs advance several
 // intervals at once (aris/lifted_hold.hpp): the interval with the jump is
 // split there (one piece more than intervals), the others lifted; FOH and ZOH
-// against DOPRI5 at 1e-11 to 1e-6 of the response (measured 3.3e-6 ug of 254 ug, both).
+// against DOPRI5 at 1e-11 to 1e-6 of the response (measured 9.5e-7 ug of 254 ug, both).
 TEST(ThesisRun, ArisStepInsideAnIntervalIsExact) {
-  Scenario s = shipped("baseline_aris", {"duration=5 s"});
-  s.station_motion = StationMotionSpec{};
-  PointForceSpec f;
-  f.name = "step";
-  f.shape = ForceShape::Step;
-  f.start = 1.2345;
-  f.amplitude = 2.0;
-  f.direction = Vec3::UnitY();
-  s.forces.push_back(f);
-  s.integrator.accuracy = 1e-11;
+  const Scenario s = with_step_force("baseline_aris", 1e-11);
   const Eigen::MatrixXd ref = run_f(run_thesis_to_file, s, LinearStepping::Dopri5, "arisim_aris_step_ref.h5");
   for (LinearStepping st : {LinearStepping::Foh, LinearStepping::Zoh}) {
     RunOptions o;
