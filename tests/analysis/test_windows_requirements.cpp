@@ -64,9 +64,10 @@ int band_at(const SignalAnalysis& s, double f) {
   return -1;
 }
 
-// rack x: 100 ug at 1 Hz before t = 50 s, 2 ug after; point: quiet (0.5 ug z mean)
-std::string transient_run() {
-  const std::string f = tmp("transient.h5");
+// rack x: 100 ug at 1 Hz before t = 50 s, 2 ug after; point: quiet (0.5 ug z mean);
+// in a file of each test's own name (ctest runs the tests in parallel processes)
+std::string transient_run(const std::string& name) {
+  const std::string f = tmp(name + ".h5");
   write_run(
       f, 50.0, 200.0,
       [](double t) { return Eigen::Vector3d((t < 50.0 ? 100.0 : 2.0) * std::sin(2 * kPi * t), 0, 0); },
@@ -78,7 +79,7 @@ std::string transient_run() {
 // ------------------------------------------------------------------ windows
 
 TEST(AnalysisWindow, FromExcludesTheTransientAndTheBandRmsIsTheSteadyTone) {
-  const std::string f = transient_run();
+  const std::string f = transient_run("transient_from");
   AnalysisOptions full;
   const FileReport a = analyze_file(f, {"/rack/specific_force_cm"}, full, false);
   AnalysisOptions late;
@@ -111,7 +112,7 @@ TEST(AnalysisWindow, FromExcludesTheTransientAndTheBandRmsIsTheSteadyTone) {
 }
 
 TEST(AnalysisWindow, WindowsOutsideTheRecordAreRejected) {
-  const std::string f = transient_run();
+  const std::string f = transient_run("transient_outside");
   auto expect_error = [&](std::optional<double> from, std::optional<double> to, const std::string& key) {
     AnalysisOptions o;
     o.from_s = from;
@@ -132,7 +133,7 @@ TEST(AnalysisWindow, WindowsOutsideTheRecordAreRejected) {
 
 TEST(AnalysisWindow, CliFromWithUnitsDiffersFromTheFullWindowAndIsRecorded) {
   if (!std::filesystem::exists(test::arisim_binary())) GTEST_SKIP() << "arisim not built";
-  const std::string f = transient_run();
+  const std::string f = transient_run("transient_cli");
   const auto full = test::run_arisim_argv({"analyze", f, "--json"});
   ASSERT_EQ(full.status, 0) << full.err;
   const auto late = test::run_arisim_argv({"analyze", f, "--from", "50 s", "--json"});
