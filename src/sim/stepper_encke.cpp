@@ -40,7 +40,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -115,28 +114,6 @@ MacroMatrices macro_matrices(const Eigen::MatrixXd& A, double H) {
   return {phi[0], H * phi[1], H * phi[2], 2.0 * H * phi[3]};
 }
 
-// Matrices by canonical step length: the nominal one kept, at most 8 others.
-template <class M>
-class LengthCache {
- public:
-  template <class Make>
-  const M& get(double h, double nominal, const Make& make) {
-    const double key = canonical_step_length(h);
-    if (key == canonical_step_length(nominal)) {
-      if (!nominal_) nominal_ = std::make_unique<M>(make(key));
-      return *nominal_;
-    }
-    auto it = others_.find(key);
-    if (it != others_.end()) return it->second;
-    if (others_.size() >= 8) others_.clear();  // values do not depend on what was cached
-    return others_.emplace(key, make(key)).first->second;
-  }
-
- private:
-  std::unique_ptr<M> nominal_;
-  std::map<double, M> others_;
-};
-
 class EnckeStepper final : public Stepper {
  public:
   explicit EnckeStepper(const StepperProblem& p)
@@ -162,7 +139,7 @@ class EnckeStepper final : public Stepper {
     for (Eigen::VectorXd* v : {&x_, &d_, &Mn_, &Mprev_, &f_, &dp_, &a1_, &a2_, &M1_, &tmp_, &d0_, &dd0_,
                                &d1_, &dd1_, &y_, &dy_, &poly0_, &dd_prev_})
       v->setZero(n_);
-    for (Eigen::VectorXd* v : {&w_t_, &w3_}) v->setZero(m_);
+    for (Eigen::VectorXd* v : {&w_t_, &w_end_}) v->setZero(m_);
     out_.assign(n_, 0.0);
     z_.setZero(n_ + kNodes * m_);
     sub_x_.assign(K_ + 1, Eigen::VectorXd::Zero(n_));
@@ -175,8 +152,7 @@ class EnckeStepper final : public Stepper {
     x_ = Eigen::Map<const Eigen::VectorXd>(y.data(), n_);
     d_.setZero();
     input(t_, w_t_);
-    eval(t_, x_, f_);
-    Mn_ = f_ - As_ * x_ - B_ * w_t_;
+    rest(t_, x_, w_t_, Mn_);
     have_prev_ = false;
     stop_ = 1e300;
     // the "last macro step" is the point t: outputs there are y itself
@@ -226,6 +202,11 @@ class EnckeStepper final : public Stepper {
     rhs_(t, y.data(), f.data());
     if (!f.allFinite()) throw RunError("integrator failed: encke: a non-finite derivative at t = " + std::to_string(t) + " s");
   }
+  // M = f(t, y) - A y - B w, w the inputs at t: the rest the macro step samples
+  void rest(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& w, Eigen::VectorXd& M) {
+    eval(t, y, f_);
+    M = f_ - As_ * y - B_ * w;
+  }
   void input(double t, Eigen::VectorXd& w) const { input(t, w.data()); }
   void input(double t, double* w) const {
     if (m_ > 0) input_(t, w);
@@ -236,7 +217,7 @@ class EnckeStepper final : public Stepper {
   const MacroMatrices& macro(double H) {
     return macro_cache_.get(H, H_, [this](double len) { return macro_matrices(A_, len); });
   }
-  // x over [a, b] exactly (w the polynomial through its nodes), wa = w(a); w3_ gets w(b)
+  // x over [a, b] exactly (w the polynomial through its nodes), wa = w(a); w_end_ gets w(b)
   void substep_x(double a, double b, const Eigen::VectorXd& wa, Eigen::VectorXd& x) {
     const double len = b - a;
     const SubstepMatrices& s = substep(len);
@@ -247,7 +228,7 @@ class EnckeStepper final : public Stepper {
         auto w = z_.segment(n_ + i * m_, m_);
         input(i < kDegree ? a + len * i / kDegree : b, w.data());
       }
-      w3_ = z_.tail(m_);
+      w_end_ = z_.tail(m_);
     }
     x.noalias() = s.PG * z_;
     ++substeps_;
@@ -264,7 +245,7 @@ class EnckeStepper final : public Stepper {
       if (last) b = stop_;
       if (b > a + tol(b)) {
         substep_x(a, b, sub_w_[nsub_ - 1], x_);
-        keep_substep(nsub_, b, x_, m_ > 0 ? w3_ : w_t_);
+        keep_substep(nsub_, b, x_, m_ > 0 ? w_end_ : w_t_);
         a = b;
       }
       if (last) break;
@@ -286,8 +267,7 @@ class EnckeStepper final : public Stepper {
       dp_.noalias() += mm.P1 * Mn_;
     }
     y_ = x_ + dp_;
-    eval(T1, y_, f_);
-    M1_ = f_ - As_ * y_ - B_ * w1;
+    rest(T1, y_, w1, M1_);
     // corrector: the quadratic through the last three values (the line through two after a restart)
     tmp_ = M1_ - Mn_;
     if (have_prev_) {
@@ -340,7 +320,7 @@ class EnckeStepper final : public Stepper {
     if (std::abs(sub_t_[j] - t) > tol(t)) {
       substep_x(sub_t_[j], t, sub_w_[j], y_);
       --substeps_;  // not a step of the run
-      w = m_ > 0 ? &w3_ : &w_t_;
+      w = m_ > 0 ? &w_end_ : &w_t_;
     }
     const double s = Hm_ > 0.0 ? (t - T0_) / Hm_ : 0.0;
     const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
@@ -366,7 +346,7 @@ class EnckeStepper final : public Stepper {
   double t_ = 0.0, tprev_ = 0.0, stop_ = 1e300, T0_ = 0.0, Hm_ = 0.0, out_time_ = 0.0;
   bool have_prev_ = false;
   Eigen::VectorXd x_, d_, Mn_, Mprev_, f_, dd_prev_, dp_, a1_, a2_, M1_, tmp_, d0_, dd0_, d1_, dd1_, y_, dy_, poly0_;
-  Eigen::VectorXd w_t_, w3_;
+  Eigen::VectorXd w_t_, w_end_;
   Eigen::VectorXd z_;  // [x; w at the substep's nodes], PG's operand
   std::vector<double> sub_t_;  // the current macro step's substep ends [0, nsub_), the first its start
   std::vector<Eigen::VectorXd> sub_x_, sub_w_;  // x and w there

@@ -21,7 +21,6 @@
 // once; a step of another length (before a stop off the output grid) gets its
 // own, cached by the length rounded to 2^-40 relative.
 #include <cmath>
-#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -64,8 +63,7 @@ class Etdrk4Stepper final : public Stepper {
     A_ = state_jacobian([this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& f) { eval(t, y, f); },
                         p.t_linear, p.y_linear, p.atol, p.rtol);
     As_ = A_.sparseView();
-    nominal_ = etd_matrices(A_, canonical_step_length(h_));
-    ++matrix_sets_;
+    matrices(h_);  // the nominal step's, before the first step
     for (Eigen::VectorXd* v : {&y_, &f_, &y_prev_, &f_prev_, &nn_, &na_, &nb_, &nc_, &e2y_, &a_, &b_, &c_, &fa_,
                                &fb_, &fc_, &w_, &y1_})
       v->setZero(n_);
@@ -111,7 +109,7 @@ class Etdrk4Stepper final : public Stepper {
   std::string counters_text() const override {
     return "etdrk4: steps=" + std::to_string(steps_) + " rhs_evals=" + std::to_string(evaluations_) +
            " (jacobian " + std::to_string(2 * n_) + ") step=" + std::to_string(h_) +
-           " s matrix_sets=" + std::to_string(matrix_sets_) + " n=" + std::to_string(n_) +
+           " s matrix_sets=" + std::to_string(cache_.sets()) + " n=" + std::to_string(n_) +
            " nnz(A)=" + std::to_string(As_.nonZeros());
   }
 
@@ -122,13 +120,7 @@ class Etdrk4Stepper final : public Stepper {
     if (!f.allFinite()) throw RunError("integrator failed: etdrk4: a non-finite derivative at t = " + std::to_string(t) + " s");
   }
   const EtdMatrices& matrices(double h) {
-    const double key = canonical_step_length(h);
-    if (key == canonical_step_length(h_)) return nominal_;
-    auto it = cache_.find(key);
-    if (it != cache_.end()) return it->second;
-    if (cache_.size() >= 8) cache_.clear();  // values do not depend on what was cached
-    ++matrix_sets_;
-    return cache_.emplace(key, etd_matrices(A_, key)).first->second;
+    return cache_.get(h, h_, [this](double len) { return etd_matrices(A_, len); });
   }
   // equal steps of at most h_ from t_ to t, the last one ending at t exactly
   void step_to(double t) {
@@ -191,13 +183,12 @@ class Etdrk4Stepper final : public Stepper {
   double h_;
   Eigen::MatrixXd A_;
   Eigen::SparseMatrix<double> As_;
-  EtdMatrices nominal_;
-  std::map<double, EtdMatrices> cache_;
+  LengthCache<EtdMatrices> cache_;
   double t_ = 0.0, t_prev_ = 0.0, stop_ = 1e300;
   Eigen::VectorXd y_, f_, y_prev_, f_prev_;
   Eigen::VectorXd nn_, na_, nb_, nc_, e2y_, a_, b_, c_, fa_, fb_, fc_, w_, y1_;
   std::vector<double> out_;
-  long steps_ = 0, evaluations_ = 0, matrix_sets_ = 0;
+  long steps_ = 0, evaluations_ = 0;
 };
 
 }  // namespace
