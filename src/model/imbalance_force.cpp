@@ -13,9 +13,7 @@ void ImbalanceForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spat
   const double t = clock_->load_time(s.getTime());
   for (size_t i = 0; i < imbalances_.size(); ++i) {
     const SimTK::MobilizedBody& mb = imbalances_[i].host;
-    Vec3 F_B = force_B(i, t);
-    if (first_input_ >= 0)
-      for (int j = 0; j < 3; ++j) F_B[j] += clock_->probe(first_input_ + 3 * static_cast<int>(i) + j);
+    const Vec3 F_B = clock_->probed(first_input_ < 0 ? -1 : first_input_ + 3 * static_cast<int>(i), force_B(i, t));
     if (const StationSide& side = imbalances_[i].side; side.on_node()) {
       const BodyMotion m = side.motion(s);
       side.apply(s, m.station_location(to_simtk(imbalances_[i].spec.position)), m.R() * to_simtk(F_B),

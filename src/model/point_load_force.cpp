@@ -28,9 +28,7 @@ void PointLoadForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spat
   const double t = clock_->load_time(s.getTime());
   for (size_t i = 0; i < loads_.size(); ++i) {
     const SimTK::MobilizedBody& mb = loads_[i].body;
-    Vec3 F_B = force_B(i, t);
-    if (first_input_ >= 0)
-      for (int j = 0; j < 3; ++j) F_B[j] += clock_->probe(first_input_ + 3 * static_cast<int>(i) + j);
+    const Vec3 F_B = clock_->probed(first_input_ < 0 ? -1 : first_input_ + 3 * static_cast<int>(i), force_B(i, t));
     if (const StationSide& side = loads_[i].side; side.on_node()) {
       const BodyMotion m = side.motion(s);
       side.apply(s, m.station_location(to_simtk(loads_[i].spec.point)), m.R() * to_simtk(F_B), SimTK::Vec3(0), bf);

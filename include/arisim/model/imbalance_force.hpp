@@ -30,7 +30,7 @@ struct Imbalance {
 class ImbalanceForce : public SimTK::Force::Custom::Implementation {
  public:
   // first_input: the input channel of imbalance 0's force x (imbalance i: 3 i
-  // on, x y z in host axes, LoadClock::probe); -1: none
+  // on, x y z in host axes, LoadClock::probed); -1: none
   ImbalanceForce(std::vector<Imbalance> imbalances, const LoadClock* clock, int first_input = -1)
       : imbalances_(std::move(imbalances)), clock_(clock), first_input_(first_input) {}
   // Imbalance i's force at the load time t [N], its host's axes.

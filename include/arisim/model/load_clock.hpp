@@ -38,8 +38,14 @@ class LoadClock {
     return std::min(std::max(t, lo_ + eps), hi_ - eps);
   }
 
-  // The probe's offset of input channel k (0 when no probe is set).
-  double probe(int k) const { return probe_ ? probe_[k] : 0.0; }
+  // v (3 values) with the probe's offsets of channels first .. first + 2
+  // added (first < 0: a load without channels, v as it is).
+  template <class V3>
+  V3 probed(int first, V3 v) const {
+    if (probe_ && first >= 0)
+      for (int j = 0; j < 3; ++j) v[j] += probe_[first + j];
+    return v;
+  }
   void set_probe(const double* dw) { probe_ = dw; }
 
   // True while the equilibrium is solved: time-dependent loads off, station at its TEA.

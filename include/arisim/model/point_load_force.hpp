@@ -29,7 +29,7 @@ struct PointLoad {
 class PointLoadForce : public SimTK::Force::Custom::Implementation {
  public:
   // first_input: the input channel of load 0's force x (loads i: 3 i on, x y z in
-  // body axes, LoadClock::probe); -1: none
+  // body axes, LoadClock::probed); -1: none
   PointLoadForce(std::vector<PointLoad> loads, const LoadClock* clock, int first_input = -1);
   // Load i's force at the load time t [N], its body's axes; throws RunError when not finite.
   Vec3 force_B(size_t i, double t) const;
