@@ -268,14 +268,14 @@ std::unique_ptr<Stepper> make_stepper(const OrbitalModel& m, Evaluator& ev, cons
   p.atol = atol;
   p.rtol = spec.accuracy;
   p.max_step = spec.max_step;
+  // the exponential integrators' linearisation point: the model's initial state at t = 0
+  const SimTK::Vector& y0 = m.initial_state().getY();
+  p.y_linear.assign(&y0[0], &y0[0] + y0.size());
   if (spec.method == IntegratorMethod::Dopri5) return make_dopri5_stepper(p);
   if (spec.method == IntegratorMethod::Etdrk4) {
-    // steps of the output interval (or the whole fraction of it within max_step),
-    // linear part about the model's initial state
+    // steps of the output interval (or the whole fraction of it within max_step)
     const double dt = 1.0 / m.scenario().output.rate;
     p.max_step = dt / std::ceil(dt / spec.max_step - 1e-9);
-    const SimTK::Vector& y0 = m.initial_state().getY();
-    p.y_linear.assign(&y0[0], &y0[0] + y0.size());
     return make_etdrk4_stepper(p);
   }
   if (spec.method == IntegratorMethod::Encke) {
@@ -286,8 +286,6 @@ std::unique_ptr<Stepper> make_stepper(const OrbitalModel& m, Evaluator& ev, cons
     // macro steps of max_step in whole substeps
     const double pieces = std::max(dt_out / spec.max_step, dt_out * m.known_input_max_frequency() / 1.3);
     p.output_interval = dt_out / std::max(1.0, std::ceil(pieces - 1e-9));
-    const SimTK::Vector& y0 = m.initial_state().getY();
-    p.y_linear.assign(&y0[0], &y0[0] + y0.size());
     const OrbitalModel::InputChannels& c = m.input_channels();
     p.inputs = c.count;
     p.input = [&m](double t, double* w) { m.known_input_values(t, w); };
